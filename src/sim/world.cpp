@@ -96,11 +96,26 @@ void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
   btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
 }
 
+// Bullet's default collision configuration preallocates 4096 contact manifolds and 4096
+// collision algorithms per world and writes every entry of both pools at construction: about
+// half of the start-up cost of a short run (batch.cpp forks one world per run). Our scenes hold
+// a few dozen colliders; when a pool is full Bullet allocates from the heap instead
+// (btCollisionDispatcher without CD_DISABLE_CONTACTPOOL_DYNAMIC_ALLOCATION), so a small pool
+// changes the cost of a large scene slightly, never its contacts.
+btDefaultCollisionConstructionInfo small_pools_construction_info() {
+  constexpr int kPoolSize = 128;
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = kPoolSize;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = kPoolSize;
+  return info;
+}
+
 }  // namespace
 
 World::World(const WorldSettings& settings) : settings_(settings) {
   settings_.validate();
-  collision_configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
+  collision_configuration_ =
+      std::make_unique<btDefaultCollisionConfiguration>(small_pools_construction_info());
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_configuration_.get());
   dispatcher_->setNearCallback(&near_callback);
   broadphase_ = std::make_unique<btDbvtBroadphase>();
