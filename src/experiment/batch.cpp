@@ -311,8 +311,8 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
     } catch (const ScenarioError& e) {
       std::string settings;
       for (const auto& o : run.overrides()) settings += " --set " + o;
-      throw ScenarioError("run " + std::to_string(run.index) + " (id " + run.id + "," + settings +
-                          "): " + e.what());
+      throw ScenarioError(sweep.file.string() + ": run " + std::to_string(run.index) + " (id " +
+                          run.id + (settings.empty() ? "" : "," + settings) + "): " + e.what());
     }
     pending.push_back(&run);
   }

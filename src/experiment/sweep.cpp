@@ -229,12 +229,13 @@ Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& fil
 
   std::vector<AxisGroup> groups;
   for (auto& axis : r.children("axes")) groups.push_back(read_group(axis));
+  const YAML::Node compensation = r.raw("compensation");  // raw() and child() mark the key known,
+  YamlReader reps = r.child("repetitions");               // so a misspelt one finds its suggestion
   if (r.has("compensation")) {
     std::vector<std::string> values;
-    const YAML::Node list = r.raw("compensation");
-    if (!list.IsSequence() || list.size() == 0)
+    if (!compensation.IsSequence() || compensation.size() == 0)
       r.fail("compensation", "expected a non-empty list of true/false");
-    for (const auto& value : list) {
+    for (const auto& value : compensation) {
       bool b = false;
       if (!value.IsScalar() || !YAML::convert<bool>::decode(value, b))
         r.fail("compensation", "expected a list of true/false, found '" + node_text(value) + "'");
@@ -243,7 +244,6 @@ Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& fil
     groups.push_back({{Axis{"controller.compensation", values}}});
   }
   if (r.has("repetitions")) {
-    YamlReader reps = r.child("repetitions");
     Axis seeds{"seed", {}};
     if (reps.has("seeds") == reps.has("count"))
       reps.fail("seeds", "expected either seeds: [...] or count: N (with first_seed)");
@@ -281,7 +281,9 @@ Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& fil
   std::size_t total = 1;
   for (const auto& group : groups) {
     total *= group.size();
-    if (total > 10'000'000) r.fail("axes", "more than 10^7 runs");
+    // A run list entry takes ~300 bytes and each run's overrides are checked before the batch
+    // starts, so 10^6 runs (~300 MB, minutes of checks) is where a sweep should be split.
+    if (total > 1'000'000) r.fail("axes", "more than 10^6 runs: split the sweep");
   }
   std::vector<std::size_t> digit(groups.size(), 0);
   for (std::size_t index = 0; index < total; ++index) {
