@@ -50,6 +50,7 @@ const char* const kModels[] = {"pelican", "pelican_pendulum", "pelican_arm",
 
 enum class ServoMode { pd_implicit, pd_explicit, bullet_motor };
 enum class Collisions { all, no_self_collision };
+enum class FixedLinks { merged, separate };  // RobotOptions::merge_fixed_links
 
 struct Scene {
   std::unique_ptr<sim::World> world;
@@ -63,7 +64,8 @@ struct Scene {
   double t_s = 0.0;
 };
 
-Scene make_scene(const std::string& name, ServoMode mode, Collisions collisions) {
+Scene make_scene(const std::string& name, ServoMode mode, Collisions collisions,
+                 FixedLinks fixed_links) {
   const fs::path dir = fs::path(AEROWRENCH_SOURCE_DIR) / "urdf";
   const sim::VehicleConfig config = sim::load_vehicle_config(dir / (name + ".yaml"));
   Scene s;
@@ -71,6 +73,7 @@ Scene make_scene(const std::string& name, ServoMode mode, Collisions collisions)
   sim::RobotOptions options;
   options.X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 1.5);
   options.self_collision = collisions == Collisions::all;
+  options.merge_fixed_links = fixed_links == FixedLinks::merged;
   s.robot = &s.world->load_robot(config.model_path, options);
   s.rotors = std::make_unique<sim::RotorSet>(config.rotors, s.robot->model());
   s.servo_params = config.servos;
@@ -82,11 +85,11 @@ Scene make_scene(const std::string& name, ServoMode mode, Collisions collisions)
     if (mode == ServoMode::bullet_motor) {
       btMultiBody& mb = s.robot->multibody();
       for (const sim::ServoParams& p : config.servos) {
-        const int joint = s.robot->joint_index(p.joint);
+        const int joint = s.robot->bullet_joint_index(s.robot->joint_index(p.joint));
         auto motor = std::make_unique<btMultiBodyJointMotor>(&mb, joint, 0.0, p.effort_limit * kDt);
         // Bullet's gains are dimensionless (an end-of-step velocity error correction); these
         // track as stiffly as the PD servo without oscillating at dt = 1 ms.
-        motor->setPositionTarget(s.robot->joint_position(joint), 0.2);
+        motor->setPositionTarget(s.robot->joint_position(p.joint), 0.2);
         motor->setVelocityTarget(0.0, 1.0);
         motor->setRhsClamp(p.velocity_limit);
         s.world->bullet_world().addMultiBodyConstraint(motor.get());
@@ -149,12 +152,13 @@ void step(Scene& s) {
 }
 
 void BM_SimStep(benchmark::State& state, const std::string& name, ServoMode mode,
-                Collisions collisions = Collisions::all) {
+                Collisions collisions = Collisions::all,
+                FixedLinks fixed_links = FixedLinks::merged) {
   long steps = 0;
   double max_tilt_rad = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
-    Scene s = make_scene(name, mode, collisions);
+    Scene s = make_scene(name, mode, collisions, fixed_links);
     state.ResumeTiming();
     for (int k = 0; k < kStepsPerIteration; ++k) step(s);
     state.PauseTiming();
@@ -193,6 +197,15 @@ BENCHMARK_CAPTURE(BM_SimStep, pelican_arm_pendulum_bullet_motor,
 BENCHMARK_CAPTURE(BM_SimStep, pelican_arm_pendulum_pd_implicit_no_self_collision,
                   std::string("pelican_arm_pendulum"), ServoMode::pd_implicit,
                   Collisions::no_self_collision)
+    ->Unit(benchmark::kMillisecond);
+
+// Before/after merging fixed links (rotors, arm mount) into their parents' Bullet bodies.
+BENCHMARK_CAPTURE(BM_SimStep, pelican_separate_fixed_links, std::string("pelican"),
+                  ServoMode::pd_implicit, Collisions::all, FixedLinks::separate)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimStep, pelican_arm_pendulum_pd_implicit_separate_fixed_links,
+                  std::string("pelican_arm_pendulum"), ServoMode::pd_implicit, Collisions::all,
+                  FixedLinks::separate)
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

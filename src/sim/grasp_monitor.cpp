@@ -76,12 +76,15 @@ const GraspStatus& GraspMonitor::update(double dt_s) {
     if (other == nullptr) continue;
     const auto* collider = btMultiBodyLinkCollider::upcast(other);
     if (collider == nullptr || collider->m_multiBody != &robot_.multibody()) continue;
-    const int link = collider->m_link + 1;  // Bullet: −1 is the base
-    for (std::size_t f = 0; f < fingers_.size(); ++f) {
-      if (fingers_[f] != link) continue;
-      for (int p = 0; p < manifold->getNumContacts(); ++p) {
-        const btManifoldPoint& point = manifold->getContactPoint(p);
-        if (point.getDistance() > params_.contact_distance_m) continue;
+    const bool collider_is_body0 = manifold->getBody0() == other;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      if (point.getDistance() > params_.contact_distance_m) continue;
+      // The URDF link of the touching shape (links merged into one body share its collider).
+      const int link = robot_.link_of_collider_child(
+          collider->m_link, collider_is_body0 ? point.m_index0 : point.m_index1);
+      for (std::size_t f = 0; f < fingers_.size(); ++f) {
+        if (fingers_[f] != link) continue;
         status_.finger_force_N[f] += point.getAppliedImpulse() / dt_s;
         ++status_.finger_points[f];
       }
@@ -114,7 +117,7 @@ bool GraspMonitor::attach(double dt_s) {
   if (constraint_) return true;
   if (!status_.grasped) return false;
   btMultiBody& mb = robot_.multibody();
-  const int link = Robot::bullet_link_index(tool_);
+  const int link = robot_.bullet_link_index(tool_);
   btRigidBody& body = objects_.body(object_);
   // Pivot at the object's centre; frames as they are now (pivots in the COM frames).
   const btTransform X_WA = robot_.collider(tool_).getWorldTransform();

@@ -22,13 +22,14 @@ std::vector<int> links_touching_ground(World& world, const Robot& robot, double 
     if (!other) continue;  // a pair without the ground
     const auto* collider = btMultiBodyLinkCollider::upcast(other);
     if (!collider || collider->m_multiBody != &robot.multibody()) continue;
-    bool touching = false;
+    const bool collider_is_body0 = manifold->getBody0() == other;
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      touching = touching || manifold->getContactPoint(p).getDistance() <= tolerance_m;
-    }
-    const int link = collider->m_link + 1;  // Bullet: −1 is the base
-    if (touching && std::find(links.begin(), links.end(), link) == links.end()) {
-      links.push_back(link);
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      if (point.getDistance() > tolerance_m) continue;
+      // The URDF link of the touching shape (links merged into one body share its collider).
+      const int link = robot.link_of_collider_child(
+          collider->m_link, collider_is_body0 ? point.m_index0 : point.m_index1);
+      if (std::find(links.begin(), links.end(), link) == links.end()) links.push_back(link);
     }
   }
   std::sort(links.begin(), links.end());

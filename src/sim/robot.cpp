@@ -8,6 +8,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -29,10 +30,10 @@ struct LinkMass {
   Eigen::Isometry3d X_LC = Eigen::Isometry3d::Identity();
 };
 
-LinkMass link_mass(const Link& link) {
+LinkMass link_mass(const Inertial* inertial_or_null) {
   LinkMass out;
-  if (!link.inertial) return out;  // a massless frame: COM frame = link frame
-  const Inertial& inertial = *link.inertial;
+  if (inertial_or_null == nullptr) return out;  // a massless frame: COM frame = link frame
+  const Inertial& inertial = *inertial_or_null;
   out.mass_kg = inertial.mass_kg;
   // I_I = rot · diag · rotᵀ; the Jacobi rotations compose to a proper rotation.
   btMatrix3x3 inertia = to_bullet(inertial.I_I);
@@ -42,6 +43,72 @@ LinkMass link_mass(const Link& link) {
   out.X_LC = inertial.X_LI;
   out.X_LC.linear() = inertial.X_LI.linear() * to_eigen(rot);
   return out;
+}
+
+// The rigid bodies Bullet gets. With merging, a link on a fixed joint is carried by its parent's
+// body, so each body is rooted at the root link or at a link whose joint moves; without merging
+// every link is a body. Bodies are numbered like their root links (parents first).
+struct BodyLayout {
+  std::vector<int> root_link;           // per body: the link that roots it, ascending
+  std::vector<int> body_of_link;        // per link: its body (0 = the base)
+  std::vector<Eigen::Isometry3d> X_RL;  // per link: link frame in its body's root link frame
+};
+
+BodyLayout body_layout(const UrdfModel& model, bool merge_fixed_links) {
+  BodyLayout out;
+  const std::size_t n = model.links.size();
+  out.body_of_link.assign(n, 0);
+  out.X_RL.assign(n, Eigen::Isometry3d::Identity());
+  out.root_link.push_back(0);
+  for (std::size_t k = 1; k < n; ++k) {
+    const Joint& joint = model.joints[k - 1];
+    const auto parent = static_cast<std::size_t>(joint.parent_link);
+    if (merge_fixed_links && !joint.moving()) {
+      out.body_of_link[k] = out.body_of_link[parent];
+      out.X_RL[k] = out.X_RL[parent] * joint.X_PJ;  // a fixed joint's frame is the child frame
+    } else {
+      out.body_of_link[k] = static_cast<int>(out.root_link.size());
+      out.root_link.push_back(static_cast<int>(k));
+    }
+  }
+  return out;
+}
+
+// Mass properties of one body: a single link's own, or those of several links rigidly joined,
+// combined in the root link frame R (parallel-axis theorem with each link's rotated inertia):
+//   m = Σ m_k,  c = Σ m_k c_k / m,  I_c = Σ R_k I_k R_kᵀ + m_k (|d_k|² 1 − d_k d_kᵀ),  d_k = c_k −
+//   c.
+LinkMass body_mass(const UrdfModel& model, const BodyLayout& layout, int body) {
+  std::vector<std::size_t> members;
+  for (std::size_t k = 0; k < model.links.size(); ++k) {
+    if (layout.body_of_link[k] == body) members.push_back(k);
+  }
+  if (members.size() == 1) {
+    const Link& link = model.links[members.front()];
+    return link_mass(link.inertial ? &*link.inertial : nullptr);
+  }
+  Inertial combined;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (const std::size_t k : members) {
+    const std::optional<Inertial>& inertial = model.links[k].inertial;
+    if (!inertial) continue;
+    combined.mass_kg += inertial->mass_kg;
+    moment += inertial->mass_kg * (layout.X_RL[k] * inertial->X_LI.translation());
+  }
+  if (combined.mass_kg <= 0.0) return link_mass(nullptr);
+  const Eigen::Vector3d c_R = moment / combined.mass_kg;
+  Eigen::Matrix3d I_R = Eigen::Matrix3d::Zero();
+  for (const std::size_t k : members) {
+    const std::optional<Inertial>& inertial = model.links[k].inertial;
+    if (!inertial) continue;
+    const Eigen::Matrix3d R_RI = layout.X_RL[k].linear() * inertial->X_LI.linear();
+    const Eigen::Vector3d d = layout.X_RL[k] * inertial->X_LI.translation() - c_R;
+    I_R += R_RI * inertial->I_I * R_RI.transpose() +
+           inertial->mass_kg * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  combined.X_LI.translation() = c_R;
+  combined.I_I = 0.5 * (I_R + I_R.transpose());
+  return link_mass(&combined);
 }
 
 // True for links welded to the world: the root of a fixed base and links joined to it only by
@@ -103,49 +170,64 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
              const RobotOptions& options)
     : world_(world), model_(std::move(model)), options_(options) {
   options_.validate();
-  const int n_links = model_.link_count() - 1;  // Bullet links, the root excluded
-
-  std::vector<LinkMass> masses;
-  masses.reserve(model_.links.size());
-  for (const Link& link : model_.links) masses.push_back(link_mass(link));
-  for (const LinkMass& m : masses) X_LC_.push_back(m.X_LC);
-  if (!options_.fixed_base && masses[0].mass_kg <= 0.0) {
+  if (!options_.fixed_base && !model_.links[0].inertial) {
     throw ModelError(where(model_, "link '" + model_.links[0].name +
                                        "': the root of a floating base needs an <inertial> "
                                        "with mass > 0 (or load it with a fixed base)"));
   }
+  const BodyLayout layout = body_layout(model_, options_.merge_fixed_links);
+  const int n_bodies = static_cast<int>(layout.root_link.size());
+  body_root_link_ = layout.root_link;
+  std::vector<LinkMass> masses;  // per body
+  masses.reserve(static_cast<std::size_t>(n_bodies));
+  for (int b = 0; b < n_bodies; ++b) masses.push_back(body_mass(model_, layout, b));
+  for (int k = 0; k < model_.link_count(); ++k) {
+    const auto link = static_cast<std::size_t>(k);
+    const int body = layout.body_of_link[link];
+    const Eigen::Isometry3d& X_RC = masses[static_cast<std::size_t>(body)].X_LC;
+    X_LC_.push_back(layout.root_link[static_cast<std::size_t>(body)] == k
+                        ? X_RC
+                        : Eigen::Isometry3d(layout.X_RL[link].inverse() * X_RC));
+    body_of_link_.push_back(body - 1);
+  }
+  for (const Joint& joint : model_.joints) {
+    const int body = layout.body_of_link[static_cast<std::size_t>(joint.child_link)];
+    const bool own_body = layout.root_link[static_cast<std::size_t>(body)] == joint.child_link;
+    bullet_joint_.push_back(own_body ? body - 1 : -1);
+  }
 
-  multibody_ = std::make_unique<btMultiBody>(n_links, masses[0].mass_kg,
+  multibody_ = std::make_unique<btMultiBody>(n_bodies - 1, masses[0].mass_kg,
                                              masses[0].principal_moments, options_.fixed_base,
                                              /*canSleep=*/false);
-  for (int j = 0; j < model_.joint_count(); ++j) {
-    const Joint& joint = model_.joints[static_cast<std::size_t>(j)];
+  for (int b = 1; b < n_bodies; ++b) {
+    const auto child = static_cast<std::size_t>(layout.root_link[static_cast<std::size_t>(b)]);
+    const Joint& joint = model_.joints[child - 1];
     const auto parent = static_cast<std::size_t>(joint.parent_link);
-    const auto child = static_cast<std::size_t>(joint.child_link);
-    // The joint frame J (= child link frame at q = 0) seen from the parent COM frame, and from
-    // the child COM frame.
+    // The joint frame J (= child link frame at q = 0) seen from the parent body's COM frame, and
+    // from the child body's COM frame.
     const Eigen::Isometry3d X_CpJ = X_LC_[parent].inverse() * joint.X_PJ;
     const Eigen::Isometry3d X_CcJ = X_LC_[child].inverse();
     const btQuaternion rot_parent_to_this = quaternion_of(X_CcJ) * quaternion_of(X_CpJ).inverse();
     const btVector3 parent_com_to_pivot = to_bullet(Eigen::Vector3d(X_CpJ.translation()));
     const btVector3 pivot_to_com = -to_bullet(Eigen::Vector3d(X_CcJ.translation()));
     const btVector3 axis = to_bullet(Eigen::Vector3d(X_CcJ.linear() * joint.axis_J));
-    const int bullet_parent = bullet_link_index(joint.parent_link);
-    const LinkMass& m = masses[child];
+    const int bullet_parent = body_of_link_[parent];
+    const int k = b - 1;
+    const LinkMass& m = masses[static_cast<std::size_t>(b)];
     switch (joint.type) {
       case JointType::revolute:
       case JointType::continuous:
-        multibody_->setupRevolute(j, m.mass_kg, m.principal_moments, bullet_parent,
+        multibody_->setupRevolute(k, m.mass_kg, m.principal_moments, bullet_parent,
                                   rot_parent_to_this, axis, parent_com_to_pivot, pivot_to_com,
                                   /*disableParentCollision=*/true);
         break;
       case JointType::prismatic:
-        multibody_->setupPrismatic(j, m.mass_kg, m.principal_moments, bullet_parent,
+        multibody_->setupPrismatic(k, m.mass_kg, m.principal_moments, bullet_parent,
                                    rot_parent_to_this, axis, parent_com_to_pivot, pivot_to_com,
                                    /*disableParentCollision=*/true);
         break;
       case JointType::fixed:
-        multibody_->setupFixed(j, m.mass_kg, m.principal_moments, bullet_parent, rot_parent_to_this,
+        multibody_->setupFixed(k, m.mass_kg, m.principal_moments, bullet_parent, rot_parent_to_this,
                                parent_com_to_pivot, pivot_to_com);
         break;
     }
@@ -159,49 +241,59 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
   multibody_->setBaseWorldTransform(to_bullet(options_.X_WB * X_LC_[0]));
   world_.addMultiBody(multibody_.get());
 
-  // A collider for the base and every link: a compound of the link's collision shapes, placed
-  // in the COM frame (X_CG = X_LC⁻¹ · X_LG). A link without geometry gets an empty compound in
-  // no collision group, so that constraints on it are still solved (their island comes from
-  // the collider) while the broadphase never pairs it.
+  // A collider for the base and every body: a compound of the collision shapes of its links,
+  // placed in the body's COM frame (X_CG = X_LC⁻¹ · X_LG). A body without geometry gets an empty
+  // compound in no collision group, so that constraints on it are still solved (their island
+  // comes from the collider) while the broadphase never pairs it.
   const std::vector<bool> is_static = static_links(model_, options_.fixed_base);
   const std::vector<btTransform> X_WC = com_transforms(*multibody_);
-  for (int i = 0; i < model_.link_count(); ++i) {
-    const Link& link = model_.links[static_cast<std::size_t>(i)];
-    auto compound = std::make_shared<btCompoundShape>(/*enableDynamicAabbTree=*/false,
-                                                      static_cast<int>(link.collisions.size()));
-    for (const Collision& collision : link.collisions) {
-      std::shared_ptr<btCollisionShape> shape;
-      try {
-        shape = make_collision_shape(collision.geometry, is_static[static_cast<std::size_t>(i)],
-                                     settings.collision_margin_m);
-      } catch (const ModelError& e) {
-        throw ModelError(where(model_, "link '" + link.name + "': " + e.what()));
-      }
-      compound->addChildShape(
-          to_bullet(X_LC_[static_cast<std::size_t>(i)].inverse() * collision.X_LG), shape.get());
-      shapes_.push_back(std::move(shape));
+  shape_links_.resize(static_cast<std::size_t>(n_bodies));
+  for (int b = 0; b < n_bodies; ++b) {
+    std::vector<int>& shape_links = shape_links_[static_cast<std::size_t>(b)];
+    for (int k = 0; k < model_.link_count(); ++k) {
+      if (layout.body_of_link[static_cast<std::size_t>(k)] != b) continue;
+      const std::size_t n = model_.links[static_cast<std::size_t>(k)].collisions.size();
+      shape_links.insert(shape_links.end(), n, k);
     }
-    auto collider =
-        std::make_unique<btMultiBodyLinkCollider>(multibody_.get(), bullet_link_index(i));
+    const int root = layout.root_link[static_cast<std::size_t>(b)];
+    auto compound = std::make_shared<btCompoundShape>(/*enableDynamicAabbTree=*/false,
+                                                      static_cast<int>(shape_links.size()));
+    for (int k = 0; k < model_.link_count(); ++k) {
+      if (layout.body_of_link[static_cast<std::size_t>(k)] != b) continue;
+      const Link& link = model_.links[static_cast<std::size_t>(k)];
+      for (const Collision& collision : link.collisions) {
+        std::shared_ptr<btCollisionShape> shape;
+        try {
+          shape = make_collision_shape(collision.geometry, is_static[static_cast<std::size_t>(k)],
+                                       settings.collision_margin_m);
+        } catch (const ModelError& e) {
+          throw ModelError(where(model_, "link '" + link.name + "': " + e.what()));
+        }
+        compound->addChildShape(
+            to_bullet(X_LC_[static_cast<std::size_t>(k)].inverse() * collision.X_LG), shape.get());
+        shapes_.push_back(std::move(shape));
+      }
+    }
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody_.get(), b - 1);
     collider->setCollisionShape(compound.get());
-    collider->setWorldTransform(X_WC[static_cast<std::size_t>(i)]);
+    collider->setWorldTransform(X_WC[static_cast<std::size_t>(b)]);
     collider->setFriction(settings.contact_friction);
     collider->setRestitution(settings.contact_restitution);
     collider->setActivationState(DISABLE_DEACTIVATION);
     int group = btBroadphaseProxy::DefaultFilter;
     int mask = btBroadphaseProxy::AllFilter;
-    if (link.collisions.empty()) {
+    if (shape_links.empty()) {
       group = 0;
       mask = 0;
-    } else if (is_static[static_cast<std::size_t>(i)]) {
+    } else if (is_static[static_cast<std::size_t>(root)]) {
       group = btBroadphaseProxy::StaticFilter;
       mask = btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter;
     }
     world_.addCollisionObject(collider.get(), group, mask);
-    if (i == 0) {
+    if (b == 0) {
       multibody_->setBaseCollider(collider.get());
     } else {
-      multibody_->getLink(bullet_link_index(i)).m_collider = collider.get();
+      multibody_->getLink(b - 1).m_collider = collider.get();
     }
     shapes_.push_back(std::move(compound));
     colliders_.push_back(std::move(collider));
@@ -216,7 +308,8 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
           joint.limits.has_position_limits;
       if (!limited) continue;
       auto constraint = std::make_unique<btMultiBodyJointLimitConstraint>(
-          multibody_.get(), j, joint.limits.lower, joint.limits.upper);
+          multibody_.get(), bullet_joint_[static_cast<std::size_t>(j)], joint.limits.lower,
+          joint.limits.upper);
       world_.addMultiBodyConstraint(constraint.get());
       limit_constraints_.push_back(std::move(constraint));
     }
@@ -246,6 +339,30 @@ void Robot::check_joint(int joint) const {
   }
 }
 
+int Robot::bullet_link_index(int link) const {
+  check_link(link);
+  return body_of_link_[static_cast<std::size_t>(link)];
+}
+
+int Robot::bullet_joint_index(int joint) const {
+  check_joint(joint);
+  return bullet_joint_[static_cast<std::size_t>(joint)];
+}
+
+int Robot::link_of_collider_child(int bullet_link, int child_shape) const {
+  if (bullet_link < -1 || bullet_link >= multibody_->getNumLinks()) {
+    throw std::invalid_argument(where(model_, "Bullet link index " + std::to_string(bullet_link) +
+                                                  " out of range [-1, " +
+                                                  std::to_string(multibody_->getNumLinks()) + ")"));
+  }
+  const auto body = static_cast<std::size_t>(bullet_link + 1);
+  const std::vector<int>& shape_links = shape_links_[body];
+  if (child_shape < 0 || child_shape >= static_cast<int>(shape_links.size())) {
+    return body_root_link_[body];
+  }
+  return shape_links[static_cast<std::size_t>(child_shape)];
+}
+
 void Robot::update_kinematics() {
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;
@@ -272,8 +389,9 @@ void Robot::set_state(const RobotState& state) {
   }
   for (int j = 0; j < joint_count(); ++j) {
     if (!model_.joints[static_cast<std::size_t>(j)].moving()) continue;
-    multibody_->setJointPos(j, state.q[j]);
-    multibody_->setJointVel(j, state.qd[j]);
+    const int k = bullet_joint_[static_cast<std::size_t>(j)];
+    multibody_->setJointPos(k, state.q[j]);
+    multibody_->setJointVel(k, state.qd[j]);
   }
   set_base_pose_W(state.X_WB);  // updates kinematics
   set_base_velocity_W(state.v_WB, state.w_WB);
@@ -323,9 +441,12 @@ Eigen::Isometry3d Robot::link_pose_W(std::string_view link_name) const {
 }
 
 std::vector<Eigen::Isometry3d> Robot::link_poses_W() const {
-  const std::vector<btTransform> X_WC = com_transforms(*multibody_);
-  std::vector<Eigen::Isometry3d> X_WL(X_WC.size());
-  for (std::size_t i = 0; i < X_WC.size(); ++i) X_WL[i] = to_eigen(X_WC[i]) * X_LC_[i].inverse();
+  const std::vector<btTransform> X_WC = com_transforms(*multibody_);  // per body
+  std::vector<Eigen::Isometry3d> X_WL(X_LC_.size());
+  for (std::size_t i = 0; i < X_WL.size(); ++i) {
+    const auto body = static_cast<std::size_t>(body_of_link_[i] + 1);
+    X_WL[i] = to_eigen(X_WC[body]) * X_LC_[i].inverse();
+  }
   return X_WL;
 }
 
@@ -335,9 +456,10 @@ Eigen::Vector3d Robot::link_angular_velocity_W(int link) const {
   btAlignedObjectArray<btVector3> omega, vel;
   omega.resize(n + 1);
   vel.resize(n + 1);
-  multibody_->compTreeLinkVelocities(&omega[0], &vel[0]);  // in each link's COM frame
-  const btTransform X_WC = com_transforms(*multibody_)[static_cast<std::size_t>(link)];
-  return to_eigen(X_WC.getBasis() * omega[link]);
+  multibody_->compTreeLinkVelocities(&omega[0], &vel[0]);  // in each body's COM frame
+  const int body = body_of_link_[static_cast<std::size_t>(link)] + 1;
+  const btTransform X_WC = com_transforms(*multibody_)[static_cast<std::size_t>(body)];
+  return to_eigen(X_WC.getBasis() * omega[body]);
 }
 
 Eigen::Vector3d Robot::link_linear_velocity_W(int link) const {
@@ -347,9 +469,10 @@ Eigen::Vector3d Robot::link_linear_velocity_W(int link) const {
   omega.resize(n + 1);
   vel.resize(n + 1);
   multibody_->compTreeLinkVelocities(&omega[0], &vel[0]);
-  const btTransform X_WC = com_transforms(*multibody_)[static_cast<std::size_t>(link)];
-  const Eigen::Vector3d w = to_eigen(X_WC.getBasis() * omega[link]);
-  const Eigen::Vector3d v_c = to_eigen(X_WC.getBasis() * vel[link]);
+  const int body = body_of_link_[static_cast<std::size_t>(link)] + 1;
+  const btTransform X_WC = com_transforms(*multibody_)[static_cast<std::size_t>(body)];
+  const Eigen::Vector3d w = to_eigen(X_WC.getBasis() * omega[body]);
+  const Eigen::Vector3d v_c = to_eigen(X_WC.getBasis() * vel[body]);
   const Eigen::Isometry3d X_WL = to_eigen(X_WC) * X_LC_[static_cast<std::size_t>(link)].inverse();
   return v_c + w.cross(X_WL.translation() - to_eigen(X_WC.getOrigin()));
 }
@@ -357,7 +480,7 @@ Eigen::Vector3d Robot::link_linear_velocity_W(int link) const {
 double Robot::joint_position(int joint) const {
   check_joint(joint);
   if (!model_.joints[static_cast<std::size_t>(joint)].moving()) return 0.0;
-  return multibody_->getJointPos(joint);
+  return multibody_->getJointPos(bullet_joint_[static_cast<std::size_t>(joint)]);
 }
 
 double Robot::joint_position(std::string_view joint_name) const {
@@ -367,7 +490,7 @@ double Robot::joint_position(std::string_view joint_name) const {
 double Robot::joint_velocity(int joint) const {
   check_joint(joint);
   if (!model_.joints[static_cast<std::size_t>(joint)].moving()) return 0.0;
-  return multibody_->getJointVel(joint);
+  return multibody_->getJointVel(bullet_joint_[static_cast<std::size_t>(joint)]);
 }
 
 double Robot::joint_velocity(std::string_view joint_name) const {
@@ -389,14 +512,14 @@ Eigen::VectorXd Robot::joint_velocities() const {
 void Robot::set_joint_position(int joint, double q) {
   check_joint(joint);
   if (!model_.joints[static_cast<std::size_t>(joint)].moving()) return;
-  multibody_->setJointPos(joint, q);
+  multibody_->setJointPos(bullet_joint_[static_cast<std::size_t>(joint)], q);
   update_kinematics();
 }
 
 void Robot::set_joint_velocity(int joint, double qd) {
   check_joint(joint);
   if (!model_.joints[static_cast<std::size_t>(joint)].moving()) return;
-  multibody_->setJointVel(joint, qd);
+  multibody_->setJointVel(bullet_joint_[static_cast<std::size_t>(joint)], qd);
 }
 
 void Robot::set_joint_positions(const Eigen::VectorXd& q) {
@@ -405,7 +528,9 @@ void Robot::set_joint_positions(const Eigen::VectorXd& q) {
         model_, "set_joint_positions: expected " + std::to_string(joint_count()) + " entries"));
   }
   for (int j = 0; j < joint_count(); ++j) {
-    if (model_.joints[static_cast<std::size_t>(j)].moving()) multibody_->setJointPos(j, q[j]);
+    if (model_.joints[static_cast<std::size_t>(j)].moving()) {
+      multibody_->setJointPos(bullet_joint_[static_cast<std::size_t>(j)], q[j]);
+    }
   }
   update_kinematics();
 }
@@ -416,21 +541,22 @@ void Robot::set_joint_velocities(const Eigen::VectorXd& qd) {
         model_, "set_joint_velocities: expected " + std::to_string(joint_count()) + " entries"));
   }
   for (int j = 0; j < joint_count(); ++j) {
-    if (model_.joints[static_cast<std::size_t>(j)].moving()) multibody_->setJointVel(j, qd[j]);
+    if (model_.joints[static_cast<std::size_t>(j)].moving()) {
+      multibody_->setJointVel(bullet_joint_[static_cast<std::size_t>(j)], qd[j]);
+    }
   }
 }
 
 // ---- Loads -------------------------------------------------------------------------------
 
 void Robot::apply_force_W(int link, const Eigen::Vector3d& f_W, const Eigen::Vector3d& p_W) {
-  check_link(link);
+  const int k = bullet_link_index(link);
   const btVector3 f = to_bullet(f_W);
-  if (link == 0) {
+  if (k < 0) {
     const btVector3 r = to_bullet(p_W) - multibody_->getBasePos();
     multibody_->addBaseForce(f);
     multibody_->addBaseTorque(r.cross(f));
   } else {
-    const int k = bullet_link_index(link);
     const btVector3 r = to_bullet(p_W) - multibody_->localPosToWorld(k, btVector3(0, 0, 0));
     multibody_->addLinkForce(k, f);
     multibody_->addLinkTorque(k, r.cross(f));
@@ -438,11 +564,11 @@ void Robot::apply_force_W(int link, const Eigen::Vector3d& f_W, const Eigen::Vec
 }
 
 void Robot::apply_torque_W(int link, const Eigen::Vector3d& tau_W) {
-  check_link(link);
-  if (link == 0) {
+  const int k = bullet_link_index(link);
+  if (k < 0) {
     multibody_->addBaseTorque(to_bullet(tau_W));
   } else {
-    multibody_->addLinkTorque(bullet_link_index(link), to_bullet(tau_W));
+    multibody_->addLinkTorque(k, to_bullet(tau_W));
   }
 }
 
@@ -453,7 +579,7 @@ void Robot::apply_joint_torque(int joint, double tau) {
         where(model_, "joint '" + model_.joints[static_cast<std::size_t>(joint)].name +
                           "' is fixed; it takes no joint torque"));
   }
-  multibody_->addJointTorque(joint, tau);
+  multibody_->addJointTorque(bullet_joint_[static_cast<std::size_t>(joint)], tau);
 }
 
 void Robot::apply_joint_dynamics() {
@@ -461,10 +587,11 @@ void Robot::apply_joint_dynamics() {
     const Joint& joint = model_.joints[static_cast<std::size_t>(j)];
     double tau = 0.0;
     if (joint.moving() && (joint.damping > 0.0 || joint.friction > 0.0)) {
-      const double qd = multibody_->getJointVel(j);
+      const int k = bullet_joint_[static_cast<std::size_t>(j)];
+      const double qd = multibody_->getJointVel(k);
       tau = -joint.damping * qd -
             joint.friction * std::tanh(qd / options_.friction_smoothing_velocity);
-      multibody_->addJointTorque(j, tau);
+      multibody_->addJointTorque(k, tau);
     }
     joint_dynamics_torques_[j] = tau;
   }
@@ -486,7 +613,7 @@ btVector3 bullet_inertia(const btMultiBody& mb, int k) {
 
 double Robot::total_mass_kg() const {
   double total = 0.0;
-  for (int i = 0; i < link_count(); ++i) total += bullet_mass(*multibody_, bullet_link_index(i));
+  for (int k = -1; k < multibody_->getNumLinks(); ++k) total += bullet_mass(*multibody_, k);
   return total;
 }
 
@@ -494,9 +621,9 @@ Eigen::Vector3d Robot::com_W() const {
   const std::vector<btTransform> X_WC = com_transforms(*multibody_);
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   double total = 0.0;
-  for (int i = 0; i < link_count(); ++i) {
-    const double m = bullet_mass(*multibody_, bullet_link_index(i));
-    moment += m * to_eigen(X_WC[static_cast<std::size_t>(i)].getOrigin());
+  for (int k = -1; k < multibody_->getNumLinks(); ++k) {
+    const double m = bullet_mass(*multibody_, k);
+    moment += m * to_eigen(X_WC[static_cast<std::size_t>(k + 1)].getOrigin());
     total += m;
   }
   return total > 0.0 ? Eigen::Vector3d(moment / total) : Eigen::Vector3d::Zero();
@@ -506,11 +633,11 @@ Eigen::Matrix3d Robot::inertia_about_com_W() const {
   const std::vector<btTransform> X_WC = com_transforms(*multibody_);
   const Eigen::Vector3d c = com_W();
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-  for (int i = 0; i < link_count(); ++i) {
-    const int k = bullet_link_index(i);
+  for (int k = -1; k < multibody_->getNumLinks(); ++k) {
+    const auto i = static_cast<std::size_t>(k + 1);
     const double m = bullet_mass(*multibody_, k);
-    const Eigen::Matrix3d R = to_eigen(X_WC[static_cast<std::size_t>(i)].getBasis());
-    const Eigen::Vector3d d = to_eigen(X_WC[static_cast<std::size_t>(i)].getOrigin()) - c;
+    const Eigen::Matrix3d R = to_eigen(X_WC[i].getBasis());
+    const Eigen::Vector3d d = to_eigen(X_WC[i].getOrigin()) - c;
     const Eigen::Matrix3d diagonal = to_eigen(bullet_inertia(*multibody_, k)).asDiagonal();
     inertia += R * diagonal * R.transpose() +
                m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
@@ -519,13 +646,11 @@ Eigen::Matrix3d Robot::inertia_about_com_W() const {
 }
 
 btMultiBodyLinkCollider& Robot::collider(int link) {
-  check_link(link);
-  return *colliders_[static_cast<std::size_t>(link)];
+  return *colliders_[static_cast<std::size_t>(bullet_link_index(link) + 1)];
 }
 
 const btMultiBodyLinkCollider& Robot::collider(int link) const {
-  check_link(link);
-  return *colliders_[static_cast<std::size_t>(link)];
+  return *colliders_[static_cast<std::size_t>(bullet_link_index(link) + 1)];
 }
 
 }  // namespace aerowrench::sim

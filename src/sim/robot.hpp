@@ -2,9 +2,20 @@
 // A robot built from a UrdfModel as one Bullet btMultiBody, and its handle.
 //
 // Frames. Everything public is in the world frame W (z up) and uses the URDF link frames — not
-// Bullet's link frames, which sit at each link's centre of mass along its principal axes
-// (URDF link frame = COM frame · T_inertial⁻¹). Indices are those of the UrdfModel: link 0 is
-// the root ("base"), joint j moves link j + 1. Bullet's link index of link k is k − 1 (−1 = base).
+// Bullet's link frames, which sit at each body's centre of mass along its principal axes
+// (URDF link frame = COM frame · X_LC⁻¹). Indices are those of the UrdfModel: link 0 is the root
+// ("base"), joint j moves link j + 1.
+//
+// Merged fixed links (RobotOptions::merge_fixed_links, on by default). A link attached to its
+// parent by a fixed joint (rotors, mounts, tool frames) is not a Bullet link of its own: its mass
+// and inertia (parallel axis, rotated frames) and its collision shapes (children of the parent's
+// btCompoundShape, at the fixed offset) are folded into the nearest ancestor whose joint moves
+// (or the root). Every URDF link stays addressable: it is a frame on a Bullet body,
+// (bullet_link_index(link), com_frame_in_link(link)), and all poses, velocities and loads go
+// through that pair. Why: Bullet's cost per step grows with the number of links (articulated-body
+// passes, collider transforms, broadphase proxies); a rigid chain of links is one rigid body, so
+// merging changes nothing physical. The four rotors and the arm mount of pelican_arm_pendulum are
+// 5 of its 13 Bullet links otherwise (bench/sim_step_bench.cpp has the numbers).
 // Joint positions/velocities: [rad], [rad/s] for revolute and continuous joints, [m], [m/s] for
 // prismatic ones; fixed joints always report 0 and ignore what is set. Vectors of joint values
 // have one entry per joint (UrdfModel::joints order), fixed joints included.
@@ -50,6 +61,9 @@ struct RobotOptions {
   bool self_collision = true;
   // Enforce revolute/prismatic position limits with constraints.
   bool enforce_joint_limits = true;
+  // Fold links on fixed joints into their parent's Bullet body (see the top of this file).
+  // false: one Bullet link per URDF link (the fixed ones joined by Bullet fixed joints).
+  bool merge_fixed_links = true;
   // ε in the smoothed Coulomb friction −f·tanh(q̇/ε) [rad/s or m/s], > 0.
   double friction_smoothing_velocity = 1e-2;
 
@@ -134,11 +148,19 @@ class Robot {
   // ---- Bullet access (for actuators, constraints, contact queries) -------------------------
   btMultiBody& multibody() { return *multibody_; }
   const btMultiBody& multibody() const { return *multibody_; }
-  static int bullet_link_index(int link) { return link - 1; }
-  // The collider of a link (every link has one; a link without geometry has an empty compound).
+  // Bullet link index (−1 = base) of the body that carries URDF link `link`.
+  int bullet_link_index(int link) const;
+  // Bullet link index whose joint is URDF joint `joint`, or −1 for a merged fixed joint.
+  int bullet_joint_index(int joint) const;
+  // The URDF link whose collision geometry is child `child_shape` of the compound of Bullet link
+  // `bullet_link` (a btManifoldPoint's m_index0/m_index1 for that collider). An index outside the
+  // compound gives the link that roots the body.
+  int link_of_collider_child(int bullet_link, int child_shape) const;
+  // The collider of a link's body (every body has one; a body without geometry has an empty
+  // compound). Links merged into one body share it.
   btMultiBodyLinkCollider& collider(int link);
   const btMultiBodyLinkCollider& collider(int link) const;
-  // X_LC: the Bullet (principal-axis COM) frame of a link in its URDF link frame.
+  // X_LC: the Bullet (principal-axis COM) frame of a link's body in the URDF link frame.
   const Eigen::Isometry3d& com_frame_in_link(int link) const { return X_LC_[link]; }
 
  private:
@@ -149,9 +171,14 @@ class Robot {
   btMultiBodyDynamicsWorld& world_;
   UrdfModel model_;
   RobotOptions options_;
-  std::vector<Eigen::Isometry3d> X_LC_;  // per link: COM principal frame in the URDF link frame
+  std::vector<Eigen::Isometry3d> X_LC_;  // per link: its body's COM frame in the URDF link frame
+  std::vector<int> body_of_link_;        // per link: Bullet link index of its body (−1 = base)
+  std::vector<int> bullet_joint_;        // per joint: Bullet link index, −1 when merged
+  // Per body (Bullet index + 1): the URDF link of each child shape of its compound.
+  std::vector<std::vector<int>> shape_links_;
+  std::vector<int> body_root_link_;  // per body (Bullet index + 1): the link that roots it
   std::unique_ptr<btMultiBody> multibody_;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;  // per link
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;  // per body (Bullet index + 1)
   std::vector<std::shared_ptr<btCollisionShape>> shapes_;            // owned or cached
   std::vector<std::unique_ptr<btMultiBodyConstraint>> limit_constraints_;
   Eigen::VectorXd joint_dynamics_torques_;

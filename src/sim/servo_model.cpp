@@ -84,7 +84,7 @@ ServoSet::ServoSet(std::vector<ServoParams> params, Robot& robot, const ServoSet
                                   "prismatic");
     }
     joints_.push_back(j);
-    dof_.push_back(6 + mb.getLink(Robot::bullet_link_index(joint.child_link)).m_dofOffset);
+    dof_.push_back(6 + mb.getLink(robot.bullet_joint_index(j)).m_dofOffset);
     const bool limited = joint.limits.has_position_limits;
     lower_[i] = limited ? joint.limits.lower : -std::numeric_limits<double>::infinity();
     upper_[i] = limited ? joint.limits.upper : std::numeric_limits<double>::infinity();

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -88,36 +89,45 @@ void expect_pose_near(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, do
 
 // ---- Kinematics -----------------------------------------------------------------------------
 
+RobotOptions fixed_links(bool merged) {
+  RobotOptions options;
+  options.merge_fixed_links = merged;
+  return options;
+}
+
 // For random base poses and joint positions, every URDF link frame from Bullet — both the
 // Robot API and the collider transforms Bullet itself computed with forwardKinematics — equals
-// X_WB · Π X_PJ · motion(q) composed by hand, to 1e-9 m and 1e-9 in the rotation matrix.
+// X_WB · Π X_PJ · motion(q) composed by hand, to 1e-9 m and 1e-9 in the rotation matrix; with
+// fixed links merged into their parents' bodies (frames on those bodies) and as separate links.
 TEST(Robot, LinkPosesFromBulletEqualTheUrdfComposedByHand) {
   std::mt19937 generator(20240607);
   for (const char* name : kShippedModels) {
-    SCOPED_TRACE(name);
-    World world(no_ground());
-    Robot& robot = world.load_robot(model_path(name));
-    const UrdfModel& model = robot.model();
-    for (int trial = 0; trial < 20; ++trial) {
-      const Eigen::VectorXd q = random_positions(model, generator);
-      const Eigen::Isometry3d X_WB = random_pose(generator);
-      robot.set_base_pose_W(X_WB);
-      robot.set_joint_positions(q);
-      std::vector<Eigen::Isometry3d> expected(model.links.size(), X_WB);
-      for (const Joint& joint : model.joints) {
-        expected[joint.child_link] =
-            expected[joint.parent_link] * joint_pose_by_hand(joint, q[joint.child_link - 1]);
-      }
-      const std::vector<Eigen::Isometry3d> api = robot.link_poses_W();
-      for (int l = 0; l < robot.link_count(); ++l) {
-        const std::string what = model.links[l].name + ", trial " + std::to_string(trial);
-        expect_pose_near(api[l], expected[l], 1e-9, what + " (Robot API)");
-        const Eigen::Isometry3d from_collider =
-            to_eigen(robot.collider(l).getWorldTransform()) * robot.com_frame_in_link(l).inverse();
-        expect_pose_near(from_collider, expected[l], 1e-9, what + " (Bullet collider)");
-      }
-      for (int j = 0; j < model.joint_count(); ++j) {
-        EXPECT_NEAR(robot.joint_position(j), model.joints[j].moving() ? q[j] : 0.0, 1e-15);
+    for (const bool merged : {true, false}) {
+      SCOPED_TRACE(std::string(name) + (merged ? ", merged" : ", separate"));
+      World world(no_ground());
+      Robot& robot = world.load_robot(model_path(name), fixed_links(merged));
+      const UrdfModel& model = robot.model();
+      for (int trial = 0; trial < 20; ++trial) {
+        const Eigen::VectorXd q = random_positions(model, generator);
+        const Eigen::Isometry3d X_WB = random_pose(generator);
+        robot.set_base_pose_W(X_WB);
+        robot.set_joint_positions(q);
+        std::vector<Eigen::Isometry3d> expected(model.links.size(), X_WB);
+        for (const Joint& joint : model.joints) {
+          expected[joint.child_link] =
+              expected[joint.parent_link] * joint_pose_by_hand(joint, q[joint.child_link - 1]);
+        }
+        const std::vector<Eigen::Isometry3d> api = robot.link_poses_W();
+        for (int l = 0; l < robot.link_count(); ++l) {
+          const std::string what = model.links[l].name + ", trial " + std::to_string(trial);
+          expect_pose_near(api[l], expected[l], 1e-9, what + " (Robot API)");
+          const Eigen::Isometry3d from_collider = to_eigen(robot.collider(l).getWorldTransform()) *
+                                                  robot.com_frame_in_link(l).inverse();
+          expect_pose_near(from_collider, expected[l], 1e-9, what + " (Bullet collider)");
+        }
+        for (int j = 0; j < model.joint_count(); ++j) {
+          EXPECT_NEAR(robot.joint_position(j), model.joints[j].moving() ? q[j] : 0.0, 1e-15);
+        }
       }
     }
   }
@@ -125,27 +135,135 @@ TEST(Robot, LinkPosesFromBulletEqualTheUrdfComposedByHand) {
 
 // The whole-body mass properties from Bullet's per-link masses and principal inertias equal
 // those computed from the URDF inertials (model_kinematics), at random joint positions: this
-// checks the diagonalization of the non-diagonal tensors and the COM frames.
+// checks the diagonalization of the non-diagonal tensors and the COM frames, and with merged
+// fixed links the combination of rotated inertias (crosscheck_tree's fixed joint j3 joins two
+// links with rotated, non-diagonal inertials).
 TEST(Robot, MassPropertiesEqualThoseOfTheUrdf) {
   std::mt19937 generator(7);
   for (const fs::path& path :
        {model_path("pelican_arm_pendulum"), kSource / "test/sim/data/crosscheck_tree.urdf"}) {
-    SCOPED_TRACE(path.filename().string());
-    World world(no_ground());
-    Robot& robot = world.load_robot(path);
-    for (int trial = 0; trial < 5; ++trial) {
-      const Eigen::VectorXd q = random_positions(robot.model(), generator);
-      const Eigen::Isometry3d X_WB = random_pose(generator);
-      robot.set_base_pose_W(X_WB);
-      robot.set_joint_positions(q);
-      const MassProperties urdf = compute_mass_properties(robot.model(), q);
-      EXPECT_NEAR(robot.total_mass_kg(), urdf.total_mass_kg, 1e-14);
-      EXPECT_LT((robot.com_W() - X_WB * urdf.com_R).norm(), 1e-12);
-      const Eigen::Matrix3d I_W =
-          X_WB.linear() * urdf.inertia_about_com_R * X_WB.linear().transpose();
-      EXPECT_LT((robot.inertia_about_com_W() - I_W).norm(), 1e-10 * I_W.norm());
+    for (const bool merged : {true, false}) {
+      SCOPED_TRACE(path.filename().string() + (merged ? ", merged" : ", separate"));
+      World world(no_ground());
+      Robot& robot = world.load_robot(path, fixed_links(merged));
+      for (int trial = 0; trial < 5; ++trial) {
+        const Eigen::VectorXd q = random_positions(robot.model(), generator);
+        const Eigen::Isometry3d X_WB = random_pose(generator);
+        robot.set_base_pose_W(X_WB);
+        robot.set_joint_positions(q);
+        const MassProperties urdf = compute_mass_properties(robot.model(), q);
+        EXPECT_NEAR(robot.total_mass_kg(), urdf.total_mass_kg, 1e-14);
+        EXPECT_LT((robot.com_W() - X_WB * urdf.com_R).norm(), 1e-12);
+        const Eigen::Matrix3d I_W =
+            X_WB.linear() * urdf.inertia_about_com_R * X_WB.linear().transpose();
+        EXPECT_LT((robot.inertia_about_com_W() - I_W).norm(), 1e-10 * I_W.norm());
+      }
     }
   }
+}
+
+// ---- Merged fixed links ---------------------------------------------------------------------
+
+// Loads of one step: rotor-like thrust and drag torque on each rotor link, a torque on every
+// moving joint, a force at a point of the arm; all vary with time.
+void apply_test_loads(Robot& robot, double t_s) {
+  for (int i = 1; i <= 4; ++i) {
+    const int link = robot.link_index("rotor_" + std::to_string(i));
+    const Eigen::Isometry3d X_WL = robot.link_pose_W(link);
+    const double thrust_N = 3.0 + 0.5 * i + std::sin(3.0 * t_s + i);
+    robot.apply_force_W(link, thrust_N * X_WL.linear().col(2), X_WL.translation());
+    robot.apply_torque_W(link, (i % 2 == 0 ? 0.02 : -0.02) * X_WL.linear().col(2));
+  }
+  for (int j = 0; j < robot.joint_count(); ++j) {
+    if (robot.model().joints[j].moving()) {
+      robot.apply_joint_torque(j, 0.01 * std::sin(5.0 * t_s + j));
+    }
+  }
+  const int mount = robot.link_index("arm_mount");
+  robot.apply_force_W(mount, Eigen::Vector3d(0.3, -0.2, 0.1) * std::cos(2.0 * t_s),
+                      robot.link_pose_W(mount) * Eigen::Vector3d(0.01, 0.02, -0.03));
+}
+
+// The largest differences between pelican_arm_pendulum with fixed links merged and with one
+// Bullet link per URDF link after 0.5 s under the same loads (free fall, no ground) at step dt:
+// over all link frames (position [m], rotation matrix), the velocities of merged links and of
+// the arm's end [m/s, rad/s], and the joint velocities [rad/s, m/s].
+struct MergeDifference {
+  double position_m = 0.0;
+  double rotation = 0.0;
+  double link_velocity = 0.0;
+  double joint_velocity = 0.0;
+  double separate_joint_speed = 0.0;  // |q̇| of the separate robot (a guard that things moved)
+};
+
+MergeDifference merge_difference(double dt) {
+  World merged_world(no_ground());
+  World separate_world(no_ground());
+  RobotOptions options = fixed_links(true);
+  options.X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 2.0);
+  // Limit constraints switch on when a joint crosses its limit: a rounding-level difference can
+  // move that by a step and the trajectories apart by the impulse (1e-4 rad/s was seen at
+  // dt = 0.25 ms). The rigid-body dynamics compared here need no limits.
+  options.enforce_joint_limits = false;
+  Robot& merged = merged_world.load_robot(model_path("pelican_arm_pendulum"), options);
+  options.merge_fixed_links = false;
+  Robot& separate = separate_world.load_robot(model_path("pelican_arm_pendulum"), options);
+  const int steps = static_cast<int>(std::lround(0.5 / dt));
+  for (int k = 0; k < steps; ++k) {
+    apply_test_loads(merged, k * dt);
+    apply_test_loads(separate, k * dt);
+    merged_world.step(dt);
+    separate_world.step(dt);
+  }
+  MergeDifference d;
+  const std::vector<Eigen::Isometry3d> a = merged.link_poses_W();
+  const std::vector<Eigen::Isometry3d> b = separate.link_poses_W();
+  for (int l = 0; l < merged.link_count(); ++l) {
+    d.position_m = std::max(d.position_m, (a[l].translation() - b[l].translation()).norm());
+    d.rotation = std::max(d.rotation, (a[l].linear() - b[l].linear()).norm());
+  }
+  for (const char* name : {"rotor_2", "arm_mount", "arm_link_3"}) {
+    const int l = merged.link_index(name);
+    d.link_velocity = std::max(
+        {d.link_velocity,
+         (merged.link_linear_velocity_W(l) - separate.link_linear_velocity_W(l)).norm(),
+         (merged.link_angular_velocity_W(l) - separate.link_angular_velocity_W(l)).norm()});
+  }
+  d.joint_velocity = (merged.joint_velocities() - separate.joint_velocities()).norm();
+  d.separate_joint_speed = separate.joint_velocities().norm();
+  return d;
+}
+
+// Merging (the default) leaves Bullet 7 links of pelican_arm_pendulum's 12 (the four rotors and
+// the arm mount join the base), and the same physics. Rotations and joint motion agree to
+// rounding (1e-12). Positions are not bitwise the same: Bullet integrates each body's COM with
+// semi-implicit Euler, and the base's COM moves when the rotors and the mount join it, so the
+// translations of the two discretizations differ by O(dt) (measured 8.0e-6 m after 0.5 s at
+// 1 ms, 2.0e-6 m at 0.25 ms). Checked: below 2e-5 m (2e-4 m/s) at 1 ms, and a quarter of the
+// step gives at most 0.3 of the difference, i.e. both converge to the same motion.
+TEST(Robot, MergedFixedLinksMoveLikeSeparateOnes) {
+  World world(no_ground());
+  Robot& merged = world.load_robot(model_path("pelican_arm_pendulum"), fixed_links(true));
+  Robot& separate = world.load_robot(model_path("pelican_arm_pendulum"), fixed_links(false));
+  EXPECT_EQ(merged.multibody().getNumLinks(), 7);
+  EXPECT_EQ(separate.multibody().getNumLinks(), 12);
+  EXPECT_EQ(merged.bullet_link_index(merged.link_index("rotor_3")), -1);
+  EXPECT_EQ(merged.bullet_joint_index(merged.joint_index("rotor_3_joint")), -1);
+  EXPECT_EQ(merged.bullet_link_index(merged.link_index("arm_link_1")),
+            merged.bullet_joint_index(merged.joint_index("arm_joint_1")));
+  EXPECT_NEAR(merged.total_mass_kg(), separate.total_mass_kg(), 1e-14);
+
+  const MergeDifference coarse = merge_difference(1e-3);
+  const MergeDifference fine = merge_difference(2.5e-4);
+  for (const MergeDifference& d : {coarse, fine}) {
+    EXPECT_LT(d.rotation, 1e-12);
+    EXPECT_LT(d.joint_velocity, 1e-11);
+    EXPECT_GT(d.separate_joint_speed, 1.0);  // guard: the loads did move the joints
+  }
+  EXPECT_LT(coarse.position_m, 2e-5);
+  EXPECT_LT(coarse.link_velocity, 2e-4);
+  EXPECT_LT(fine.position_m, 0.3 * coarse.position_m);
+  EXPECT_LT(fine.link_velocity, 0.3 * coarse.link_velocity);
 }
 
 // ---- Joint dynamics -------------------------------------------------------------------------

@@ -9,8 +9,12 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
+
+#include "sim/ground_contact.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -51,6 +55,28 @@ TEST(World, PelicanDroppedOnTheGroundRestsOnItsFeet) {
   robot.set_base_velocity_W(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   world.step(1e-3);
   EXPECT_EQ(ground_contact_points(world), 0);
+}
+
+// Upside down, the Pelican comes to rest on its four rotor discs (at z = +0.05 m in the body,
+// below the hub box's top at +0.025 m). With the rotors merged into the base's Bullet body the
+// contacts are still reported per URDF link (from the compound child of each contact point),
+// exactly as with one Bullet link per rotor.
+TEST(World, ContactsOnMergedLinksNameTheUrdfLink) {
+  for (const bool merged : {true, false}) {
+    SCOPED_TRACE(merged ? "merged" : "separate");
+    World world;
+    RobotOptions options;
+    options.merge_fixed_links = merged;
+    options.X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.3);
+    options.X_WB.linear() = Eigen::AngleAxisd(3.141592653589793, Eigen::Vector3d::UnitX()).matrix();
+    Robot& robot = world.load_robot(kPelican, options);
+    for (int k = 0; k < 1000; ++k) world.step(1e-3);
+    std::vector<int> rotors;
+    for (const char* name : {"rotor_1", "rotor_2", "rotor_3", "rotor_4"}) {
+      rotors.push_back(robot.link_index(name));
+    }
+    EXPECT_EQ(links_touching_ground(world, robot), rotors);
+  }
 }
 
 TEST(World, RejectsBadSettingsAndSteps) {
