@@ -11,6 +11,8 @@
 
 #include "control/angle_wrap.hpp"
 #include "control/euler_kinematics.hpp"
+#include "runtime/fault_detection.hpp"
+#include "runtime/fault_injection.hpp"
 #include "runtime/ground_truth_wrench.hpp"
 #include "sim/arm_kinematics.hpp"
 #include "sim/grasp_monitor.hpp"
@@ -100,6 +102,28 @@ Vec3 moment_world(const Vec3& tau_eta, const Vec3& eta_paper) {
   return inertial_to_world(R_I_B * moment_Bp);
 }
 
+// Rotor numbers within the vehicle's rotors, stalled joints among its servos.
+void check_fault_targets(const CoSimulationConfig& config, int rotor_count,
+                         const std::vector<std::string>& servo_joints) {
+  for (std::size_t i = 0; i < config.faults.size(); ++i) {
+    const FaultSpec& f = config.faults[i];
+    const std::string prefix = "faults[" + std::to_string(i) + "]";
+    if (f.kind == FaultKind::rotor_thrust_loss && f.rotor > rotor_count) {
+      throw std::invalid_argument(prefix + ".rotor = " + std::to_string(f.rotor) +
+                                  ": expected 1.." + std::to_string(rotor_count) +
+                                  " (the rotors of " + config.vehicle_path.string() + ")");
+    }
+    if (f.kind == FaultKind::servo_stall &&
+        std::find(servo_joints.begin(), servo_joints.end(), f.joint) == servo_joints.end()) {
+      std::string names;
+      for (const auto& j : servo_joints) names += (names.empty() ? "" : ", ") + j;
+      throw std::invalid_argument(prefix + ".joint = '" + f.joint + "': not a servo joint of " +
+                                  config.vehicle_path.string() +
+                                  " (servos: " + (names.empty() ? "none" : names) + ")");
+    }
+  }
+}
+
 bool finite(const BodyStateWorld& s) {
   return s.p_W_m.allFinite() && s.v_W_mps.allFinite() && s.q_W_B.coeffs().allFinite() &&
          s.omega_W_radps.allFinite();
@@ -183,6 +207,9 @@ void CoSimulationConfig::validate() const {
   for (std::size_t i = 0; i < objects.size(); ++i) {
     objects[i].validate("objects[" + std::to_string(i) + "]");
   }
+  for (std::size_t i = 0; i < faults.size(); ++i)
+    faults[i].validate("faults[" + std::to_string(i) + "]");
+  fault_detection.validate();
   if (!grasp_object.empty()) {
     const auto it =
         std::find_if(objects.begin(), objects.end(),
@@ -331,6 +358,7 @@ CoSimulation::CoSimulation(const CoSimulationConfig& config,
                                   " (servos: " + (servos.empty() ? "none" : servos) + ")");
     }
   }
+  check_fault_targets(config, s.rotors->size(), s.joint_names);
   if (manipulation) {
     s.objects = std::make_unique<sim::SceneObjects>(*s.world);
     for (const sim::SceneObjectSpec& o : config.objects) s.objects->add(o);
@@ -427,6 +455,50 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
   std::optional<control::Vec6> truth_last_period;
 
   const int periods = static_cast<int>(std::floor(duration_s / T + 1e-9));
+  // Faults (runtime/fault_injection.hpp) and the detectors (runtime/fault_detection.hpp).
+  SensorFaults sensor_faults(cfg.faults, cfg.fault_sensors, cfg.fault_seed);
+  FaultDetector detector(cfg.fault_detection, T, nominal_sensor_noise(cfg.fault_sensors),
+                         nominal.arm_length_m, s.joint_names);
+  std::vector<const FaultSpec*> rotor_faults, stall_faults;
+  for (const FaultSpec& f : cfg.faults) {
+    if (f.kind == FaultKind::rotor_thrust_loss) rotor_faults.push_back(&f);
+    if (f.kind == FaultKind::servo_stall) stall_faults.push_back(&f);
+  }
+  std::vector<std::optional<double>> stall_hold(stall_faults.size());  // held position per stall
+  Eigen::VectorXd commanded_targets = s.servos ? s.servos->targets() : Eigen::VectorXd();
+  auto servo_of = [&](const std::string& joint) {
+    return static_cast<int>(std::find(s.joint_names.begin(), s.joint_names.end(), joint) -
+                            s.joint_names.begin());
+  };
+  // The servos' commanded targets, then the stalled ones held; the detector sees both.
+  auto step_servo_faults = [&](double t_s) {
+    if (!s.servos) return;
+    commanded_targets = s.servos->targets();
+    Eigen::VectorXd q(s.servos->size()), qd(s.servos->size());
+    for (int i = 0; i < s.servos->size(); ++i) {
+      q[i] = s.robot->joint_position(s.servos->joint_index(i));
+      qd[i] = s.robot->joint_velocity(s.servos->joint_index(i));
+    }
+    for (std::size_t f = 0; f < stall_faults.size(); ++f) {
+      const int i = servo_of(stall_faults[f]->joint);
+      if (!stall_faults[f]->active(t_s)) {
+        stall_hold[f].reset();
+        continue;
+      }
+      if (!stall_hold[f]) stall_hold[f] = q[i];
+      s.servos->set_target(i, *stall_hold[f]);
+    }
+    detector.observe_servos(t_s, commanded_targets, q, qd);
+  };
+  auto rotor_efficiencies = [&](double t_s) {
+    for (int r = 0; r < s.rotors->size(); ++r) {
+      double efficiency = 1.0;
+      for (const FaultSpec* f : rotor_faults) {
+        if (f->rotor == r + 1 && f->active(t_s)) efficiency *= f->remaining_fraction;
+      }
+      s.rotors->set_efficiency(r, efficiency);
+    }
+  };
   // Tasks: the move to the sequencer's vehicle goal (x, y, z, yaw), once there is one.
   std::optional<JointTrajectory> goal_move;
   JointMotionLimits goal_limits;
@@ -510,6 +582,7 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
     row.rotor_cmd_radps = response.rotor_speed_cmd_radps;
     row.thrust_cmd_N = response.thrust_cmd_N;
     row.mixer_saturated = response.mixer.saturated;
+    detector.observe_estimate(row.t_s, response.wrench_estimate);
     sink(row);
   };
 
@@ -519,7 +592,10 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
     const BodyStatePaper truth_paper = runtime::to_paper(truth);
     if (k > 0) truth_last_period = ground_truth.end_period(truth_paper);
 
+    // The servos get their commanded targets back before the tasks update them.
+    if (s.servos && !stall_faults.empty()) s.servos->set_targets(commanded_targets);
     if (s.sequencer) step_tasks(t_k);
+    step_servo_faults(t_k);
     // Failure checks on the state at t_k.
     const ReferenceWorld ref = current_reference(t_k);
     last_ref = ref;
@@ -557,7 +633,10 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
     }
 
     // 1. Sample and hand over to the controller thread.
-    const BodyStateWorld measured = s.sensor ? s.sensor->measure(t_k, truth) : truth;
+    SampleFreshness freshness;
+    const BodyStateWorld measured =
+        sensor_faults.apply(t_k, s.sensor ? s.sensor->measure(t_k, truth) : truth, freshness);
+    detector.observe_sample(t_k, measured, freshness);
     ControlRequest request;
     request.period_index = k;
     request.measured = runtime::to_paper(measured);
@@ -607,6 +686,7 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
       if (delay == 0 && i == steps_per_period - kPrepareStepsAhead) channel.prepare();
       const BodyStateWorld state = i == 0 ? truth : base_state(*s.robot);
       ground_truth.add_step(i == 0 ? truth_paper : runtime::to_paper(state), dt);
+      if (!rotor_faults.empty()) rotor_efficiencies(t_k + i * dt);
       s.rotors->step(rotor_command, dt);
       s.rotors->apply(*s.robot);
       if (s.servos) s.servos->apply(*s.robot, dt);
@@ -627,6 +707,8 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
   }
   // Rows whose estimate is still in the pipeline get it now.
   while (channel.in_flight() > 0) emit(channel.receive());
+  status.fault_events = detector.events();
+  status.faults = match_faults(cfg.faults, status.fault_events, cfg.fault_detection);
   if (s.sequencer) {
     status.tasks = s.sequencer->records();
     status.tasks_ok = s.sequencer->succeeded();

@@ -25,6 +25,11 @@
 // vehicle_speed_mps, vehicle_accel_mps2, vehicle_yaw_rate_radps) from the reference at that
 // moment to the goal, then a hold there. A failed or timed-out task does not stop the run: the
 // records go to RunStatus::tasks and tasks_ok says whether every task succeeded.
+//
+// Faults. config.faults are injected as runtime/fault_injection.hpp describes: the sensor faults
+// on the sample after the sensors, rotor thrust loss on the rotors every physics step, a servo
+// stall on the servo targets after the tasks; the detectors of runtime/fault_detection.hpp watch
+// the samples, the estimates and the servos. RunStatus::faults says what was detected and when.
 
 #include <functional>
 #include <limits>
@@ -33,6 +38,7 @@
 #include <vector>
 
 #include "runtime/co_simulation_config.hpp"
+#include "runtime/fault_detection.hpp"
 #include "runtime/log_row.hpp"
 #include "runtime/state_sensor.hpp"
 #include "sim/disturbance.hpp"
@@ -63,6 +69,10 @@ struct RunStatus {
   double max_grasp_drift_m = std::numeric_limits<double>::quiet_NaN();
   Eigen::Vector3d object_final_p_W_m =
       Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  // Faults: one record per config fault (detected or not), and every detector event of the run
+  // (also those that match no injected fault: false alarms).
+  std::vector<FaultRecord> faults;
+  std::vector<FaultEvent> fault_events;
 };
 
 class CoSimulation {

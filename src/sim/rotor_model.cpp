@@ -68,7 +68,16 @@ double Rotor::step(double command_radps, double dt_s) {
 }
 
 double Rotor::reaction_torque_Nm() const {
-  return -spin_sign(params_.spin) * params_.drag_coeff_Nms2 * mean_speed_squared_;  // (3d)
+  return -efficiency_ * spin_sign(params_.spin) * params_.drag_coeff_Nms2 *
+         mean_speed_squared_;  // (3d)
+}
+
+void Rotor::set_efficiency(double efficiency) {
+  if (!(efficiency >= 0.0 && efficiency <= 1.0)) {
+    throw std::invalid_argument("rotor '" + params_.link + "': efficiency = " +
+                                std::to_string(efficiency) + ": expected a value in [0, 1]");
+  }
+  efficiency_ = efficiency;
 }
 
 RotorSet::RotorSet(std::vector<RotorParams> params, const UrdfModel& model) {

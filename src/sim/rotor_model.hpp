@@ -63,9 +63,14 @@ class Rotor {
   double speed_radps() const { return speed_radps_; }  // applied speed w, end of the last step
   // Mean of w² over the last step [rad²/s²] (w² after reset()).
   double mean_speed_squared() const { return mean_speed_squared_; }
-  double thrust_N() const { return params_.thrust_coeff_Ns2 * mean_speed_squared_; }
-  // Reaction torque on the body about +z of the rotor link [N m]: −s·c·mean(w²).
+  // η·ρ_u·mean(w²) [N], η the efficiency below.
+  double thrust_N() const { return efficiency_ * params_.thrust_coeff_Ns2 * mean_speed_squared_; }
+  // Reaction torque on the body about +z of the rotor link [N m]: −η·s·c·mean(w²).
   double reaction_torque_Nm() const;
+  // Efficiency η in [0, 1] (1 by default): the share of ρ_u and c the rotor still has (a
+  // damaged propeller or a failing motor, runtime/fault_injection.hpp). Throws outside [0, 1].
+  void set_efficiency(double efficiency);
+  double efficiency() const { return efficiency_; }
 
  private:
   RotorParams params_;
@@ -73,6 +78,7 @@ class Rotor {
   double clamped_command_radps_ = 0.0;
   double speed_radps_ = 0.0;
   double mean_speed_squared_ = 0.0;
+  double efficiency_ = 1.0;
 };
 
 // The rotors of one robot, in the order of the vehicle configuration (rotor 1 first).
@@ -92,6 +98,10 @@ class RotorSet {
   // Adds each rotor's thrust (at the rotor link origin, along its +z) and reaction torque (about
   // its +z) to `robot`, as left by the last step()/reset(). Call before World::step().
   void apply(Robot& robot) const;
+  // Rotor::set_efficiency of rotor i (0-based).
+  void set_efficiency(int i, double efficiency) {
+    rotors_.at(static_cast<std::size_t>(i)).set_efficiency(efficiency);
+  }
 
   Eigen::VectorXd commanded_speeds_radps() const;
   Eigen::VectorXd speeds_radps() const;

@@ -1,0 +1,159 @@
+#include "runtime/fault_injection.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/parameter_check.hpp"
+
+namespace aerowrench::runtime {
+namespace {
+
+std::string field(std::string_view prefix, std::string_view name) {
+  return std::string(prefix).append(".").append(name);
+}
+
+Vec3 noise(sim::Rng& rng, const Vec3& std_dev) {
+  Vec3 n;
+  for (int i = 0; i < 3; ++i) n[i] = std_dev[i] * rng.normal();
+  return n;
+}
+
+// exp(δ) for a rotation vector δ [rad].
+Eigen::Quaterniond rotation_from_vector(const Vec3& delta_rad) {
+  const double angle = delta_rad.norm();
+  if (angle == 0.0) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, delta_rad / angle));
+}
+
+Vec3 or_default(const Vec3& configured, const Vec3& fallback) {
+  Vec3 out;
+  for (int i = 0; i < 3; ++i) out[i] = configured[i] > 0 ? configured[i] : fallback[i];
+  return out;
+}
+
+bool is_sensor_fault(FaultKind kind) {
+  return kind == FaultKind::sensor_dropout || kind == FaultKind::sensor_freeze ||
+         kind == FaultKind::noise_burst;
+}
+
+}  // namespace
+
+std::string_view to_string(FaultKind kind) {
+  switch (kind) {
+    case FaultKind::rotor_thrust_loss:
+      return "rotor_thrust_loss";
+    case FaultKind::sensor_dropout:
+      return "sensor_dropout";
+    case FaultKind::sensor_freeze:
+      return "sensor_freeze";
+    case FaultKind::noise_burst:
+      return "noise_burst";
+    case FaultKind::servo_stall:
+      return "servo_stall";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(FaultSensor sensor) {
+  return sensor == FaultSensor::imu ? "imu" : "motion_capture";
+}
+
+std::string FaultSpec::target() const {
+  if (kind == FaultKind::rotor_thrust_loss) return "rotor " + std::to_string(rotor);
+  if (kind == FaultKind::servo_stall) return joint;
+  return std::string(to_string(sensor));
+}
+
+void FaultSpec::validate(std::string_view prefix) const {
+  sim::require_non_negative(field(prefix, "start_s"), start_s);
+  if (!(end_s > start_s)) {
+    throw std::invalid_argument(field(prefix, "end_s") + " = " + std::to_string(end_s) +
+                                ": expected a time after start_s = " + std::to_string(start_s) +
+                                " s (for duration_s: a value > 0)");
+  }
+  if (kind == FaultKind::rotor_thrust_loss) {
+    if (rotor < 1) {
+      throw std::invalid_argument(field(prefix, "rotor") + " = " + std::to_string(rotor) +
+                                  ": expected a rotor number >= 1 (the vehicle file's order)");
+    }
+    sim::require_in_closed_range(field(prefix, "remaining_fraction"), remaining_fraction, 0.0, 1.0);
+  }
+  if (kind == FaultKind::noise_burst) {
+    sim::require_greater_than(field(prefix, "noise_scale"), noise_scale, 1.0);
+    sim::require_finite(field(prefix, "noise_scale"), noise_scale);
+  }
+  if (kind == FaultKind::servo_stall && joint.empty()) {
+    throw std::invalid_argument(field(prefix, "joint") + ": expected a servo joint name");
+  }
+}
+
+SensorSuiteParams nominal_sensor_noise(const SensorSuiteParams& sensors) {
+  const MotionCaptureParams mocap_default;
+  const ImuParams imu_default;
+  SensorSuiteParams out = sensors;
+  const bool free = sensors.noise_free;
+  auto pick = [free](const Vec3& configured, const Vec3& fallback) {
+    return free ? fallback : or_default(configured, fallback);
+  };
+  out.motion_capture.position_noise_std_m =
+      pick(sensors.motion_capture.position_noise_std_m, mocap_default.position_noise_std_m);
+  out.motion_capture.velocity_noise_std_mps =
+      pick(sensors.motion_capture.velocity_noise_std_mps, mocap_default.velocity_noise_std_mps);
+  out.imu.attitude_noise_std_rad =
+      pick(sensors.imu.attitude_noise_std_rad, imu_default.attitude_noise_std_rad);
+  out.imu.rate_noise_std_radps =
+      pick(sensors.imu.rate_noise_std_radps, imu_default.rate_noise_std_radps);
+  return out;
+}
+
+SensorFaults::SensorFaults(const std::vector<FaultSpec>& faults, const SensorSuiteParams& sensors,
+                           std::uint64_t seed) {
+  const SensorSuiteParams nominal = nominal_sensor_noise(sensors);
+  mocap_noise_ = nominal.motion_capture;
+  imu_noise_ = nominal.imu;
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    if (!is_sensor_fault(faults[i].kind)) continue;
+    faults_.push_back(faults[i]);
+    if (faults[i].kind == FaultKind::noise_burst) {
+      bursts_.push_back({faults[i], sim::make_stream(seed, "fault.noise_burst", i)});
+    }
+  }
+}
+
+BodyStateWorld SensorFaults::apply(double t_s, const BodyStateWorld& measured,
+                                   SampleFreshness& freshness) {
+  freshness = SampleFreshness{};
+  BodyStateWorld out = measured;
+  for (Burst& b : bursts_) {
+    if (!b.spec.active(t_s)) continue;
+    const double extra = std::sqrt(b.spec.noise_scale * b.spec.noise_scale - 1.0);
+    if (b.spec.sensor == FaultSensor::motion_capture) {
+      out.p_W_m += noise(b.rng, extra * mocap_noise_.position_noise_std_m);
+      out.v_W_mps += noise(b.rng, extra * mocap_noise_.velocity_noise_std_mps);
+    } else {
+      const Vec3 omega_B = out.q_W_B.conjugate() * out.omega_W_radps;
+      out.q_W_B =
+          out.q_W_B * rotation_from_vector(noise(b.rng, extra * imu_noise_.attitude_noise_std_rad));
+      out.omega_W_radps =
+          out.q_W_B * (omega_B + noise(b.rng, extra * imu_noise_.rate_noise_std_radps));
+    }
+  }
+  for (const FaultSpec& f : faults_) {
+    if (f.kind == FaultKind::noise_burst || !f.active(t_s) || !has_last_) continue;
+    const bool dropout = f.kind == FaultKind::sensor_dropout;
+    if (f.sensor == FaultSensor::motion_capture) {
+      out.p_W_m = last_.p_W_m;
+      out.v_W_mps = last_.v_W_mps;
+      if (dropout) freshness.motion_capture = false;
+    } else {
+      out.q_W_B = last_.q_W_B;
+      out.omega_W_radps = last_.omega_W_radps;
+      if (dropout) freshness.imu = false;
+    }
+  }
+  last_ = out;
+  has_last_ = true;
+  return out;
+}
+
+}  // namespace aerowrench::runtime
