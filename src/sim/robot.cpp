@@ -189,6 +189,7 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
                         ? X_RC
                         : Eigen::Isometry3d(layout.X_RL[link].inverse() * X_RC));
     body_of_link_.push_back(body - 1);
+    X_CL_.push_back(X_LC_.back().inverse());
   }
   for (const Joint& joint : model_.joints) {
     const int body = layout.body_of_link[static_cast<std::size_t>(joint.child_link)];
@@ -244,7 +245,10 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
   // A collider for the base and every body: a compound of the collision shapes of its links,
   // placed in the body's COM frame (X_CG = X_LC⁻¹ · X_LG). A body without geometry gets an empty
   // compound in no collision group, so that constraints on it are still solved (their island
-  // comes from the collider) while the broadphase never pairs it.
+  // comes from the collider) while the broadphase never pairs it. With compound_aabb_trees the
+  // children sit in a dynamic AABB tree: Bullet then tests a pair of colliders child against
+  // child only where the boxes overlap, instead of every child of one against the other's box
+  // (the merged base of pelican_arm_pendulum has 12 children and 5 self-collision pairs).
   const std::vector<bool> is_static = static_links(model_, options_.fixed_base);
   const std::vector<btTransform> X_WC = com_transforms(*multibody_);
   shape_links_.resize(static_cast<std::size_t>(n_bodies));
@@ -256,7 +260,7 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
       shape_links.insert(shape_links.end(), n, k);
     }
     const int root = layout.root_link[static_cast<std::size_t>(b)];
-    auto compound = std::make_shared<btCompoundShape>(/*enableDynamicAabbTree=*/false,
+    auto compound = std::make_shared<btCompoundShape>(options_.compound_aabb_trees,
                                                       static_cast<int>(shape_links.size()));
     for (int k = 0; k < model_.link_count(); ++k) {
       if (layout.body_of_link[static_cast<std::size_t>(k)] != b) continue;
@@ -398,7 +402,7 @@ void Robot::set_state(const RobotState& state) {
 }
 
 Eigen::Isometry3d Robot::base_pose_W() const {
-  return to_eigen(multibody_->getBaseWorldTransform()) * X_LC_[0].inverse();
+  return to_eigen(multibody_->getBaseWorldTransform()) * X_CL_[0];
 }
 
 Eigen::Vector3d Robot::base_angular_velocity_W() const {
@@ -445,7 +449,7 @@ std::vector<Eigen::Isometry3d> Robot::link_poses_W() const {
   std::vector<Eigen::Isometry3d> X_WL(X_LC_.size());
   for (std::size_t i = 0; i < X_WL.size(); ++i) {
     const auto body = static_cast<std::size_t>(body_of_link_[i] + 1);
-    X_WL[i] = to_eigen(X_WC[body]) * X_LC_[i].inverse();
+    X_WL[i] = to_eigen(X_WC[body]) * X_CL_[i];
   }
   return X_WL;
 }
@@ -473,7 +477,7 @@ Eigen::Vector3d Robot::link_linear_velocity_W(int link) const {
   const btTransform X_WC = com_transforms(*multibody_)[static_cast<std::size_t>(body)];
   const Eigen::Vector3d w = to_eigen(X_WC.getBasis() * omega[body]);
   const Eigen::Vector3d v_c = to_eigen(X_WC.getBasis() * vel[body]);
-  const Eigen::Isometry3d X_WL = to_eigen(X_WC) * X_LC_[static_cast<std::size_t>(link)].inverse();
+  const Eigen::Isometry3d X_WL = to_eigen(X_WC) * X_CL_[static_cast<std::size_t>(link)];
   return v_c + w.cross(X_WL.translation() - to_eigen(X_WC.getOrigin()));
 }
 

@@ -64,6 +64,11 @@ struct RobotOptions {
   // Fold links on fixed joints into their parent's Bullet body (see the top of this file).
   // false: one Bullet link per URDF link (the fixed ones joined by Bullet fixed joints).
   bool merge_fixed_links = true;
+  // Dynamic AABB trees in the colliders' compound shapes, so that a pair of colliders tests only
+  // the children whose boxes overlap (a quarter of a pelican_arm_pendulum step is saved with
+  // self-collision on). false: every child against the other collider; for benchmarks only,
+  // the contacts are the same.
+  bool compound_aabb_trees = true;
   // ε in the smoothed Coulomb friction −f·tanh(q̇/ε) [rad/s or m/s], > 0.
   double friction_smoothing_velocity = 1e-2;
 
@@ -172,6 +177,7 @@ class Robot {
   UrdfModel model_;
   RobotOptions options_;
   std::vector<Eigen::Isometry3d> X_LC_;  // per link: its body's COM frame in the URDF link frame
+  std::vector<Eigen::Isometry3d> X_CL_;  // per link: X_LC_⁻¹
   std::vector<int> body_of_link_;        // per link: Bullet link index of its body (−1 = base)
   std::vector<int> bullet_joint_;        // per joint: Bullet link index, −1 when merged
   // Per body (Bullet index + 1): the URDF link of each child shape of its compound.
