@@ -32,4 +32,8 @@ void add_merge_command(CLI::App& app);
 // `aerowrench report DIR [--no-plots]`: report.md and plots of a batch.
 void add_report_command(CLI::App& app);
 
+// `aerowrench manipulation [--out DIR] [--no-plots]`: issue 5's experiments with and without
+// compensation, table and plots.
+void add_manipulation_command(CLI::App& app);
+
 }  // namespace aerowrench::cli

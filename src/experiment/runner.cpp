@@ -1,6 +1,8 @@
 #include "experiment/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 
 #include "aerowrench/version.hpp"
@@ -35,6 +37,35 @@ void check_gains(const Scenario& scenario) {
 }
 
 nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// A task's record in summary.json gets, when it ran: mean f̂ and f (W), mean ‖e_p‖ and mean
+// p − p_d (W) over its settled second half [(start + end)/2, end], and max ‖e_p‖ over all of it.
+void add_task_means(nlohmann::json& record, const std::vector<runtime::LogRow>& rows,
+                    const runtime::TaskRecord& task) {
+  if (!std::isfinite(task.start_s) || !std::isfinite(task.end_s)) return;
+  const double mid = 0.5 * (task.start_s + task.end_s);
+  double sum_e = 0.0, max_e = 0.0;
+  int n = 0;
+  for (const runtime::LogRow& r : rows) {
+    if (r.t_s < task.start_s || r.t_s > task.end_s) continue;
+    max_e = std::max(max_e, r.e_p_norm_m);
+    if (r.t_s >= mid) {
+      sum_e += r.e_p_norm_m;
+      ++n;
+    }
+  }
+  record["settled_window_s"] = {mid, task.end_s};
+  record["mean_f_hat_W_N"] = vector_json(
+      mean_vector(rows, mid, task.end_s, [](const runtime::LogRow& r) { return r.f_hat_W_N; }));
+  record["mean_f_true_W_N"] = vector_json(
+      mean_vector(rows, mid, task.end_s, [](const runtime::LogRow& r) { return r.f_true_W_N; }));
+  record["mean_position_error_m"] = n > 0 ? sum_e / n : std::nan("");
+  record["mean_position_offset_W_m"] =
+      vector_json(mean_vector(rows, mid, task.end_s, [](const runtime::LogRow& r) {
+        return Eigen::Vector3d(r.p_W_m - r.p_d_W_m);
+      }));
+  record["max_position_error_m"] = max_e;
+}
 
 }  // namespace
 
@@ -79,7 +110,8 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
     if (scenario.write_log) {
-      log.emplace(options.out_dir / "log.csv", co_simulation.logged_joint_names());
+      log.emplace(options.out_dir / "log.csv", co_simulation.logged_joint_names(),
+                  co_simulation.logs_tool_position());
     }
   }
 
@@ -146,6 +178,7 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
                        {"start_s", t.start_s},
                        {"end_s", t.end_s},
                        {"message", t.message}});
+      add_task_means(tasks.back(), rows, t);
     }
     j["tasks"] = tasks;
     j["tasks_ok"] = outcome.status.tasks_ok;

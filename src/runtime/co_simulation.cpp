@@ -410,6 +410,8 @@ const std::vector<std::string>& CoSimulation::logged_joint_names() const {
   return impl_->joint_names;
 }
 
+bool CoSimulation::logs_tool_position() const { return impl_->arm != nullptr; }
+
 void CoSimulation::set_controller_hook(std::function<void(int)> hook) {
   impl_->hook = std::move(hook);
 }
@@ -660,6 +662,13 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
         row.joint_q.push_back(s.robot->joint_position(s.servos->joint_index(i)));
         row.joint_tau.push_back(s.servos->applied_torques()[i]);
       }
+    }
+    if (s.arm) {
+      Eigen::VectorXd q_arm(s.arm->size());
+      for (int i = 0; i < s.arm->size(); ++i) {
+        q_arm[i] = s.robot->joint_position(s.arm->model_joint(i));
+      }
+      row.p_tool_W_m = s.robot->base_pose_W() * s.arm->tool_position_B(q_arm);
     }
     pending.push_back(std::move(row));
 

@@ -94,6 +94,8 @@ class CoSimulation {
 
   // Names of the servo-driven joints, in LogRow::joint_q order.
   const std::vector<std::string>& logged_joint_names() const;
+  // True when rows carry the tool position LogRow::p_tool_W_m (runs with tasks: an arm chain).
+  bool logs_tool_position() const;
   // Test hook: called on the controller thread before every step (e.g. a random stall).
   void set_controller_hook(std::function<void(int period_index)> hook);
 

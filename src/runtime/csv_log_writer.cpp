@@ -1,6 +1,7 @@
 #include "runtime/csv_log_writer.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 namespace aerowrench::runtime {
@@ -26,7 +27,8 @@ void add_vector(std::vector<std::string>& names, const std::string& stem, const 
 
 }  // namespace
 
-std::vector<std::string> CsvLogWriter::column_names(const std::vector<std::string>& joint_names) {
+std::vector<std::string> CsvLogWriter::column_names(const std::vector<std::string>& joint_names,
+                                                    bool tool_columns) {
   const std::vector<std::string> xyz{"x", "y", "z"}, rpy{"roll", "pitch", "yaw"};
   std::vector<std::string> names{"t_s"};
   add_vector(names, "p", "_W_m", xyz);
@@ -45,21 +47,23 @@ std::vector<std::string> CsvLogWriter::column_names(const std::vector<std::strin
   names.push_back("mixer_saturated");
   for (const auto& j : joint_names) names.push_back("q_" + j);
   for (const auto& j : joint_names) names.push_back("tau_" + j);
+  if (tool_columns) add_vector(names, "p_tool", "_W_m", xyz);
   return names;
 }
 
 CsvLogWriter::CsvLogWriter(std::filesystem::path path, const std::vector<std::string>& joint_names,
-                           int flush_every)
+                           bool tool_columns, int flush_every)
     : path_(std::move(path)),
       part_path_(path_.string() + ".part"),
       joint_count_(joint_names.size()),
+      tool_columns_(tool_columns),
       flush_every_(flush_every) {
   file_ = std::fopen(part_path_.c_str(), "w");
   if (file_ == nullptr) {
     throw std::runtime_error(part_path_.string() + ": cannot open the log for writing");
   }
   std::string header;
-  for (const auto& name : column_names(joint_names)) {
+  for (const auto& name : column_names(joint_names, tool_columns)) {
     header += (header.empty() ? "" : ",") + name;
   }
   header.push_back('\n');
@@ -91,6 +95,9 @@ void CsvLogWriter::write(const LogRow& row) {
   line_ += row.mixer_saturated ? ",1" : ",0";
   for (std::size_t j = 0; j < joint_count_; ++j) append(line_, row.joint_q.at(j));
   for (std::size_t j = 0; j < joint_count_; ++j) append(line_, row.joint_tau.at(j));
+  if (tool_columns_) {
+    append<3>(line_, row.p_tool_W_m.value_or(Eigen::Vector3d::Constant(std::nan(""))));
+  }
   line_.push_back('\n');
   std::fwrite(line_.data(), 1, line_.size(), file_);
   if (++unflushed_ >= flush_every_) {

@@ -15,9 +15,10 @@ namespace aerowrench::runtime {
 
 class CsvLogWriter {
  public:
-  // Throws std::runtime_error naming the path when it cannot be opened.
+  // Throws std::runtime_error naming the path when it cannot be opened. tool_columns: also write
+  // p_tool_{x,y,z}_W_m (LogRow::p_tool_W_m, NaN when a row has none) after the joint columns.
   CsvLogWriter(std::filesystem::path path, const std::vector<std::string>& joint_names,
-               int flush_every = 100);
+               bool tool_columns = false, int flush_every = 100);
   ~CsvLogWriter();
   CsvLogWriter(const CsvLogWriter&) = delete;
   CsvLogWriter& operator=(const CsvLogWriter&) = delete;
@@ -26,13 +27,15 @@ class CsvLogWriter {
   // Flushes, closes and renames PATH.part to PATH. Idempotent.
   void close();
 
-  static std::vector<std::string> column_names(const std::vector<std::string>& joint_names);
+  static std::vector<std::string> column_names(const std::vector<std::string>& joint_names,
+                                               bool tool_columns = false);
 
  private:
   std::filesystem::path path_;
   std::filesystem::path part_path_;
   std::FILE* file_ = nullptr;
   std::size_t joint_count_;
+  bool tool_columns_;
   int flush_every_;
   int unflushed_ = 0;
   std::string line_;

@@ -4,6 +4,7 @@
 // URDF body in W (the paper's η with θ and ψ negated, see frame_adapter.hpp).
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 namespace aerowrench::runtime {
@@ -26,6 +27,9 @@ struct LogRow {
   bool mixer_saturated = false;
   std::vector<double> joint_q;    // arm/gripper joint positions [rad or m]
   std::vector<double> joint_tau;  // servo torques applied [N m or N]
+  // Tool point of the arm chain (sim/arm_kinematics.hpp) in W [m]: X_WB · FK(q), true state;
+  // only with tasks (an arm chain).
+  std::optional<Eigen::Vector3d> p_tool_W_m;
   // In the estimator's own coordinates, for the fidelity metric (paper frames: f in Σi z down,
   // τ in Euler coordinates).
   Eigen::Matrix<double, 6, 1> estimate_paper = Eigen::Matrix<double, 6, 1>::Zero();
