@@ -86,6 +86,7 @@ void read_manipulation(YamlReader& root, runtime::CoSimulationConfig& sim) {
   seq.read("vehicle_speed_mps", sim.vehicle_speed_mps);
   seq.read("vehicle_accel_mps2", sim.vehicle_accel_mps2);
   seq.read("joint_tolerance_rad", sim.sequencer.joint_tolerance_rad);
+  seq.read("yaw_tolerance_rad", sim.sequencer.yaw_tolerance_rad);
   seq.read("settle_s", sim.sequencer.settle_s);
   seq.read("stop_on_failure", sim.sequencer.stop_on_failure);
   seq.finish();

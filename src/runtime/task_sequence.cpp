@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -103,6 +104,8 @@ void SequencerConfig::validate(int arm_joints) const {
   require(std::isfinite(closed_m), p, "closed_m", closed_m, "a finite value [m]");
   require(speed_tolerance_mps > 0.0 && std::isfinite(speed_tolerance_mps), p, "speed_tolerance_mps",
           speed_tolerance_mps, "a finite value > 0 [m/s]");
+  require(yaw_tolerance_rad > 0.0 && std::isfinite(yaw_tolerance_rad), p, "yaw_tolerance_rad",
+          yaw_tolerance_rad, "a finite value > 0 [rad]");
   require(joint_tolerance_rad > 0.0 && std::isfinite(joint_tolerance_rad), p, "joint_tolerance_rad",
           joint_tolerance_rad, "a finite value > 0 [rad]");
   require(settle_s >= 0.0 && std::isfinite(settle_s), p, "settle_s", settle_s,
@@ -147,8 +150,12 @@ Eigen::Vector3d TaskSequencer::tool_position_W(const TaskObservation& obs) const
 }
 
 bool TaskSequencer::vehicle_at_goal(const TaskObservation& obs, double tolerance_m) const {
+  const Eigen::Matrix3d R = obs.X_WB.linear();
+  const double yaw_error = std::remainder(std::atan2(R(1, 0), R(0, 0)) - command_.vehicle_yaw_rad,
+                                          2.0 * std::numbers::pi);
   return (obs.X_WB.translation() - command_.vehicle_goal_W).norm() <= tolerance_m &&
-         obs.v_WB_mps.norm() <= config_.speed_tolerance_mps;
+         obs.v_WB_mps.norm() <= config_.speed_tolerance_mps &&
+         std::abs(yaw_error) <= config_.yaw_tolerance_rad;
 }
 
 bool TaskSequencer::plan_tool_goal(const TaskObservation& obs) {

@@ -8,7 +8,9 @@
 //
 // Tasks, their commands and success conditions (tolerances from TaskSpec/SequencerConfig):
 //   take_off  vehicle goal (x₀, y₀, position.z) from its position at the start; ok when within
-//             tolerance_m of it and slower than the speed tolerance.
+//             tolerance_m of it, slower than the speed tolerance and with its yaw within the
+//             yaw tolerance of the yaw goal (a go_to that turns ends after the turn, so that a
+//             reach after it is planned for the vehicle's final heading).
 //   go_to     vehicle goal `position` (world) [and yaw]; ok as take_off.
 //   carry     as go_to, but fails when the grasp is lost (longer than grasp_loss_s).
 //   lift      vehicle goal = the current goal + (0, 0, position.z); ok as take_off; fails when the
@@ -90,6 +92,7 @@ struct SequencerConfig {
   double open_m = 0.03;               // finger target when open [m]
   double closed_m = 0.0;              // finger target when closing [m]
   double speed_tolerance_mps = 0.1;   // vehicle "at rest" [m/s], > 0
+  double yaw_tolerance_rad = 0.05;    // vehicle yaw "at its goal" [rad], > 0
   double joint_tolerance_rad = 0.02;  // retract [rad], > 0
   double settle_s = 0.2;              // grasp/release must hold this long [s], >= 0
   double grasp_loss_s = 0.1;          // a grasp gap shorter than this is not a loss [s], >= 0

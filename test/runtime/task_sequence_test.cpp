@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 
 #include "sim/grasp_monitor.hpp"
@@ -158,6 +159,62 @@ TEST(TaskSequencer, VehicleFrameReach) {
   run(seq, plant, 20.0);
   ASSERT_TRUE(seq.succeeded()) << seq.records()[1].message;
   EXPECT_LT((arm().tool_position_B(plant.q) - reach.position_m).norm(), 1e-6);
+}
+
+// A vehicle that turns: its yaw follows the yaw goal at 0.5 rad/s, the position is held, the arm
+// servos follow their targets one period late.
+struct TurningPlant {
+  double t = 0.0;
+  Eigen::Vector3d p_W{0.0, 0.0, 1.0};
+  double yaw_rad = 0.0;
+  Eigen::VectorXd q = Eigen::Vector3d::Zero();
+
+  Eigen::Isometry3d X_WB() const {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = p_W;
+    X.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return X;
+  }
+  TaskObservation observe() const {
+    TaskObservation obs;
+    obs.t_s = t;
+    obs.X_WB = X_WB();
+    obs.q_arm = q;
+    return obs;
+  }
+  Eigen::Vector3d tool_W() const { return X_WB() * arm().tool_position_B(q); }
+  void apply(const TaskCommand& cmd) {
+    const double step = 0.5 * kPeriod;
+    yaw_rad += std::clamp(cmd.vehicle_yaw_rad - yaw_rad, -step, step);
+    q = cmd.arm_targets_rad;
+    t += kPeriod;
+  }
+};
+
+// Issue 5: a go_to that turns the vehicle ended as soon as the position was reached, before the
+// turn; the world-frame reach after it was planned and judged against a vehicle still turning,
+// and the turn then swept the tool off its goal. Turned by 90°, the world goal 0.18 m ahead of
+// the vehicle in W (+x) is on its right (−y of B).
+TEST(TaskSequencer, WorldReachAfterATurnEndsAtTheGoal) {
+  TaskSpec turn = task(TaskKind::go_to, {0.0, 0.0, 1.0});
+  turn.yaw_rad = std::numbers::pi / 2.0;
+  TaskSpec reach = task(TaskKind::reach, {0.18, 0.0, 0.85});
+  reach.frame = GoalFrame::world;
+  reach.tolerance_m = 0.03;  // as in arm_swing
+  TaskSpec hold = task(TaskKind::hold);
+  hold.duration_s = 2.0;
+  TaskSequencer seq({turn, reach, hold}, arm(), config());
+  TurningPlant plant;
+  while (plant.t < 20.0 && !seq.finished()) plant.apply(seq.step(plant.observe()));
+  ASSERT_TRUE(seq.succeeded()) << seq.records()[1].message;
+  // The turn takes (π/2) / (0.5 rad/s) = 3.14 s; go_to ends once the yaw is within tolerance.
+  EXPECT_NEAR(seq.records()[0].end_s, (std::numbers::pi / 2.0 - config().yaw_tolerance_rad) / 0.5,
+              0.02);
+  EXPECT_NEAR(plant.yaw_rad, std::numbers::pi / 2.0, 1e-9);
+  // Reached after the turn, the tool stays at the goal (in the plant the servos follow exactly;
+  // only the yaw tolerance is left: 0.05 rad at 0.18 m from the yaw axis).
+  EXPECT_LT((plant.tool_W() - reach.position_m).norm(), 0.01)
+      << "tool at " << plant.tool_W().transpose();
 }
 
 TEST(TaskSequencer, UnreachableGoalFailsAndSkipsTheRest) {
