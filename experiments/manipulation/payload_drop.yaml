@@ -18,6 +18,12 @@ nominal:
   # growing pitch oscillation. Mass: the bare vehicle's, the arm and payload are unknown.
   inertia_diagonal_kgm2: [0.015, 0.015, 0.006]
 
+world:
+  # 20 contact-solver iterations instead of 50: the friction grasp still holds (box drift in
+  # the palm 0.7 mm, `aerowrench manipulation` checks it) at ~1.25x the speed; with 10 the
+  # drift reaches 3.5 cm in test/experiment/manipulation_test.cpp.
+  solver_iterations: 20
+
 objects:
   - {name: table, shape: box, size_m: [0.3, 0.3, 0.7], mass_kg: 0.0, position_m: [0.22, 0.0, 0.35]}
   - {name: payload, shape: box, size_m: [0.04, 0.04, 0.04], mass_kg: 0.3, position_m: [0.10, 0.0, 0.72], friction: 0.8}
