@@ -102,6 +102,8 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
     scenario.sim.controller.controller.compensate_estimated_wrench = *options.compensation;
   }
   check_gains(scenario);
+  scenario.sim.fault_sensors = scenario.sensors;
+  scenario.sim.fault_seed = scenario.seed;
 
   runtime::CoSimulation co_simulation(scenario.sim,
                                       build_disturbances(scenario.disturbances, scenario.seed),
@@ -184,6 +186,28 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
     j["tasks_ok"] = outcome.status.tasks_ok;
     j["max_grasp_drift_m"] = outcome.status.max_grasp_drift_m;
     j["object_final_position_m"] = vector_json(outcome.status.object_final_p_W_m);
+  }
+  if (!scenario.sim.faults.empty()) {
+    nlohmann::json faults = nlohmann::json::array();
+    for (const runtime::FaultRecord& f : outcome.status.faults) {
+      faults.push_back(
+          {{"kind", std::string(runtime::to_string(f.spec.kind))},
+           {"target", f.spec.target()},
+           {"start_s", f.spec.start_s},
+           {"end_s", std::isfinite(f.spec.end_s) ? nlohmann::json(f.spec.end_s) : nlohmann::json()},
+           {"detected", f.detected},
+           {"detected_at_s", f.detected ? nlohmann::json(f.detected_at_s) : nlohmann::json()},
+           {"detector", f.detector}});
+    }
+    j["faults"] = faults;
+    nlohmann::json events = nlohmann::json::array();
+    for (const runtime::FaultEvent& e : outcome.status.fault_events) {
+      events.push_back({{"kind", std::string(runtime::to_string(e.kind))},
+                        {"target", e.target},
+                        {"t_s", e.t_s},
+                        {"message", e.message}});
+    }
+    j["fault_events"] = events;
   }
   j["seed"] = scenario.seed;
   j["scenario"] = scenario.name;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "control/gain_presets.hpp"
+#include "experiment/faults_spec.hpp"
 #include "experiment/manipulation_spec.hpp"
 #include "experiment/sha256.hpp"
 #include "experiment/trajectory_spec.hpp"
@@ -243,6 +244,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   YamlReader sensors = r.child("sensors");
   s.sensors = read_sensors(sensors);
   s.disturbances = read_disturbances(r);
+  s.sim.faults = read_faults(r, s.sim.vehicle_path);
+  s.sim.fault_detection = read_fault_detection(r.child("fault_detection"));
   YamlReader trajectory = r.child("trajectory");
   if (!r.has("trajectory")) r.fail("trajectory", "is required but missing");
   s.trajectory = read_trajectory(trajectory, s.sim.initial_position_W_m, s.sim.initial_yaw_rad);
