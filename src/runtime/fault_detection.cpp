@@ -155,7 +155,12 @@ void FaultDetector::observe_sample(double t_s, const BodyStateWorld& y,
 void FaultDetector::observe_estimate(double t_s, const control::Vec6& wrench_estimate) {
   const control::Vec3 tau = wrench_estimate.tail<3>();
   if (!tau.allFinite()) return;
-  if (!baseline_tau_) baseline_tau_ = tau;
+  // Not armed over the first baseline time constant of the run: the baseline follows the
+  // estimator's start-up towards a constant unknown moment (an arm's weight offset).
+  if (!baseline_tau_ || t_s < params_.rotor_baseline_time_constant_s) {
+    baseline_tau_ = tau;
+    return;
+  }
   const control::Vec3 jump = tau - *baseline_tau_;
   const double a = period_s_ / (params_.rotor_baseline_time_constant_s + period_s_);
   *baseline_tau_ += a * jump;

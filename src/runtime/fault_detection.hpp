@@ -22,7 +22,9 @@
 //    rotor_baseline_time_constant_s) is read as the moment of a lost thrust ΔT_i at each rotor
 //    of the nominal layout (rotor 1 back, 2 left, 3 front, 4 right at l, paper body frame):
 //    ΔT̂_i = (r_y·Δτ_x − r_x·Δτ_y)/l²; the rotor with the largest ΔT̂_i beyond
-//    rotor_lost_thrust_N for rotor_periods consecutive periods has lost thrust.
+//    rotor_lost_thrust_N for rotor_periods consecutive periods has lost thrust. Not armed over
+//    the first rotor_baseline_time_constant_s of the run (the estimator's start-up). An arm
+//    swinging through its range changes τ̂ too and can trip it (a false alarm, FaultEvent).
 //  - servo stall: |commanded target − q| > servo_error_rad while |q̇| < servo_still_radps for
 //    servo_periods consecutive periods. A stalled servo that is not commanded to move (a held
 //    pose) is not detectable and is reported not detected. servo_error_rad must exceed the
