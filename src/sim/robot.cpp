@@ -148,6 +148,26 @@ std::vector<btTransform> com_transforms(const btMultiBody& mb) {
   return result;
 }
 
+// COM frame pose in W of body `body` (Bullet index + 1): its collider's transform, which Bullet
+// updates at the end of every step and Robot::update_kinematics() after every set_*.
+const btTransform& body_pose_W(const btMultiBody& mb, std::size_t body) {
+  const btMultiBodyLinkCollider* collider =
+      body == 0 ? mb.getBaseCollider() : mb.getLink(static_cast<int>(body) - 1).m_collider;
+  return collider->getWorldTransform();
+}
+
+// X_WC · X_CL with 3×3 products (Eigen's generic Isometry product costs several times more; this
+// runs for every link and rotor at every step).
+Eigen::Isometry3d compose(const btTransform& X_WC, const Eigen::Isometry3d& X_CL) {
+  const Eigen::Matrix3d R_WC = to_eigen(X_WC.getBasis());
+  Eigen::Isometry3d X_WL;
+  X_WL.linear().noalias() = R_WC * X_CL.linear();
+  X_WL.translation().noalias() = R_WC * X_CL.translation();
+  X_WL.translation() += to_eigen(X_WC.getOrigin());
+  X_WL.makeAffine();
+  return X_WL;
+}
+
 }  // namespace
 
 void RobotOptions::validate() const {
@@ -402,7 +422,7 @@ void Robot::set_state(const RobotState& state) {
 }
 
 Eigen::Isometry3d Robot::base_pose_W() const {
-  return to_eigen(multibody_->getBaseWorldTransform()) * X_CL_[0];
+  return compose(multibody_->getBaseWorldTransform(), X_CL_[0]);
 }
 
 Eigen::Vector3d Robot::base_angular_velocity_W() const {
@@ -437,7 +457,8 @@ void Robot::set_base_velocity_W(const Eigen::Vector3d& v_WB, const Eigen::Vector
 
 Eigen::Isometry3d Robot::link_pose_W(int link) const {
   check_link(link);
-  return link_poses_W()[static_cast<std::size_t>(link)];
+  const auto body = static_cast<std::size_t>(body_of_link_[static_cast<std::size_t>(link)] + 1);
+  return compose(body_pose_W(*multibody_, body), X_CL_[static_cast<std::size_t>(link)]);
 }
 
 Eigen::Isometry3d Robot::link_pose_W(std::string_view link_name) const {
@@ -445,11 +466,10 @@ Eigen::Isometry3d Robot::link_pose_W(std::string_view link_name) const {
 }
 
 std::vector<Eigen::Isometry3d> Robot::link_poses_W() const {
-  const std::vector<btTransform> X_WC = com_transforms(*multibody_);  // per body
   std::vector<Eigen::Isometry3d> X_WL(X_LC_.size());
   for (std::size_t i = 0; i < X_WL.size(); ++i) {
     const auto body = static_cast<std::size_t>(body_of_link_[i] + 1);
-    X_WL[i] = to_eigen(X_WC[body]) * X_CL_[i];
+    X_WL[i] = compose(body_pose_W(*multibody_, body), X_CL_[i]);
   }
   return X_WL;
 }
@@ -462,7 +482,7 @@ Eigen::Vector3d Robot::link_angular_velocity_W(int link) const {
   vel.resize(n + 1);
   multibody_->compTreeLinkVelocities(&omega[0], &vel[0]);  // in each body's COM frame
   const int body = body_of_link_[static_cast<std::size_t>(link)] + 1;
-  const btTransform X_WC = com_transforms(*multibody_)[static_cast<std::size_t>(body)];
+  const btTransform& X_WC = body_pose_W(*multibody_, static_cast<std::size_t>(body));
   return to_eigen(X_WC.getBasis() * omega[body]);
 }
 
@@ -474,10 +494,10 @@ Eigen::Vector3d Robot::link_linear_velocity_W(int link) const {
   vel.resize(n + 1);
   multibody_->compTreeLinkVelocities(&omega[0], &vel[0]);
   const int body = body_of_link_[static_cast<std::size_t>(link)] + 1;
-  const btTransform X_WC = com_transforms(*multibody_)[static_cast<std::size_t>(body)];
+  const btTransform& X_WC = body_pose_W(*multibody_, static_cast<std::size_t>(body));
   const Eigen::Vector3d w = to_eigen(X_WC.getBasis() * omega[body]);
   const Eigen::Vector3d v_c = to_eigen(X_WC.getBasis() * vel[body]);
-  const Eigen::Isometry3d X_WL = to_eigen(X_WC) * X_CL_[static_cast<std::size_t>(link)];
+  const Eigen::Isometry3d X_WL = compose(X_WC, X_CL_[static_cast<std::size_t>(link)]);
   return v_c + w.cross(X_WL.translation() - to_eigen(X_WC.getOrigin()));
 }
 
@@ -622,26 +642,24 @@ double Robot::total_mass_kg() const {
 }
 
 Eigen::Vector3d Robot::com_W() const {
-  const std::vector<btTransform> X_WC = com_transforms(*multibody_);
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   double total = 0.0;
   for (int k = -1; k < multibody_->getNumLinks(); ++k) {
     const double m = bullet_mass(*multibody_, k);
-    moment += m * to_eigen(X_WC[static_cast<std::size_t>(k + 1)].getOrigin());
+    moment += m * to_eigen(body_pose_W(*multibody_, static_cast<std::size_t>(k + 1)).getOrigin());
     total += m;
   }
   return total > 0.0 ? Eigen::Vector3d(moment / total) : Eigen::Vector3d::Zero();
 }
 
 Eigen::Matrix3d Robot::inertia_about_com_W() const {
-  const std::vector<btTransform> X_WC = com_transforms(*multibody_);
   const Eigen::Vector3d c = com_W();
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
   for (int k = -1; k < multibody_->getNumLinks(); ++k) {
     const auto i = static_cast<std::size_t>(k + 1);
     const double m = bullet_mass(*multibody_, k);
-    const Eigen::Matrix3d R = to_eigen(X_WC[i].getBasis());
-    const Eigen::Vector3d d = to_eigen(X_WC[i].getOrigin()) - c;
+    const Eigen::Matrix3d R = to_eigen(body_pose_W(*multibody_, i).getBasis());
+    const Eigen::Vector3d d = to_eigen(body_pose_W(*multibody_, i).getOrigin()) - c;
     const Eigen::Matrix3d diagonal = to_eigen(bullet_inertia(*multibody_, k)).asDiagonal();
     inertia += R * diagonal * R.transpose() +
                m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
