@@ -11,6 +11,21 @@
 //   - bullet_motor: btMultiBodyJointMotor per servo (position + velocity targets, impulse limit)
 // and, for reference, pd_implicit with self-collision off.
 //
+// RobotOptions variants on pelican_arm_pendulum (pd_implicit), both on by default:
+//   - merge_fixed_links: the rotors and the arm mount are folded into the base's Bullet body
+//     (7 Bullet links instead of 12). Why: a rigid chain of links is one rigid body, so Bullet's
+//     per-link work (articulated-body passes, collider transforms, broadphase proxies, one pair
+//     per collider) was spent on nothing physical; robot.hpp explains the frame bookkeeping.
+//   - compound_aabb_trees: collider compounds keep their children in an AABB tree, so a
+//     self-collision pair tests only children whose boxes overlap (the merged base has 12).
+//   separate_no_trees is the step before both (the reproducible "before").
+// Measured 2026-12-15, build/simperf (Release), 2 shared cores at load ~6, medians of 5,
+// --benchmark_filter=pelican_arm_pendulum_pd_implicit --benchmark_enable_random_interleaving=true:
+//   default 6.3 µs, separate_no_trees 8.9, merged_no_trees 7.5, separate 8.4,
+//   no_self_collision 5.2. Under callgrind (load-independent): 76 k instructions per step vs
+//   118 k for separate_no_trees. Full run at load ~6: pelican 1.6 µs (separate_no_trees 2.8),
+//   pelican_pendulum 3.4, pelican_arm 5.0.
+//
 // Each iteration runs 1000 steps (1 s simulated) in a fresh world built with the timer paused;
 // the counter time_per_step is the time per step (5.2u = 5.2 µs). Target: <= 6 us for
 // pelican_arm_pendulum. Run: build/<dir>/bench/aerowrench_sim_step_bench --benchmark_repetitions=5
@@ -49,8 +64,12 @@ const char* const kModels[] = {"pelican", "pelican_pendulum", "pelican_arm",
                                "pelican_arm_pendulum"};
 
 enum class ServoMode { pd_implicit, pd_explicit, bullet_motor };
-enum class Collisions { all, no_self_collision };
-enum class FixedLinks { merged, separate };  // RobotOptions::merge_fixed_links
+// The RobotOptions that change the cost of a step (all on by default).
+struct Variant {
+  bool self_collision = true;
+  bool merge_fixed_links = true;
+  bool compound_aabb_trees = true;
+};
 
 struct Scene {
   std::unique_ptr<sim::World> world;
@@ -64,16 +83,16 @@ struct Scene {
   double t_s = 0.0;
 };
 
-Scene make_scene(const std::string& name, ServoMode mode, Collisions collisions,
-                 FixedLinks fixed_links) {
+Scene make_scene(const std::string& name, ServoMode mode, const Variant& variant) {
   const fs::path dir = fs::path(AEROWRENCH_SOURCE_DIR) / "urdf";
   const sim::VehicleConfig config = sim::load_vehicle_config(dir / (name + ".yaml"));
   Scene s;
   s.world = std::make_unique<sim::World>();
   sim::RobotOptions options;
   options.X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 1.5);
-  options.self_collision = collisions == Collisions::all;
-  options.merge_fixed_links = fixed_links == FixedLinks::merged;
+  options.self_collision = variant.self_collision;
+  options.merge_fixed_links = variant.merge_fixed_links;
+  options.compound_aabb_trees = variant.compound_aabb_trees;
   s.robot = &s.world->load_robot(config.model_path, options);
   s.rotors = std::make_unique<sim::RotorSet>(config.rotors, s.robot->model());
   s.servo_params = config.servos;
@@ -152,13 +171,12 @@ void step(Scene& s) {
 }
 
 void BM_SimStep(benchmark::State& state, const std::string& name, ServoMode mode,
-                Collisions collisions = Collisions::all,
-                FixedLinks fixed_links = FixedLinks::merged) {
+                Variant variant = {}) {
   long steps = 0;
   double max_tilt_rad = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
-    Scene s = make_scene(name, mode, collisions, fixed_links);
+    Scene s = make_scene(name, mode, variant);
     state.ResumeTiming();
     for (int k = 0; k < kStepsPerIteration; ++k) step(s);
     state.PauseTiming();
@@ -196,16 +214,26 @@ BENCHMARK_CAPTURE(BM_SimStep, pelican_arm_pendulum_bullet_motor,
 // Reference: the share of self-collision detection in the step.
 BENCHMARK_CAPTURE(BM_SimStep, pelican_arm_pendulum_pd_implicit_no_self_collision,
                   std::string("pelican_arm_pendulum"), ServoMode::pd_implicit,
-                  Collisions::no_self_collision)
+                  Variant{.self_collision = false})
     ->Unit(benchmark::kMillisecond);
 
-// Before/after merging fixed links (rotors, arm mount) into their parents' Bullet bodies.
-BENCHMARK_CAPTURE(BM_SimStep, pelican_separate_fixed_links, std::string("pelican"),
-                  ServoMode::pd_implicit, Collisions::all, FixedLinks::separate)
+// The step before the fixed links were merged into their parents' bodies and the compounds got
+// AABB trees (both off), and with one of the two.
+BENCHMARK_CAPTURE(BM_SimStep, pelican_arm_pendulum_pd_implicit_separate_no_trees,
+                  std::string("pelican_arm_pendulum"), ServoMode::pd_implicit,
+                  Variant{.merge_fixed_links = false, .compound_aabb_trees = false})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SimStep, pelican_arm_pendulum_pd_implicit_separate_fixed_links,
-                  std::string("pelican_arm_pendulum"), ServoMode::pd_implicit, Collisions::all,
-                  FixedLinks::separate)
+BENCHMARK_CAPTURE(BM_SimStep, pelican_arm_pendulum_pd_implicit_merged_no_trees,
+                  std::string("pelican_arm_pendulum"), ServoMode::pd_implicit,
+                  Variant{.compound_aabb_trees = false})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimStep, pelican_arm_pendulum_pd_implicit_separate,
+                  std::string("pelican_arm_pendulum"), ServoMode::pd_implicit,
+                  Variant{.merge_fixed_links = false})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SimStep, pelican_separate_no_trees, std::string("pelican"),
+                  ServoMode::pd_implicit,
+                  Variant{.merge_fixed_links = false, .compound_aabb_trees = false})
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
