@@ -49,21 +49,32 @@ runtime::TaskSpec read_task(YamlReader& r) {
     r.fail("type", e.what());
   }
   r.read("name", t.name);
-  r.read("position_m", t.position_m);
-  std::string frame = "world";
-  r.read("frame", frame);
-  if (frame == "world") {
-    t.frame = runtime::GoalFrame::world;
-  } else if (frame == "vehicle") {
-    t.frame = runtime::GoalFrame::vehicle;
-  } else {
-    r.fail("frame", "'" + frame + "': expected world or vehicle");
-  }
   r.read("timeout_s", t.timeout_s);
-  r.read("tolerance_m", t.tolerance_m);
-  r.read("duration_s", t.duration_s);
-  r.read("grip_force_N", t.grip_force_N);
-  r.read("yaw_rad", t.yaw_rad);
+  // Only the keys the kind uses (runtime::TaskSpec): any other is an unknown key here, so a
+  // yaw on a reach or a duration on a go_to is an error rather than silently ignored.
+  using runtime::TaskKind;
+  const TaskKind k = t.kind;
+  const bool moves_vehicle = k == TaskKind::take_off || k == TaskKind::land ||
+                             k == TaskKind::go_to || k == TaskKind::carry || k == TaskKind::lift;
+  const bool moves_tool = k == TaskKind::reach || k == TaskKind::place;
+  if (moves_vehicle || moves_tool) {
+    r.read("position_m", t.position_m);
+    r.read("tolerance_m", t.tolerance_m);
+  }
+  if (k == TaskKind::go_to || k == TaskKind::carry) r.read("yaw_rad", t.yaw_rad);
+  if (moves_tool) {
+    std::string frame = "world";
+    r.read("frame", frame);
+    if (frame == "world") {
+      t.frame = runtime::GoalFrame::world;
+    } else if (frame == "vehicle") {
+      t.frame = runtime::GoalFrame::vehicle;
+    } else {
+      r.fail("frame", "'" + frame + "': expected world or vehicle");
+    }
+  }
+  if (k == TaskKind::hold) r.read("duration_s", t.duration_s);
+  if (k == TaskKind::grasp) r.read("grip_force_N", t.grip_force_N);
   r.finish();
   r.located([&] { t.validate("task"); });
   return t;
