@@ -113,11 +113,10 @@ void RotorSet::step(const Eigen::VectorXd& commands_radps, double dt_s) {
 }
 
 void RotorSet::apply(Robot& robot) const {
-  const std::vector<Eigen::Isometry3d> X_WLs = robot.link_poses_W();  // one pass for all rotors
   for (int i = 0; i < size(); ++i) {
     const Rotor& rotor = rotors_[static_cast<std::size_t>(i)];
     const int link = links_[static_cast<std::size_t>(i)];
-    const Eigen::Isometry3d& X_WL = X_WLs[static_cast<std::size_t>(link)];
+    const Eigen::Isometry3d X_WL = robot.link_pose_W(link);  // the rotor links only
     const Eigen::Vector3d z_W = X_WL.linear().col(2);
     robot.apply_force_W(link, rotor.thrust_N() * z_W, X_WL.translation());  // (3a)
     robot.apply_torque_W(link, rotor.reaction_torque_Nm() * z_W);           // (3d)
