@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The sanitizer builds CI runs after the Release suite (.ci/run):
+#   asan  AddressSanitizer + UndefinedBehaviorSanitizer (preset asan): the whole test suite, every
+#         label, so the parsers, the loader, the physics and the batch's forked children run
+#         instrumented; any report fails the test (UBSan does not recover).
+#   tsan  ThreadSanitizer (preset tsan): the tests labelled runtime, which run the controller
+#         thread against the physics in lockstep (spin, futex and hybrid hand-offs, random
+#         stalls). The other layers are single-threaded, so TSan would only repeat ASan there.
+#   scripts/sanitize.sh [asan|tsan]...   (default: both)
+# Clean-clone timings on this 2-core machine are in .ci/run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+jobs=$(nproc)
+presets=("$@")
+[[ ${#presets[@]} -eq 0 ]] && presets=(asan tsan)
+for p in "${presets[@]}"; do
+  echo "== sanitize: $p"
+  start=$(date +%s)
+  cmake --preset "$p"
+  cmake --build --preset "$p"
+  ctest --preset "$p" -j"$jobs"
+  echo "== sanitize: $p passed in $(($(date +%s) - start)) s"
+done
