@@ -3,27 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "runtime/sensor_noise.hpp"
 #include "sim/parameter_check.hpp"
 
 namespace aerowrench::runtime {
 namespace {
-
-std::string field(std::string_view prefix, std::string_view name) {
-  return std::string(prefix).append(".").append(name);
-}
-
-Vec3 noise(sim::Rng& rng, const Vec3& std_dev) {
-  Vec3 n;
-  for (int i = 0; i < 3; ++i) n[i] = std_dev[i] * rng.normal();
-  return n;
-}
-
-// exp(δ) for a rotation vector δ [rad].
-Eigen::Quaterniond rotation_from_vector(const Vec3& delta_rad) {
-  const double angle = delta_rad.norm();
-  if (angle == 0.0) return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, delta_rad / angle));
-}
 
 Vec3 or_default(const Vec3& configured, const Vec3& fallback) {
   Vec3 out;
@@ -65,25 +49,26 @@ std::string FaultSpec::target() const {
 }
 
 void FaultSpec::validate(std::string_view prefix) const {
-  sim::require_non_negative(field(prefix, "start_s"), start_s);
+  sim::require_non_negative(field_name(prefix, "start_s"), start_s);
   if (!(end_s > start_s)) {
-    throw std::invalid_argument(field(prefix, "end_s") + " = " + std::to_string(end_s) +
+    throw std::invalid_argument(field_name(prefix, "end_s") + " = " + std::to_string(end_s) +
                                 ": expected a time after start_s = " + std::to_string(start_s) +
                                 " s (for duration_s: a value > 0)");
   }
   if (kind == FaultKind::rotor_thrust_loss) {
     if (rotor < 1) {
-      throw std::invalid_argument(field(prefix, "rotor") + " = " + std::to_string(rotor) +
+      throw std::invalid_argument(field_name(prefix, "rotor") + " = " + std::to_string(rotor) +
                                   ": expected a rotor number >= 1 (the vehicle file's order)");
     }
-    sim::require_in_closed_range(field(prefix, "remaining_fraction"), remaining_fraction, 0.0, 1.0);
+    sim::require_in_closed_range(field_name(prefix, "remaining_fraction"), remaining_fraction, 0.0,
+                                 1.0);
   }
   if (kind == FaultKind::noise_burst) {
-    sim::require_greater_than(field(prefix, "noise_scale"), noise_scale, 1.0);
-    sim::require_finite(field(prefix, "noise_scale"), noise_scale);
+    sim::require_greater_than(field_name(prefix, "noise_scale"), noise_scale, 1.0);
+    sim::require_finite(field_name(prefix, "noise_scale"), noise_scale);
   }
   if (kind == FaultKind::servo_stall && joint.empty()) {
-    throw std::invalid_argument(field(prefix, "joint") + ": expected a servo joint name");
+    throw std::invalid_argument(field_name(prefix, "joint") + ": expected a servo joint name");
   }
 }
 
@@ -128,14 +113,14 @@ BodyStateWorld SensorFaults::apply(double t_s, const BodyStateWorld& measured,
     if (!b.spec.active(t_s)) continue;
     const double extra = std::sqrt(b.spec.noise_scale * b.spec.noise_scale - 1.0);
     if (b.spec.sensor == FaultSensor::motion_capture) {
-      out.p_W_m += noise(b.rng, extra * mocap_noise_.position_noise_std_m);
-      out.v_W_mps += noise(b.rng, extra * mocap_noise_.velocity_noise_std_mps);
+      out.p_W_m += gaussian_noise(b.rng, extra * mocap_noise_.position_noise_std_m);
+      out.v_W_mps += gaussian_noise(b.rng, extra * mocap_noise_.velocity_noise_std_mps);
     } else {
       const Vec3 omega_B = out.q_W_B.conjugate() * out.omega_W_radps;
-      out.q_W_B =
-          out.q_W_B * rotation_from_vector(noise(b.rng, extra * imu_noise_.attitude_noise_std_rad));
+      out.q_W_B = out.q_W_B * rotation_from_vector(
+                                  gaussian_noise(b.rng, extra * imu_noise_.attitude_noise_std_rad));
       out.omega_W_radps =
-          out.q_W_B * (omega_B + noise(b.rng, extra * imu_noise_.rate_noise_std_radps));
+          out.q_W_B * (omega_B + gaussian_noise(b.rng, extra * imu_noise_.rate_noise_std_radps));
     }
   }
   for (const FaultSpec& f : faults_) {

@@ -4,43 +4,23 @@
 #include <stdexcept>
 #include <string>
 
+#include "runtime/sensor_noise.hpp"
 #include "sim/parameter_check.hpp"
 
 namespace aerowrench::runtime {
-namespace {
-
-std::string field(std::string_view prefix, std::string_view name) {
-  return std::string(prefix).append(".").append(name);
-}
-
-Vec3 noise(sim::Rng& rng, const Vec3& std_dev) {
-  Vec3 n;
-  for (int i = 0; i < 3; ++i) n[i] = std_dev[i] * rng.normal();
-  return n;
-}
-
-// exp(δ) for a rotation vector δ [rad].
-Eigen::Quaterniond rotation_from_vector(const Vec3& delta_rad) {
-  const double angle = delta_rad.norm();
-  if (angle == 0.0) return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, delta_rad / angle));
-}
-
-}  // namespace
-
 void ImuParams::validate(std::string_view prefix) const {
-  sim::require_non_negative(field(prefix, "attitude_noise_std_rad"), attitude_noise_std_rad);
-  sim::require_non_negative(field(prefix, "rate_noise_std_radps"), rate_noise_std_radps);
-  sim::require_finite(field(prefix, "gyro_bias_radps"), gyro_bias_radps);
-  sim::require_non_negative(field(prefix, "gyro_turn_on_bias_std_radps"),
+  sim::require_non_negative(field_name(prefix, "attitude_noise_std_rad"), attitude_noise_std_rad);
+  sim::require_non_negative(field_name(prefix, "rate_noise_std_radps"), rate_noise_std_radps);
+  sim::require_finite(field_name(prefix, "gyro_bias_radps"), gyro_bias_radps);
+  sim::require_non_negative(field_name(prefix, "gyro_turn_on_bias_std_radps"),
                             gyro_turn_on_bias_std_radps);
-  sim::require_non_negative(field(prefix, "gyro_bias_random_walk_radps_per_sqrt_s"),
+  sim::require_non_negative(field_name(prefix, "gyro_bias_random_walk_radps_per_sqrt_s"),
                             gyro_bias_random_walk_radps_per_sqrt_s);
 }
 
 Imu::Imu(const ImuParams& params, sim::Rng rng) : params_(params), rng_(rng) {
   params_.validate();
-  turn_on_bias_ = noise(rng_, params_.gyro_turn_on_bias_std_radps);
+  turn_on_bias_ = gaussian_noise(rng_, params_.gyro_turn_on_bias_std_radps);
 }
 
 BodyStateWorld Imu::measure(double t_s, const BodyStateWorld& truth) {
@@ -52,9 +32,10 @@ BodyStateWorld Imu::measure(double t_s, const BodyStateWorld& truth) {
   started_ = true;
   last_t_s_ = t_s;
 
-  const Vec3 attitude_error_rad = noise(rng_, params_.attitude_noise_std_rad);
-  const Vec3 rate_noise_radps = noise(rng_, params_.rate_noise_std_radps);
-  random_walk_ += std::sqrt(dt_s) * noise(rng_, params_.gyro_bias_random_walk_radps_per_sqrt_s);
+  const Vec3 attitude_error_rad = gaussian_noise(rng_, params_.attitude_noise_std_rad);
+  const Vec3 rate_noise_radps = gaussian_noise(rng_, params_.rate_noise_std_radps);
+  random_walk_ +=
+      std::sqrt(dt_s) * gaussian_noise(rng_, params_.gyro_bias_random_walk_radps_per_sqrt_s);
 
   const Eigen::Quaterniond q_true = truth.q_W_B.normalized();
   const Vec3 omega_B_true = q_true.conjugate() * truth.omega_W_radps;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "runtime/sensor_noise.hpp"
 #include "sim/parameter_check.hpp"
 
 namespace aerowrench::runtime {
@@ -12,23 +13,13 @@ namespace {
 // Frames or calls closer than this are the same instant (t_j = j / rate is rounded) [s].
 constexpr double kSameInstant_s = 1e-9;
 
-std::string field(std::string_view prefix, std::string_view name) {
-  return std::string(prefix).append(".").append(name);
-}
-
-Vec3 noise(sim::Rng& rng, const Vec3& std_dev) {
-  Vec3 n;
-  for (int i = 0; i < 3; ++i) n[i] = std_dev[i] * rng.normal();
-  return n;
-}
-
 }  // namespace
 
 void MotionCaptureParams::validate(std::string_view prefix) const {
-  sim::require_non_negative(field(prefix, "position_noise_std_m"), position_noise_std_m);
-  sim::require_non_negative(field(prefix, "velocity_noise_std_mps"), velocity_noise_std_mps);
-  sim::require_positive(field(prefix, "update_rate_hz"), update_rate_hz);
-  sim::require_non_negative(field(prefix, "latency_s"), latency_s);
+  sim::require_non_negative(field_name(prefix, "position_noise_std_m"), position_noise_std_m);
+  sim::require_non_negative(field_name(prefix, "velocity_noise_std_mps"), velocity_noise_std_mps);
+  sim::require_positive(field_name(prefix, "update_rate_hz"), update_rate_hz);
+  sim::require_non_negative(field_name(prefix, "latency_s"), latency_s);
 }
 
 MotionCapture::MotionCapture(const MotionCaptureParams& params, sim::Rng rng)
@@ -62,8 +53,8 @@ BodyStateWorld MotionCapture::measure(double t_s, const BodyStateWorld& truth) {
       std::floor((t_s - params_.latency_s) * params_.update_rate_hz + 1e-9));
   if (!has_frame_ || j != frame_index_) {
     const Sample exposed = truth_at(static_cast<double>(j) / params_.update_rate_hz);
-    held_p_W_m_ = exposed.p_W_m + noise(rng_, params_.position_noise_std_m);
-    held_v_W_mps_ = exposed.v_W_mps + noise(rng_, params_.velocity_noise_std_mps);
+    held_p_W_m_ = exposed.p_W_m + gaussian_noise(rng_, params_.position_noise_std_m);
+    held_v_W_mps_ = exposed.v_W_mps + gaussian_noise(rng_, params_.velocity_noise_std_mps);
     frame_index_ = j;
     has_frame_ = true;
   }
