@@ -25,6 +25,10 @@
 //   no_self_collision 5.2. Under callgrind (load-independent): 76 k instructions per step vs
 //   118 k for separate_no_trees. Full run at load ~6: pelican 1.6 µs (separate_no_trees 2.8),
 //   pelican_pendulum 3.4, pelican_arm 5.0.
+// Then the near callback skipped pairs whose exact boxes are apart (world.cpp); the binaries
+// before and after, alternated five times on the idle machine (load 0.4), medians:
+//   pelican_arm_pendulum 6.50 -> 5.86 µs, no_self_collision 5.35 -> 5.36, pelican_arm
+//   4.88 -> 4.61, pelican_pendulum 2.44 -> 2.46, pelican 1.09 -> 1.09.
 //
 // Each iteration runs 1000 steps (1 s simulated) in a fresh world built with the timer paused;
 // the counter time_per_step is the time per step (5.2u = 5.2 µs). Target: <= 6 us for

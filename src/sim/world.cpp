@@ -11,6 +11,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <LinearMath/btAabbUtil2.h>
 
 #include <cmath>
 #include <sstream>
@@ -67,30 +68,42 @@ bool clears_plane(const btBroadphaseProxy& proxy, const btStaticPlaneShape& plan
   return n.dot(lowest) > plane.getPlaneConstant();
 }
 
-// An infinite plane overlaps every box in the broadphase, so Bullet would run the narrow phase
-// of every collider (each child of every compound) against the ground at every step, even in
-// flight: that was the largest single cost of a step. This near callback skips a pair with a
-// static plane while the other box clears it, and empties the pair's contact manifolds then
-// (the narrow phase would have dropped those points as beyond the breaking threshold).
+// Empties the contact manifolds of a pair whose narrow phase is skipped: it would have dropped
+// those points as beyond the breaking threshold.
+void clear_contacts(btBroadphasePair& pair) {
+  if (pair.m_algorithm == nullptr) return;
+  btManifoldArray manifolds;
+  pair.m_algorithm->getAllContactManifolds(manifolds);
+  for (int i = 0; i < manifolds.size(); ++i) manifolds[i]->clearManifold();
+}
+
+// Skips the narrow phase of pairs that cannot be in contact, and empties their manifolds:
+//  - a static plane and a box that clears it. An infinite plane overlaps every box in the
+//    broadphase, so Bullet would run the narrow phase of every collider (each child of every
+//    compound) against the ground at every step, even in flight: that was the largest single
+//    cost of a step.
+//  - two boxes that do not overlap. The broadphase keeps a pair while its fattened tree boxes
+//    (grown by 5 cm and the predicted motion) overlap and removes stale pairs a tenth per step,
+//    so most pairs it hands over are apart: 10 of the 13 self-collision pairs of
+//    pelican_arm_pendulum in hover. The boxes compared here are the exact ones of this step,
+//    each grown by the breaking threshold.
 void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
                    const btDispatcherInfo& info) {
-  const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
-  const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
-  const btBroadphaseProxy* other = nullptr;
-  const btStaticPlaneShape* plane = nullptr;
+  const btBroadphaseProxy& proxy0 = *pair.m_pProxy0;
+  const btBroadphaseProxy& proxy1 = *pair.m_pProxy1;
+  const auto* a = static_cast<const btCollisionObject*>(proxy0.m_clientObject);
+  const auto* b = static_cast<const btCollisionObject*>(proxy1.m_clientObject);
+  bool apart = false;
   if (a->getCollisionShape()->getShapeType() == STATIC_PLANE_PROXYTYPE) {
-    plane = static_cast<const btStaticPlaneShape*>(a->getCollisionShape());
-    other = pair.m_pProxy1;
+    apart = clears_plane(proxy1, *static_cast<const btStaticPlaneShape*>(a->getCollisionShape()));
   } else if (b->getCollisionShape()->getShapeType() == STATIC_PLANE_PROXYTYPE) {
-    plane = static_cast<const btStaticPlaneShape*>(b->getCollisionShape());
-    other = pair.m_pProxy0;
+    apart = clears_plane(proxy0, *static_cast<const btStaticPlaneShape*>(b->getCollisionShape()));
+  } else {
+    apart = !TestAabbAgainstAabb2(proxy0.m_aabbMin, proxy0.m_aabbMax, proxy1.m_aabbMin,
+                                  proxy1.m_aabbMax);
   }
-  if (plane != nullptr && clears_plane(*other, *plane)) {
-    if (pair.m_algorithm != nullptr) {
-      btManifoldArray manifolds;
-      pair.m_algorithm->getAllContactManifolds(manifolds);
-      for (int i = 0; i < manifolds.size(); ++i) manifolds[i]->clearManifold();
-    }
+  if (apart) {
+    clear_contacts(pair);
     return;
   }
   btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
