@@ -8,16 +8,19 @@
 //   - delay: compute delay of 0 or 1 control periods (with 1 the hand-off leaves the critical
 //     path: the controller works while the physics runs on);
 //   - jobs: 1 run, or 2 runs at once on 2 threads (a batch, one job per core; with the controller
-//     thread that is 4 threads on the 2 cores of the VM);
+//     thread that is 4 threads on the 2 cores of the VM); each run is given its share of the
+//     CPUs as `aerowrench batch` does (CoSimulationConfig::cpus), so hybrid runs inline there;
 //   - log: with the log written (log.csv + summary.json to a temporary directory) or not.
 //
 // Counters: rtf = simulated seconds per wall second of one run (mean over the jobs), throughput =
 // simulated seconds per wall second summed over the jobs.
+// Figures: src/runtime/lockstep_worker.hpp. One CPU: prefix the command with taskset -c 1.
 // Run: build/<dir>/bench/aerowrench_co_simulation_bench --benchmark_repetitions=5
 //        --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -26,6 +29,7 @@
 
 #include "experiment/runner.hpp"
 #include "experiment/scenario.hpp"
+#include "runtime/lockstep_worker.hpp"
 
 namespace {
 
@@ -70,7 +74,9 @@ void BM_CaseB(benchmark::State& state) {
   const int delay = static_cast<int>(state.range(1));
   const int jobs = static_cast<int>(state.range(2));
   const bool log = state.range(3) != 0;
-  const experiment::Scenario scenario = variant(mode, delay);
+  experiment::Scenario scenario = variant(mode, delay);
+  // Each run's share of the CPUs, as `aerowrench batch` gives it (batch.cpp).
+  scenario.sim.cpus = std::max(1, runtime::cpus_of_this_process() / jobs);
   std::vector<fs::path> out_dirs(static_cast<std::size_t>(jobs));
   for (int j = 0; j < jobs; ++j) {
     if (log) {

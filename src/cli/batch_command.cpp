@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "cli/commands.hpp"
@@ -20,6 +19,7 @@
 #include "experiment/batch.hpp"
 #include "experiment/runner.hpp"
 #include "experiment/sweep.hpp"
+#include "runtime/lockstep_worker.hpp"
 
 namespace aerowrench::cli {
 namespace {
@@ -39,6 +39,7 @@ struct BatchRunOptions {
   std::string scenario;
   std::string out_dir;
   std::vector<std::string> overrides;
+  int cpus = 0;  // the run's share of the CPUs (the batch passes it)
 };
 
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
@@ -63,6 +64,7 @@ void add_batch_run_command(CLI::App& app) {
   run->add_option("scenario", options->scenario)->required();
   run->add_option("--out", options->out_dir)->required();
   run->add_option("--set", options->overrides);
+  run->add_option("--cpus", options->cpus);
   run->callback([options] {
     const int code = guarded([&] {
       experiment::apply_test_fault(options->overrides);
@@ -70,6 +72,7 @@ void add_batch_run_command(CLI::App& app) {
           experiment::load_scenario(options->scenario, options->overrides);
       experiment::RunOptions run_options;
       run_options.out_dir = options->out_dir;
+      run_options.cpus = options->cpus;
       const experiment::RunOutcome outcome = experiment::run_scenario(scenario, run_options);
       std::cout << outcome.status.status
                 << (outcome.status.reason.empty() ? "" : ": " + outcome.status.reason) << "\n";
@@ -108,7 +111,7 @@ void add_batch_command(CLI::App& app) {
         batch_options.executable = std::filesystem::read_symlink("/proc/self/exe");
       batch_options.jobs = options->jobs > 0
                                ? options->jobs
-                               : std::max<std::size_t>(1, std::thread::hardware_concurrency());
+                               : static_cast<std::size_t>(runtime::cpus_of_this_process());
       batch_options.shard_index = shard_index;
       batch_options.shard_count = shard_count;
       batch_options.resume = options->resume;

@@ -22,6 +22,7 @@
 #include "experiment/runner.hpp"
 #include "experiment/scenario.hpp"
 #include "experiment/yaml_reader.hpp"
+#include "runtime/lockstep_worker.hpp"
 
 namespace aerowrench::experiment {
 namespace {
@@ -146,9 +147,9 @@ pid_t spawn(const std::function<void()>& body, const std::filesystem::path& log,
 }
 
 // The body of a forked run: the scenario in this process, then _exit with the code of
-// `aerowrench run` (0 ok, 1 failed run, 2 bad input). Never returns.
+// `aerowrench run` (0 ok, 1 failed run, 2 bad input), on `cpus` CPUs. Never returns.
 [[noreturn]] void run_in_child(const Sweep& sweep, const SweepRun& run,
-                               const std::filesystem::path& dir) {
+                               const std::filesystem::path& dir, int cpus) {
   int code = 1;
   try {
     std::vector<std::string> overrides = run_overrides(sweep, run, false);
@@ -156,6 +157,7 @@ pid_t spawn(const std::function<void()>& body, const std::filesystem::path& log,
     const Scenario scenario = load_scenario(sweep.base, overrides);
     RunOptions run_options;
     run_options.out_dir = dir;
+    run_options.cpus = cpus;
     const RunOutcome outcome = run_scenario(scenario, run_options);
     std::cout << outcome.status.status
               << (outcome.status.reason.empty() ? "" : ": " + outcome.status.reason) << "\n";
@@ -356,6 +358,10 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
               << (final_line ? "took " + duration_text(elapsed) : "ETA " + eta)
               << (final_line ? "\n" : "") << std::flush;
   };
+  // Each run's share of the CPUs: with a job per core, the controller thread of a run has no
+  // core of its own (lockstep_worker.hpp).
+  const int cpus_per_run =
+      std::max(1, runtime::cpus_of_this_process() / static_cast<int>(options.jobs));
   while (next < to_run.size() || !running.empty()) {
     while (running.size() < options.jobs && next < to_run.size()) {
       const SweepRun& run = *to_run[next++];
@@ -364,11 +370,16 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
       Child child;
       child.run = &run;
       if (options.executable.empty()) {
-        child.pid =
-            spawn([&] { run_in_child(sweep, run, dir); }, dir / "run.log", block.previous());
+        child.pid = spawn([&] { run_in_child(sweep, run, dir, cpus_per_run); }, dir / "run.log",
+                          block.previous());
       } else {
-        std::vector<std::string> argv = {options.executable.string(), "batch-run",
-                                         sweep.base.string(), "--out", dir.string()};
+        std::vector<std::string> argv = {options.executable.string(),
+                                         "batch-run",
+                                         sweep.base.string(),
+                                         "--out",
+                                         dir.string(),
+                                         "--cpus",
+                                         std::to_string(cpus_per_run)};
         for (const auto& o : run_overrides(sweep, run, false)) {
           argv.push_back("--set");
           argv.push_back(o);

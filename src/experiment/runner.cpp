@@ -104,6 +104,7 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   check_gains(scenario);
   scenario.sim.fault_sensors = scenario.sensors;
   scenario.sim.fault_seed = scenario.seed;
+  if (options.cpus > 0) scenario.sim.cpus = options.cpus;
 
   runtime::CoSimulation co_simulation(scenario.sim,
                                       build_disturbances(scenario.disturbances, scenario.seed),

@@ -21,6 +21,7 @@ namespace aerowrench::experiment {
 struct RunOptions {
   std::filesystem::path out_dir;     // "" : write nothing
   std::optional<bool> compensation;  // overrides controller.compensation
+  int cpus = 0;  // CPUs the run may count on (a batch's share); 0: the process's affinity mask
 };
 
 struct RunOutcome {

@@ -225,12 +225,12 @@ void CoSimulationConfig::validate() const {
 class ControllerChannel {
  public:
   ControllerChannel(std::unique_ptr<ControllerStack> stack, bool threaded, HandoffMode mode,
-                    int delay, std::function<void(int)>* hook)
+                    int delay, int cpus, std::function<void(int)>* hook)
       : stack_(std::move(stack)), hook_(hook) {
     if (threaded) {
       worker_ = std::make_unique<LockstepWorker<ControlRequest, ControlResponse>>(
           [this](const ControlRequest& request) { return step(request); }, mode, delay + 1,
-          kHandoffSpinIterations);
+          kHandoffSpinIterations, cpus > 0 ? cpus : cpus_of_this_process());
     }
   }
   void submit(const ControlRequest& request) {
@@ -444,7 +444,8 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
   const control::Vec4 initial_speeds = control::RotorMixer(nominal, stack_config.rotor_limits)
                                            .mix(initial_thrust_N, Vec3::Zero())
                                            .rotor_speeds_radps;
-  ControllerChannel channel(std::move(stack), cfg.controller_thread, cfg.handoff, delay, &s.hook);
+  ControllerChannel channel(std::move(stack), cfg.controller_thread, cfg.handoff, delay, cfg.cpus,
+                            &s.hook);
 
   GroundTruthWrench ground_truth(nominal);
   RunStatus status;

@@ -48,6 +48,7 @@ struct CoSimulationConfig {
   double physics_dt_s = 0.001;  // [s]; controller.period_s must be an integer multiple
   HandoffMode handoff = HandoffMode::kHybrid;  // chosen by measurement: lockstep_worker.hpp
   bool controller_thread = true;               // false: the controller runs inline (for comparison)
+  int cpus = 0;  // CPUs the run may count on (lockstep_worker.hpp); 0: the process's affinity mask
   Eigen::Vector3d initial_position_W_m = Eigen::Vector3d::Zero();  // base link origin
   double initial_yaw_rad = 0.0;
   std::vector<std::string> servo_joint_targets_names;  // servo joint → target (arm pose)

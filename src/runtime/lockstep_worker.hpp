@@ -12,40 +12,37 @@
 //           own, ruinous when they share one (the waiter burns the other's time slice).
 //   kFutex  both block at once in std::atomic::wait (a futex on Linux); every hand-off pays a
 //           wake-up, and the woken thread may wait for a core.
-//   kHybrid the worker sleeps between requests; prepare() (called by the sim thread one physics
-//           step before it submits) wakes it to spin up to spin_iterations for the request. The
-//           sim thread, waiting for a response, spins up to spin_iterations; if by then the worker
-//           has not started the request (asleep, or waiting for a core), the sim thread runs the
-//           step itself; if the worker has, it blocks until it is done. A claim (turn_) decides
-//           who runs each step, so the steps still run once each and in order: same results.
-//           A hand-off therefore never costs more than a short spin over running the controller
-//           inline, and nothing spins for long when threads outnumber cores.
+//   kHybrid the worker spins for the next request for up to kLinger (250 µs of wall time) after
+//           each step, then sleeps; prepare() (called by the sim thread one physics step before
+//           it submits) wakes a sleeping worker to spin up to spin_iterations for the request.
+//           The sim thread, waiting for a response, spins up to spin_iterations; if by then the
+//           worker has not started the request (asleep, or waiting for a core), the sim thread
+//           runs the step itself; if the worker has, it spins up to kClaimedStepSpin (50 µs) and
+//           then blocks until it is done. A claim (turn_) decides who runs each step, so the
+//           steps still run once each and in order: same results. While a run goes faster than
+//           a control period per 250 µs the hand-off costs what a spin costs; slower, the worker
+//           sleeps and nothing spins for long.
+//           With fewer than 2 CPUs for the run (`cpus`: a one-CPU affinity mask, or a batch with
+//           a job per core), the worker is never woken and the sim thread runs every step at
+//           once: two threads on one core can only add context switches.
 //
-// Measurement (bench/co_simulation_bench.cpp, case B end-to-end, rtf = simulated s per wall s,
-// medians of 3, 2-core VM shared with other builds — the load is noted per set and dominates):
+// Measurement (bench/co_simulation_bench.cpp, case B end-to-end, 39.85 s simulated, idle 2-core
+// VM, wall ms, medians of 5 with random interleaving, two sets; 2026-12-15):
 //
-//   jobs delay | inline | spin  | futex | hybrid (spin 2000, no stealing) | hybrid (this)
-//   before, load 2–8:
-//    1    0    |  169   |  185  |  104  |   51                            |
-//    1    1    |   91   |   21  |  110  |   62                            |
-//    2    0    |   42   |  1.5  |   44  |   19                            |
-//    2    1    |   51   |  3.8  |   47  |   26                            |
-//   after, load 9–12:
-//    1    0    |   34   |  3.1  |  3.7  |                                 |  26
-//    1    1    |   33   |  2.4  |   12  |                                 |  49
-//    2    0    |   30   |  1.0  |  3.2  |                                 |  19.5
-//   after, load 5–6, 5 repetitions (spin_iterations 200; co_simulation.cpp now passes 50):
-//    1    0    |  150   |   22  |  102  |                                 |  100
-//    1    1    |  124   |   18  |  108  |                                 |  107
-//   spin_iterations 50, load 6 (inline and hybrid only, side by side):
-//    1    0    |   92   |       |       |                                 |   78
-//    1    1    |   92   |       |       |                                 |   79
+//   CPUs          delay | inline  | spin      | futex   | hybrid
+//   one (taskset)   0   | 114–119 | 31 927    | 150–154 | 113–116  (before: 148–150)
+//   one (taskset)   1   | 115–116 | 15 980    | 140–143 | 114–118
+//   two, free       0   | 113–116 | 119–121   | 169–171 | 121–123  (before: 213–218)
+//   two, free       1   | 112–113 | 115–117   | 146–150 | 115–116
+//   two, 2 jobs     0   | 137     | 921       | 200     | 126      (one run's share: 1 CPU)
 //
-// Spin collapses as soon as threads outnumber cores (1–4×), futex pays two wake-ups per period
-// on the critical path with no compute delay and collapses under load too; hybrid stays within
-// the noise of inline at every load seen, so it is the default (co_simulation_config.hpp).
-// With delay 0 there is no parallelism to gain (the sim thread waits for the response at once);
-// with delay ≥ 1 the controller works while the physics runs on.
+// "before" is this hybrid without the linger, the one-CPU rule and WaitableWord: on one CPU it
+// paid two context switches and two wakes per period (~7.5 µs over ~30 µs of physics), on two
+// a wake-up per period (~13 µs: prepare() rang only a physics step ahead). Spin collapses as
+// soon as threads outnumber cores, futex pays two wake-ups per period on the critical path with
+// no compute delay; hybrid stays within 2–7 % of inline in every row, so it is the default
+// (co_simulation_config.hpp). With delay 0 there is no parallelism to gain (the sim thread waits
+// for the response at once); with delay ≥ 1 the controller works while the physics runs on.
 
 #include <atomic>
 #include <chrono>
@@ -57,12 +54,18 @@
 #include <thread>
 #include <vector>
 
+#include "runtime/waitable_word.hpp"
+
 namespace aerowrench::runtime {
 
 enum class HandoffMode { kSpin, kFutex, kHybrid };
 
 HandoffMode parse_handoff_mode(const std::string& name);  // "spin", "futex", "hybrid"
 const char* to_string(HandoffMode mode);
+
+// The CPUs this process may run on (its affinity mask: taskset, a cgroup cpuset, a Slurm
+// allocation); 1 if the mask cannot be read.
+int cpus_of_this_process();
 
 namespace detail {
 
@@ -83,11 +86,13 @@ class LockstepWorker {
 
   // `depth` = how many requests may be in flight (compute delay + 1). `spin_iterations` bounds
   // the spin phases of kHybrid (about 30 ns each with pause on this VM's AMD EPYC: 200 ≈ 6 µs,
-  // about one physics step).
-  LockstepWorker(Step step, HandoffMode mode, int depth, int spin_iterations = 200)
+  // about one physics step). `cpus`: the CPUs the sim thread and the worker may count on; below
+  // 2, kHybrid never wakes the worker.
+  LockstepWorker(Step step, HandoffMode mode, int depth, int spin_iterations = 200, int cpus = 2)
       : step_(std::move(step)),
         mode_(mode),
         spin_iterations_(spin_iterations),
+        steal_only_(mode == HandoffMode::kHybrid && cpus < 2),
         requests_(static_cast<std::size_t>(depth)),
         responses_(static_cast<std::size_t>(depth)) {
     if (depth < 1) throw std::invalid_argument("LockstepWorker depth must be >= 1");
@@ -112,14 +117,19 @@ class LockstepWorker {
     }
     requests_[submitted_count_ % requests_.size()] = request;
     ++submitted_count_;
-    ring(static_cast<std::uint32_t>((submitted_count_ & kCountMask) << 1));
+    const auto bell = static_cast<std::uint32_t>((submitted_count_ & kCountMask) << 1);
+    if (steal_only_) {
+      submitted_.store_quietly(bell);  // no wake: receive() runs the step
+    } else {
+      ring(bell);
+    }
   }
 
   // Sim thread, optional: a request follows shortly. In kHybrid the worker, asleep since its
   // last response, wakes now and spins for the request, so its wake-up latency overlaps the
   // sim thread's work instead of lying on the critical path. Other modes: no effect.
   void prepare() {
-    if (mode_ != HandoffMode::kHybrid) return;
+    if (mode_ != HandoffMode::kHybrid || steal_only_) return;
     ring(static_cast<std::uint32_t>(((submitted_count_ & kCountMask) << 1) | 1U));
   }
 
@@ -128,8 +138,9 @@ class LockstepWorker {
   Response receive() {
     if (in_flight() == 0) throw std::logic_error("LockstepWorker::receive: nothing in flight");
     const auto wanted_turn = static_cast<std::uint32_t>(((received_count_ + 1) & kCountMask) << 1);
-    std::uint32_t turn = turn_.load(std::memory_order_acquire);
-    int spins = 0;
+    std::uint32_t turn = turn_.load();
+    int spins = steal_only_ ? spin_iterations_ : 0;
+    bool spun_on_claimed_step = false;
     while (before(turn, wanted_turn)) {
       if (mode_ == HandoffMode::kSpin ||
           (mode_ == HandoffMode::kHybrid && spins < spin_iterations_)) {
@@ -138,10 +149,14 @@ class LockstepWorker {
       } else if (mode_ == HandoffMode::kHybrid && (turn & 1U) == 0 && claim(turn)) {
         // The worker has not started the request (asleep, or waiting for a core): run it here.
         step_and_publish(turn);
+      } else if (mode_ == HandoffMode::kHybrid && !spun_on_claimed_step) {
+        // The worker is computing it: a controller step takes a few µs, a futex wake-up more.
+        spun_on_claimed_step = true;
+        spin_until([&] { return turn_.load() != turn; }, kClaimedStepSpin);
       } else {
-        turn_.wait(turn, std::memory_order_acquire);
+        turn_.wait(turn);
       }
-      turn = turn_.load(std::memory_order_acquire);
+      turn = turn_.load();
     }
     if (failure_) std::rethrow_exception(failure_);
     Response response = responses_[received_count_ % responses_.size()];
@@ -156,6 +171,11 @@ class LockstepWorker {
   // kHybrid the sim thread when the worker has not started it in time. The claim serializes the
   // steps, so they run once each, in order, and the run is the same whichever thread runs them.
   static constexpr std::uint64_t kCountMask = 0x7fffffffU;
+  // kHybrid spin budgets in wall time: the worker's wait for the next request after a step (a
+  // control period of case B takes ~30 µs at 300x real time), and the sim thread's wait for a
+  // step the worker has claimed (a few µs; beyond, it sleeps).
+  static constexpr std::chrono::microseconds kLinger{250};
+  static constexpr std::chrono::microseconds kClaimedStepSpin{50};
 
   // True when `turn` (completed count) has not reached `wanted` (both << 1), modulo 2^31.
   static bool before(std::uint32_t turn, std::uint32_t wanted) {
@@ -163,14 +183,10 @@ class LockstepWorker {
   }
 
   void ring(std::uint32_t bell) {
-    submitted_.store(bell, std::memory_order_release);
-    submitted_.notify_one();  // a syscall only while the worker sleeps
+    submitted_.store_and_notify(bell);  // a syscall only while the worker sleeps
   }
 
-  bool claim(std::uint32_t even_turn) {
-    return turn_.compare_exchange_strong(even_turn, even_turn | 1U, std::memory_order_acq_rel,
-                                         std::memory_order_acquire);
-  }
+  bool claim(std::uint32_t even_turn) { return turn_.compare_exchange(even_turn, even_turn | 1U); }
 
   // Runs the claimed request of `even_turn` and publishes its response.
   void step_and_publish(std::uint32_t even_turn) {
@@ -182,44 +198,60 @@ class LockstepWorker {
         failure_ = std::current_exception();
       }
     }
-    turn_.store((even_turn + 2U) & static_cast<std::uint32_t>(kCountMask << 1),
-                std::memory_order_release);
-    turn_.notify_all();  // a syscall only while the other thread sleeps
+    // A syscall only while the other thread sleeps.
+    turn_.store_and_notify((even_turn + 2U) & static_cast<std::uint32_t>(kCountMask << 1));
   }
 
-  // Worker: waits until a request beyond `done` is there (or the worker is stopping).
-  void wait_for_request(std::uint64_t done) {
+  // Spins until `ready()` or for `budget` of wall time; true if ready.
+  template <class Ready>
+  static bool spin_until(Ready ready, std::chrono::microseconds budget) {
+    const auto deadline = std::chrono::steady_clock::now() + budget;
+    for (int i = 1;; ++i) {
+      if (ready()) return true;
+      if (i % 32 == 0 && std::chrono::steady_clock::now() >= deadline) return false;
+      detail::cpu_relax();
+    }
+  }
+
+  // Worker: waits until a request beyond `done` is there (or the worker is stopping). In kHybrid
+  // with `linger` (a step was just done), it first spins up to kLinger for the next request:
+  // while the run goes faster than one control period per kLinger of wall time, the worker
+  // never sleeps and each hand-off costs what a spin costs.
+  void wait_for_request(std::uint64_t done, bool linger) {
     const auto wanted = static_cast<std::uint32_t>(done & kCountMask);
+    if (linger && mode_ == HandoffMode::kHybrid && !steal_only_) {
+      spin_until([&] { return (submitted_.load() >> 1) != wanted; }, kLinger);
+    }
     for (;;) {
-      const std::uint32_t bell = submitted_.load(std::memory_order_acquire);
+      const std::uint32_t bell = submitted_.load();
       if ((bell >> 1) != wanted) return;
       if (mode_ == HandoffMode::kSpin || (mode_ == HandoffMode::kHybrid && (bell & 1U) != 0)) {
         // Spin: always (kSpin), or for a bounded time after prepare() (kHybrid); then sleep on
         // the same value, so a spin that timed out is not repeated before the next ring.
         for (int i = 0; mode_ == HandoffMode::kSpin || i < spin_iterations_; ++i) {
-          if (submitted_.load(std::memory_order_acquire) != bell) break;
+          if (submitted_.load() != bell) break;
           detail::cpu_relax();
         }
-        if (submitted_.load(std::memory_order_acquire) != bell) continue;
+        if (submitted_.load() != bell) continue;
       }
-      submitted_.wait(bell, std::memory_order_acquire);
+      submitted_.wait(bell);
     }
   }
 
   void run() {
     std::uint64_t done = 0;
     for (;;) {
-      wait_for_request(done);
+      wait_for_request(done, done > 0);
       if (stop_.load(std::memory_order_acquire)) return;
       const auto even_turn = static_cast<std::uint32_t>((done & kCountMask) << 1);
       if (claim(even_turn)) {
         step_and_publish(even_turn);
       } else {
         // The sim thread took this one: wait until it is done before the next.
-        std::uint32_t turn = turn_.load(std::memory_order_acquire);
+        std::uint32_t turn = turn_.load();
         while (turn == (even_turn | 1U)) {
-          turn_.wait(turn, std::memory_order_acquire);
-          turn = turn_.load(std::memory_order_acquire);
+          turn_.wait(turn);
+          turn = turn_.load();
         }
       }
       ++done;
@@ -229,13 +261,14 @@ class LockstepWorker {
   Step step_;
   HandoffMode mode_;
   int spin_iterations_;
+  bool steal_only_;  // kHybrid with fewer than 2 CPUs: the sim thread runs every step
   std::vector<Request> requests_;
   std::vector<Response> responses_;
   std::exception_ptr failure_;
   std::uint64_t submitted_count_ = 0;  // sim thread
   std::uint64_t received_count_ = 0;   // sim thread
-  alignas(64) std::atomic<std::uint32_t> submitted_{0};
-  alignas(64) std::atomic<std::uint32_t> turn_{0};
+  alignas(64) WaitableWord submitted_;
+  alignas(64) WaitableWord turn_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

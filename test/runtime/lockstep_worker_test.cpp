@@ -1,6 +1,7 @@
 #include "runtime/lockstep_worker.hpp"
 
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <chrono>
 #include <cstdint>
@@ -29,18 +30,23 @@ std::vector<std::uint64_t> expected_responses(int count) {
 }
 
 // Runs `count` requests keeping `delay` in flight, as the runtime does with a compute delay.
-std::vector<std::uint64_t> run_pipeline(HandoffMode mode, int delay, int count,
-                                        bool random_sleeps) {
+// `steps_on_caller`, if given, counts the steps that ran on the calling (sim) thread.
+std::vector<std::uint64_t> run_pipeline(HandoffMode mode, int delay, int count, bool random_sleeps,
+                                        int cpus = 2, int* steps_on_caller = nullptr) {
   HistoryHash hash;
   std::mt19937 jitter(12345);
+  const std::thread::id caller = std::this_thread::get_id();
   LockstepWorker<std::uint64_t, std::uint64_t> worker(
       [&](const std::uint64_t& request) {
         if (random_sleeps && jitter() % 4 == 0) {
           std::this_thread::sleep_for(std::chrono::microseconds(jitter() % 200));
         }
+        if (steps_on_caller != nullptr && std::this_thread::get_id() == caller) {
+          ++*steps_on_caller;
+        }
         return hash(request);
       },
-      mode, delay + 1);
+      mode, delay + 1, 200, cpus);
   std::vector<std::uint64_t> out;
   for (int k = 0; k < count; ++k) {
     worker.submit(static_cast<std::uint64_t>(k) * 7919u);
@@ -72,6 +78,44 @@ INSTANTIATE_TEST_SUITE_P(AllModes, LockstepWorkerModes,
                          ::testing::Values(HandoffMode::kSpin, HandoffMode::kFutex,
                                            HandoffMode::kHybrid),
                          [](const auto& info) { return std::string(to_string(info.param)); });
+
+// With one CPU a second thread can only add context switches: the hybrid hand-off never wakes
+// the worker, and every step runs on the sim thread, in order.
+TEST(LockstepWorker, HybridOnOneCpuRunsEveryStepOnTheSimThread) {
+  for (int delay : {0, 2}) {
+    int on_caller = 0;
+    EXPECT_EQ(run_pipeline(HandoffMode::kHybrid, delay, 1000, false, 1, &on_caller),
+              expected_responses(1000));
+    EXPECT_EQ(on_caller, 1000) << "delay " << delay;
+  }
+}
+
+// Futex mode never spins, so a lost wake-up in WaitableWord would hang this test.
+TEST(LockstepWorker, FutexHandOffsAtTwoCpusAndOneKeepResults) {
+  for (int cpus : {1, 2}) {
+    EXPECT_EQ(run_pipeline(HandoffMode::kFutex, 0, 5000, false, cpus), expected_responses(5000));
+  }
+}
+
+TEST(CpusOfThisProcess, FollowsTheAffinityMask) {
+  cpu_set_t all;
+  ASSERT_EQ(sched_getaffinity(0, sizeof all, &all), 0);
+  EXPECT_EQ(cpus_of_this_process(), CPU_COUNT(&all));
+  int in_pinned_thread = 0;
+  std::thread pinned([&] {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+      if (CPU_ISSET(cpu, &all)) {
+        CPU_SET(cpu, &one);
+        break;
+      }
+    }
+    if (sched_setaffinity(0, sizeof one, &one) == 0) in_pinned_thread = cpus_of_this_process();
+  });
+  pinned.join();
+  EXPECT_EQ(in_pinned_thread, 1);
+}
 
 TEST(LockstepWorker, ExceptionInStepIsRethrownOnReceive) {
   LockstepWorker<int, int> worker(
