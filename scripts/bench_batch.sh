@@ -1,10 +1,13 @@
 #!/bin/bash
 # Batch throughput figures (issue 6 targets), printed as a table:
 #   - runs/hour with --jobs 1 and --jobs 2 and their ratio (target >= 1.8 on 2 free cores);
-#   - per-run overhead: batch wall time per run at --jobs 1 minus the run's own simulation
-#     loop (summary.json wall_time_s), relative to that loop (target <= 5 % of a case-B run);
-#     it covers the fork, scenario and URDF load, output and the parent's bookkeeping; and the
-#     same in CPU time (a run of 10 ms against a full run), which other load disturbs less;
+#   - per-run overhead: the batch wall time that one more run adds at --jobs 1 (batches of 8
+#     and 24 runs: the difference over 16) minus what its own simulation loop adds (summary.json
+#     wall_time_s), relative to that loop (target <= 5 % of a case-B run); it covers handing the
+#     run to a worker, scenario and URDF load, world build, metrics, output and the parent's
+#     bookkeeping. The batch's one-time start (the program's, the warm-up run, the first worker)
+#     is printed apart. And the same in CPU time (a run of 10 ms against a full run, 5 each, the
+#     batch's start included), which other load disturbs less;
 #   - the parent's peak RSS for a batch of 10 and of 100 short runs (flat in the run count);
 #   - whether results.csv is identical for --jobs 1, --jobs 2 and 2 shards merged.
 #
@@ -31,6 +34,7 @@ axes:
 compensation: [true, false]
 repetitions: {seeds: [1, 2]}
 YAML
+sed 's/seeds: \[1, 2\]/seeds: [1, 2, 3, 4, 5, 6]/' "$work/caseb.yaml" > "$work/caseb24.yaml"
 # Short runs for the memory figure: 1 s of case B, N seeds.
 short() {
   cat > "$work/short_$1.yaml" <<YAML
@@ -64,17 +68,20 @@ parent_peak_rss() {
 }
 
 t1=$(timed_batch "$work/caseb.yaml" "$work/j1" 1)
+t24=$(timed_batch "$work/caseb24.yaml" "$work/j24" 1)
 t2=$(timed_batch "$work/caseb.yaml" "$work/j2" 2)
 "$exe" batch "$work/caseb.yaml" --out "$work/s1" --jobs 1 --shard 1/2 "${extra[@]}" > /dev/null
 "$exe" batch "$work/caseb.yaml" --out "$work/s2" --jobs 1 --shard 2/2 "${extra[@]}" > /dev/null
 "$exe" merge "$work/s1" "$work/s2" --out "$work/merged" > /dev/null
-loop=$(/usr/bin/python3 - "$work/j1/runs" <<'PY'
+loops() {  # the summed simulation loops of a batch [s]
+  /usr/bin/python3 - "$1/runs" <<'PY'
 import json, os, sys
 d = sys.argv[1]
-w = [json.load(open(os.path.join(d, r, "summary.json")))["wall_time_s"] for r in os.listdir(d)]
-print(sum(w) / len(w))
+print(sum(json.load(open(os.path.join(d, r, "summary.json")))["wall_time_s"] for r in os.listdir(d)))
 PY
-)
+}
+loop8=$(loops "$work/j1")
+loop24=$(loops "$work/j24")
 # CPU time per run (user + sys of the batch and its children, insensitive to other load):
 # batches of 5 full case-B runs and of 5 runs of 10 ms (fork, scenario and URDF load, world
 # build, output, the parent's bookkeeping), --jobs 1.
@@ -101,24 +108,41 @@ short 10
 short 100
 rss10=$(parent_peak_rss "$work/short_10.yaml" "$work/m10")
 rss100=$(parent_peak_rss "$work/short_100.yaml" "$work/m100")
+# Peak RSS of the largest process of a batch (the parent or a worker, which runs up to 100 runs)
+# [kB], with --jobs 1: flat if a run leaves nothing behind in its worker.
+largest_peak_rss() {
+  /usr/bin/python3 - "$exe" "$1" "$2" <<'PY'
+import resource, subprocess, sys
+subprocess.run([sys.argv[1], "batch", sys.argv[2], "--out", sys.argv[3], "--jobs", "1"],
+               check=True, stdout=subprocess.DEVNULL)
+print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
+PY
+}
+wrss10=$(largest_peak_rss "$work/short_10.yaml" "$work/w10")
+wrss100=$(largest_peak_rss "$work/short_100.yaml" "$work/w100")
 same=no
 if cmp -s "$work/j1/results.csv" "$work/j2/results.csv" &&
   cmp -s "$work/j1/results.csv" "$work/merged/results.csv"; then same=yes; fi
 
-/usr/bin/python3 - "$t1" "$t2" "$loop" "$rss10" "$rss100" "$same" "$*" $cpu <<'PY'
+/usr/bin/python3 - "$t1" "$t2" "$t24" "$loop8" "$loop24" "$rss10" "$rss100" "$same" "$*" $cpu "$wrss10" "$wrss100" <<'PY'
 import sys
-t1, t2, loop = (float(x) for x in sys.argv[1:4])
-rss10, rss100, same, extra = int(sys.argv[4]), int(sys.argv[5]), sys.argv[6], sys.argv[7]
-cpu_full, cpu_empty = float(sys.argv[8]), float(sys.argv[9])
+t1, t2, t24, loop8, loop24 = (float(x) for x in sys.argv[1:6])
+rss10, rss100, same, extra = int(sys.argv[6]), int(sys.argv[7]), sys.argv[8], sys.argv[9]
+cpu_full, cpu_empty = float(sys.argv[10]), float(sys.argv[11])
+wrss10, wrss100 = int(sys.argv[12]), int(sys.argv[13])
 runs = 8
-per_run = t1 / runs
+per_run = (t24 - t1) / 16
+loop = (loop24 - loop8) / 16
+start = t1 - loop8 - runs * (per_run - loop)
 print(f"case B, 8 runs{' with ' + extra if extra else ''}")
 print(f"  --jobs 1: {t1:7.2f} s  {runs / t1 * 3600:8.0f} runs/hour")
 print(f"  --jobs 2: {t2:7.2f} s  {runs / t2 * 3600:8.0f} runs/hour   speedup {t1 / t2:.2f}x (target >= 1.8)")
-print(f"  per run at --jobs 1: {per_run * 1000:.0f} ms, of which the simulation loop {loop * 1000:.0f} ms:"
-      f" overhead {(per_run - loop) * 1000:.0f} ms = {(per_run - loop) / loop * 100:.1f} % (target <= 5 %)")
+print(f"  one more run at --jobs 1: {per_run * 1000:.1f} ms, of which its simulation loop {loop * 1000:.1f} ms:"
+      f" overhead {(per_run - loop) * 1000:.1f} ms = {(per_run - loop) / loop * 100:.1f} % (target <= 5 %)")
+print(f"  the batch's one-time start: {start * 1000:.0f} ms")
 print(f"  CPU per run (batch + child): full case-B run {cpu_full * 1000:.0f} ms, 10 ms run {cpu_empty * 1000:.0f} ms:"
       f" fixed cost {cpu_empty / cpu_full * 100:.1f} % of a run (target <= 5 %)")
 print(f"  parent peak RSS: {rss10 / 1024:.1f} MiB for 10 runs, {rss100 / 1024:.1f} MiB for 100 runs")
+print(f"  largest process (a worker): {wrss10 / 1024:.1f} MiB for 10 runs, {wrss100 / 1024:.1f} MiB for 100 runs")
 print(f"  results.csv identical for --jobs 1, --jobs 2, 2 shards merged: {same}")
 PY

@@ -1,6 +1,7 @@
 #include "experiment/batch.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -29,12 +30,27 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct Child {
+// A process running runs: a worker (a fork of this process that runs one run after another,
+// told which over `commands`) or, with BatchOptions::executable, one exec'd `batch-run`. Either
+// reports on `reports`: a worker writes one byte per finished run (its exit code); the end of
+// the pipe is the end of the process.
+struct Process {
   pid_t pid = -1;
+  int commands = -1;  // write end, workers only
+  int reports = -1;   // read end
+  int runs = 0;       // runs started in it
+};
+
+struct Child {
+  Process process;
   const SweepRun* run = nullptr;
   Clock::time_point deadline;
   bool timed_out = false;
 };
+
+// A worker runs at most this many runs, then a fresh fork takes over: what one run leaves in
+// the process (heap fragmentation, caches) stays bounded in the number of runs.
+constexpr int kRunsPerWorker = 100;
 
 // The overrides a run's scenario gets: the sweep's fixed ones, then the run's settings.
 std::vector<std::string> run_overrides(const Sweep& sweep, const SweepRun& run,
@@ -118,13 +134,37 @@ Finished finished_child(const Child& child, int wait_status, double timeout_s,
           nullptr};
 }
 
-// Forks a child with stdout and stderr to `log`, stdin from /dev/null, `child_mask` as its
-// signal mask and death with the parent; the child runs `body`, which must not return. Called
-// with SIGCHLD blocked, from a single-threaded process (the batch parent starts no threads).
-pid_t spawn(const std::function<void()>& body, const std::filesystem::path& log,
-            const sigset_t& child_mask) {
+// read(2) of exactly `size` bytes, retried when a signal interrupts it; false at the end of the
+// pipe (or an error).
+bool read_exactly(int fd, void* data, std::size_t size) {
+  for (;;) {
+    const ssize_t n = ::read(fd, data, size);
+    if (n == static_cast<ssize_t>(size)) return true;
+    if (n < 0 && errno == EINTR) continue;
+    return false;
+  }
+}
+
+// Sends stdout and stderr of this process to `log` (created or truncated). False if it cannot.
+bool redirect_output(const std::filesystem::path& log) {
   const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (out < 0) throw std::runtime_error(log.string() + ": cannot create: " + std::strerror(errno));
+  if (out < 0) return false;
+  ::dup2(out, STDOUT_FILENO);
+  ::dup2(out, STDERR_FILENO);
+  ::close(out);
+  return true;
+}
+
+// Forks a child with stdin from /dev/null, `child_mask` as its signal mask and death with the
+// parent, that closes `parent_fds` (the parent's ends of the other children's pipes: a copy
+// held here would hide their end) and runs `body(commands, reports)` (its ends of its two
+// pipes; commands is -1 without `with_commands`), which must not return. Called with SIGCHLD
+// blocked, from a single-threaded process (the batch parent starts no threads).
+Process spawn(const std::function<void(int, int)>& body, bool with_commands,
+              const std::vector<int>& parent_fds, const sigset_t& child_mask) {
+  int reports[2], commands[2] = {-1, -1};
+  if (::pipe2(reports, O_CLOEXEC) != 0 || (with_commands && ::pipe2(commands, O_CLOEXEC) != 0))
+    throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
   const int in = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
   const pid_t parent = ::getpid();
   std::cout.flush();  // the child would write the parent's buffered output again
@@ -133,23 +173,24 @@ pid_t spawn(const std::function<void()>& body, const std::filesystem::path& log,
   if (pid == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(127);
-    ::dup2(out, STDOUT_FILENO);
-    ::dup2(out, STDERR_FILENO);
+    for (const int fd : parent_fds) ::close(fd);
+    ::close(reports[0]);
+    if (with_commands) ::close(commands[1]);
     if (in >= 0) ::dup2(in, STDIN_FILENO);
     ::sigprocmask(SIG_SETMASK, &child_mask, nullptr);
-    body();
+    body(commands[0], reports[1]);
     ::_exit(127);
   }
-  ::close(out);
+  ::close(reports[1]);
+  if (with_commands) ::close(commands[0]);
   if (in >= 0) ::close(in);
   if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  return pid;
+  return {pid, with_commands ? commands[1] : -1, reports[0], 0};
 }
 
-// The body of a forked run: the scenario in this process, then _exit with the code of
-// `aerowrench run` (0 ok, 1 failed run, 2 bad input), on `cpus` CPUs. Never returns.
-[[noreturn]] void run_in_child(const Sweep& sweep, const SweepRun& run,
-                               const std::filesystem::path& dir, int cpus) {
+// One run in this process, on `cpus` CPUs: the exit code of `aerowrench run` (0 ok, 1 failed
+// run, 2 bad input).
+int run_here(const Sweep& sweep, const SweepRun& run, const std::filesystem::path& dir, int cpus) {
   int code = 1;
   try {
     std::vector<std::string> overrides = run_overrides(sweep, run, false);
@@ -173,10 +214,24 @@ pid_t spawn(const std::function<void()>& body, const std::filesystem::path& log,
   }
   std::cout.flush();
   std::cerr.flush();
-  ::_exit(code);
+  return code;
 }
 
-[[noreturn]] void exec_child(const std::vector<std::string>& argv) {
+// A worker's life: for each run index read from `commands`, that run with its output to its
+// run.log, then its exit code written to `reports`; exits at the end of `commands`.
+[[noreturn]] void work(int commands, int reports, const std::function<int(std::uint32_t)>& run) {
+  std::uint32_t index = 0;
+  while (read_exactly(commands, &index, sizeof index)) {
+    const auto code = static_cast<unsigned char>(run(index));
+    if (::write(reports, &code, 1) != 1) ::_exit(127);
+  }
+  ::_exit(0);
+}
+
+// An exec'd run: `reports` stays open across the exec, so that its end is the run's end.
+[[noreturn]] void exec_child(int reports, const std::filesystem::path& log,
+                             const std::vector<std::string>& argv) {
+  if (!redirect_output(log) || ::fcntl(reports, F_SETFD, 0) != 0) ::_exit(127);
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -197,7 +252,8 @@ std::string duration_text(double seconds) {
   return buffer;
 }
 
-// Blocks SIGCHLD for the lifetime of the object (so sigtimedwait can wait for children).
+// Blocks SIGCHLD for the lifetime of the object (the batch learns of its children's ends from
+// their pipes); the children get the mask from before.
 class ChildSignalBlock {
  public:
   ChildSignalBlock() {
@@ -362,16 +418,42 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
   // core of its own (lockstep_worker.hpp).
   const int cpus_per_run =
       std::max(1, runtime::cpus_of_this_process() / static_cast<int>(options.jobs));
+  const auto run_in_worker = [&](std::uint32_t index) {
+    const SweepRun& run = *to_run[index];
+    const std::filesystem::path dir = run_directory(options.out_dir, run.id);
+    if (!redirect_output(dir / "run.log")) return 127;
+    return run_here(sweep, run, dir, cpus_per_run);
+  };
+  std::vector<Process> idle;  // workers waiting for a run
+  const auto parent_fds = [&] {
+    std::vector<int> fds;
+    for (const Process& p : idle) fds.insert(fds.end(), {p.commands, p.reports});
+    for (const Child& c : running) fds.insert(fds.end(), {c.process.commands, c.process.reports});
+    return fds;
+  };
+  const auto end_process = [](const Process& p) {
+    if (p.commands >= 0) ::close(p.commands);
+    ::close(p.reports);
+  };
   while (next < to_run.size() || !running.empty()) {
     while (running.size() < options.jobs && next < to_run.size()) {
-      const SweepRun& run = *to_run[next++];
+      const auto index = static_cast<std::uint32_t>(next++);
+      const SweepRun& run = *to_run[index];
       const std::filesystem::path dir = run_directory(options.out_dir, run.id);
       std::filesystem::create_directories(dir);
       Child child;
       child.run = &run;
       if (options.executable.empty()) {
-        child.pid = spawn([&] { run_in_child(sweep, run, dir, cpus_per_run); }, dir / "run.log",
-                          block.previous());
+        if (idle.empty()) {
+          idle.push_back(
+              spawn([&](int commands, int reports) { work(commands, reports, run_in_worker); },
+                    true, parent_fds(), block.previous()));
+        }
+        child.process = idle.back();
+        idle.pop_back();
+        if (::write(child.process.commands, &index, sizeof index) != sizeof index)
+          throw std::runtime_error(std::string("batch: cannot reach a worker: ") +
+                                   std::strerror(errno));
       } else {
         std::vector<std::string> argv = {options.executable.string(),
                                          "batch-run",
@@ -384,44 +466,66 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
           argv.push_back("--set");
           argv.push_back(o);
         }
-        child.pid = spawn([&] { exec_child(argv); }, dir / "run.log", block.previous());
+        child.process = spawn([&](int, int reports) { exec_child(reports, dir / "run.log", argv); },
+                              false, parent_fds(), block.previous());
       }
+      ++child.process.runs;
       child.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                           std::chrono::duration<double>(timeout_s));
       running.push_back(child);
     }
-    // Sleep until a child ends, the nearest deadline or the next progress line.
+    // Sleep until a run ends, the nearest deadline or the next progress line.
     auto wake = Clock::now() + std::chrono::milliseconds(250);
     if (timeout_s > 0) {
       for (const auto& c : running) {
         if (!c.timed_out) wake = std::min(wake, c.deadline);
       }
     }
-    const auto wait = std::max(Clock::duration::zero(), wake - Clock::now());
-    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count();
-    timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
-    sigtimedwait(&block.set(), nullptr, &ts);
+    std::vector<pollfd> fds;
+    for (const Child& c : running) fds.push_back({c.process.reports, POLLIN, 0});
+    const auto wait_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::max(Clock::duration::zero(), wake - Clock::now()));
+    ::poll(fds.data(), fds.size(), static_cast<int>(wait_ms.count()) + 1);
     const Clock::time_point now = Clock::now();
-    for (auto it = running.begin(); it != running.end();) {
-      int wait_status = 0;
-      const pid_t r = ::waitpid(it->pid, &wait_status, WNOHANG);
-      if (r == 0) {
-        if (timeout_s > 0 && !it->timed_out && now >= it->deadline) {
-          ::kill(it->pid, SIGKILL);
-          it->timed_out = true;
+    std::vector<Child> still_running;
+    for (std::size_t i = 0; i < running.size(); ++i) {
+      Child& c = running[i];
+      if (fds[i].revents == 0) {
+        if (timeout_s > 0 && !c.timed_out && now >= c.deadline) {
+          ::kill(c.process.pid, SIGKILL);
+          c.timed_out = true;
         }
-        ++it;
+        still_running.push_back(c);
         continue;
       }
-      const std::filesystem::path dir = run_directory(options.out_dir, it->run->id);
-      record(*it->run, finished_child(*it, wait_status, timeout_s, dir));
+      unsigned char code = 0;
+      const bool reported = !c.timed_out && read_exactly(c.process.reports, &code, 1);
+      int wait_status = 0;
+      if (reported) {
+        wait_status = W_EXITCODE(code, 0);
+        if (c.process.runs < kRunsPerWorker) {
+          idle.push_back(c.process);
+        } else {
+          end_process(c.process);
+          ::waitpid(c.process.pid, nullptr, 0);
+        }
+      } else {
+        end_process(c.process);
+        ::waitpid(c.process.pid, &wait_status, 0);
+      }
+      const std::filesystem::path dir = run_directory(options.out_dir, c.run->id);
+      record(*c.run, finished_child(c, wait_status, timeout_s, dir));
       ++result.ran;
-      it = running.erase(it);
     }
+    running = std::move(still_running);
     if (options.progress && now - last_progress > std::chrono::milliseconds(250)) {
       print_progress(false);
       last_progress = now;
     }
+  }
+  for (const Process& p : idle) {
+    end_process(p);
+    ::waitpid(p.pid, nullptr, 0);
   }
   if (options.progress) print_progress(true);
 

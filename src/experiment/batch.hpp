@@ -2,15 +2,15 @@
 // Runs the runs of a sweep (experiment/sweep.hpp), each in its own child process, and records
 // one row per run in DIR/results.csv (experiment/results_table.hpp). docs/batch.md.
 //
-// Isolation: the parent (single-threaded) forks one child per run, which runs the scenario and
-// exits (or, with `executable`, execs the binary's hidden `batch-run` subcommand:
-// `EXE batch-run BASE --out DIR/runs/<id> --set k=v...`); the child's stdout and stderr go to
-// DIR/runs/<id>/run.log. Up to `jobs` children run at once. A child
-// that outlives the timeout is killed (status "timeout"); one killed by a signal gets status
-// "crashed_process" and the signal as reason; one that exits without a summary.json gets
-// "error" and the last line of its output; otherwise the row has the run's own status (ok, nan,
-// diverged, crashed, saturated) and metrics from its summary.json. Children die with the parent
-// (PR_SET_PDEATHSIG), so a killed batch leaves no run behind.
+// Isolation: the parent (single-threaded) forks up to `jobs` workers that each run one run after
+// another, told which over a pipe (at most 100, then a fresh fork takes over); or, with
+// `executable`, forks one child per run that execs the binary's hidden `batch-run` subcommand (`EXE
+// batch-run BASE --out DIR/runs/<id> --set k=v...`). A run's stdout and stderr go to
+// DIR/runs/<id>/run.log. A process whose run outlives the timeout is killed (status "timeout"); one
+// killed by a signal gets status "crashed_process" and the signal as reason; one that exits without
+// a summary.json gets "error" and the last line of its output; otherwise the row has the run's own
+// status (ok, nan, diverged, crashed, saturated) and metrics from its summary.json. Children die
+// with the parent (PR_SET_PDEATHSIG), so a killed batch leaves no run behind.
 //
 // DIR/batch.json records what the directory holds (sweep hash, shard, columns, run count); a
 // second batch into the same DIR must be a --resume of the same sweep and shard. --resume keeps
@@ -30,9 +30,9 @@ namespace aerowrench::experiment {
 
 struct BatchOptions {
   std::filesystem::path out_dir;  // required
-  // "" (default): each run is a fork of this (single-threaded) process that runs the scenario
-  // and exits. Else the aerowrench binary that each fork execs as `batch-run` (a fresh
-  // program per run, at the cost of its start, ~20 ms).
+  // "" (default): runs in workers, forks of this process (docs/batch.md). Else the aerowrench
+  // binary that a fork per run execs as `batch-run` (a fresh program per run, at the cost of
+  // its start, ~20 ms).
   std::filesystem::path executable;
   std::size_t jobs = 1;         // children at once, >= 1
   std::size_t shard_index = 1;  // 1-based: runs with index % shard_count == shard_index - 1
