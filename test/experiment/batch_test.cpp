@@ -159,6 +159,19 @@ TEST(Batch, JobsOneJobsTwoAndMergedShardsGiveTheSameResults) {
   std::filesystem::remove_all(dir);
 }
 
+// A worker runs at most 100 runs (batch.cpp kRunsPerWorker): the 101st and later go to a fresh
+// fork, and every run still gets its row.
+TEST(Batch, MoreRunsThanAWorkerTakesAllGetTheirRows) {
+  const auto dir = fresh_dir("many");
+  const auto sweep_file = write_sweep(dir, "repetitions: {count: 205, first_seed: 1}\n", 0.01);
+  std::string out;
+  ASSERT_EQ(run_cli({"batch", sweep_file, "--out", dir / "out", "--jobs", "2"}, &out), 0) << out;
+  const ResultsTable table = read_results(dir / "out" / "results.csv");
+  ASSERT_EQ(table.rows.size(), 205u);
+  for (const auto& row : table.rows) EXPECT_EQ(row[table.column("status")], "ok") << row[1];
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Batch, KillNineThenResumeRunsEachRunExactlyOnce) {
   const auto dir = fresh_dir("resume");
   const auto sweep_file = write_sweep(dir,
