@@ -61,9 +61,10 @@ FaultSpec sensor_fault(FaultKind kind, FaultSensor sensor, double start_s, doubl
 // bit-identical, which the freeze detector rightly flags: other kinds are not checked).
 void expect_no_event_before(const RunStatus& status, double start_s, FaultKind kind) {
   for (const FaultEvent& e : status.fault_events) {
-    if (e.kind == kind)
+    if (e.kind == kind) {
       EXPECT_GE(e.t_s, start_s - 1e-9) << "false alarm: " << to_string(e.kind) << " " << e.target
                                        << " at " << e.t_s << " s: " << e.message;
+    }
   }
 }
 

@@ -149,7 +149,9 @@ TEST(IdealFlight, ConstantForceOffsetIsRemovedByCompensationOrEqualsForceOverKp)
     // The estimator recovers the force either way (Corollary 1); only its use differs.
     EXPECT_LT((result.samples.back().response.wrench_estimate.head<3>() - force_I).norm(), 1e-6);
     // Without compensation the offset is what Remark 9 says (0.02, −0.012, 0.004 m), not 0.
-    if (!compensate) EXPECT_GT(offset.norm(), 0.02);
+    if (!compensate) {
+      EXPECT_GT(offset.norm(), 0.02);
+    }
   }
 }
 
