@@ -18,27 +18,19 @@
 
 #include "experiment/results_table.hpp"
 #include "experiment/sweep.hpp"
+#include "support/temp_files.hpp"
 
 namespace aerowrench::experiment {
 namespace {
 
-const std::filesystem::path kBase =
-    std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "experiments" / "paper" / "case_b_pendulum.yaml";
+using test_support::read_text;
 
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("aerowrench_batch_test_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return test_support::fresh_dir("batch_test", name);
 }
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+const std::filesystem::path kBase =
+    std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "experiments" / "paper" / "case_b_pendulum.yaml";
 
 // Short runs of case B: 2 s (the approach), metrics over it, no log.csv.
 std::filesystem::path write_sweep(const std::filesystem::path& dir, const std::string& axes,

@@ -16,26 +16,19 @@
 #include <iomanip>
 #include <sstream>
 
+#include "support/temp_files.hpp"
+
 namespace aerowrench::experiment {
 namespace {
 
-const std::filesystem::path kExperiments =
-    std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "experiments" / "manipulation";
+using test_support::read_text;
 
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("aerowrench_manipulation_test_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return test_support::fresh_dir("manipulation_test", name);
 }
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+const std::filesystem::path kExperiments =
+    std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "experiments" / "manipulation";
 
 void write_summary(const std::filesystem::path& dir, const nlohmann::json& j) {
   std::filesystem::create_directories(dir);

@@ -6,22 +6,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/temp_files.hpp"
+
 namespace aerowrench::experiment {
 namespace {
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("aerowrench_results_test_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using test_support::read_text;
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+std::filesystem::path fresh_dir(const std::string& name) {
+  return test_support::fresh_dir("results_test", name);
 }
 
 TEST(ResultsTable, CsvLinesRoundTripQuotesCommasAndLineBreaks) {

@@ -6,18 +6,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/temp_files.hpp"
+
 namespace aerowrench::experiment {
 namespace {
 
+using test_support::read_text;
+
 const std::filesystem::path kPaper =
     std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "experiments" / "paper";
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::filesystem::path fresh_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("aerowrench_runner_test_" + name);

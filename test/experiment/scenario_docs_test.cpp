@@ -15,9 +15,12 @@
 #include "experiment/runner.hpp"
 #include "experiment/scenario.hpp"
 #include "experiment/yaml_reader.hpp"
+#include "support/temp_files.hpp"
 
 namespace aerowrench::experiment {
 namespace {
+
+using test_support::read_text;
 
 const std::filesystem::path kSource(AEROWRENCH_SOURCE_DIR);
 const std::filesystem::path kDoc = kSource / "docs" / "scenario.md";
@@ -26,13 +29,6 @@ const std::filesystem::path kExampleFile = kSource / "experiments" / "paper" / "
 const std::string kMarker = "<!-- scenario-docs-example";
 // Keys of the example that are names chosen by the user, not parser keys.
 const std::set<std::string> kUserNames{"arm_joint_1", "arm_joint_2"};
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // The first ```yaml block after the marker.
 std::string example_block(const std::string& doc) {
