@@ -252,16 +252,23 @@ std::string duration_text(double seconds) {
   return buffer;
 }
 
-// Blocks SIGCHLD for the lifetime of the object (the batch learns of its children's ends from
-// their pipes); the children get the mask from before.
+// For the lifetime of the object: SIGCHLD blocked (the batch learns of its children's ends from
+// their pipes) and SIGPIPE ignored (a run sent to a worker that died since its last run fails
+// with EPIPE instead of killing the batch); the children get the mask from before.
 class ChildSignalBlock {
  public:
   ChildSignalBlock() {
     sigemptyset(&set_);
     sigaddset(&set_, SIGCHLD);
     pthread_sigmask(SIG_BLOCK, &set_, &previous_);
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &ignore, &previous_pipe_action_);
   }
-  ~ChildSignalBlock() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+  ~ChildSignalBlock() {
+    sigaction(SIGPIPE, &previous_pipe_action_, nullptr);
+    pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+  }
   ChildSignalBlock(const ChildSignalBlock&) = delete;
   ChildSignalBlock& operator=(const ChildSignalBlock&) = delete;
   const sigset_t& set() const { return set_; }
@@ -270,6 +277,7 @@ class ChildSignalBlock {
  private:
   sigset_t set_;
   sigset_t previous_;
+  struct sigaction previous_pipe_action_ {};
 };
 
 }  // namespace
@@ -444,16 +452,26 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
       Child child;
       child.run = &run;
       if (options.executable.empty()) {
-        if (idle.empty()) {
-          idle.push_back(
-              spawn([&](int commands, int reports) { work(commands, reports, run_in_worker); },
-                    true, parent_fds(), block.previous()));
+        for (;;) {
+          if (idle.empty()) {
+            idle.push_back(
+                spawn([&](int commands, int reports) { work(commands, reports, run_in_worker); },
+                      true, parent_fds(), block.previous()));
+          }
+          Process worker = idle.back();
+          idle.pop_back();
+          if (::write(worker.commands, &index, sizeof index) == sizeof index) {
+            child.process = worker;
+            break;
+          }
+          // It died since its last run (killed from outside, say): a fresh worker takes the run.
+          end_process(worker);
+          ::waitpid(worker.pid, nullptr, 0);
+          if (worker.runs == 0) {
+            throw std::runtime_error(std::string("batch: cannot reach a new worker: ") +
+                                     std::strerror(errno));
+          }
         }
-        child.process = idle.back();
-        idle.pop_back();
-        if (::write(child.process.commands, &index, sizeof index) != sizeof index)
-          throw std::runtime_error(std::string("batch: cannot reach a worker: ") +
-                                   std::strerror(errno));
       } else {
         std::vector<std::string> argv = {options.executable.string(),
                                          "batch-run",
