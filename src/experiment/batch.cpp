@@ -155,13 +155,13 @@ bool redirect_output(const std::filesystem::path& log) {
   return true;
 }
 
-// Forks a child with stdin from /dev/null, `child_mask` as its signal mask and death with the
-// parent, that closes `parent_fds` (the parent's ends of the other children's pipes: a copy
-// held here would hide their end) and runs `body(commands, reports)` (its ends of its two
-// pipes; commands is -1 without `with_commands`), which must not return. Called with SIGCHLD
-// blocked, from a single-threaded process (the batch parent starts no threads).
+// Forks a child with stdin from /dev/null, SIGPIPE's default action and death with the parent,
+// that closes `parent_fds` (the parent's ends of the other children's pipes: a copy held here
+// would hide their end) and runs `body(commands, reports)` (its ends of its two pipes; commands
+// is -1 without `with_commands`), which must not return. Called from a single-threaded process
+// (the batch parent starts no threads).
 Process spawn(const std::function<void(int, int)>& body, bool with_commands,
-              const std::vector<int>& parent_fds, const sigset_t& child_mask) {
+              const std::vector<int>& parent_fds) {
   int reports[2], commands[2] = {-1, -1};
   if (::pipe2(reports, O_CLOEXEC) != 0 || (with_commands && ::pipe2(commands, O_CLOEXEC) != 0))
     throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
@@ -177,7 +177,7 @@ Process spawn(const std::function<void(int, int)>& body, bool with_commands,
     ::close(reports[0]);
     if (with_commands) ::close(commands[1]);
     if (in >= 0) ::dup2(in, STDIN_FILENO);
-    ::sigprocmask(SIG_SETMASK, &child_mask, nullptr);
+    ::signal(SIGPIPE, SIG_DFL);
     body(commands[0], reports[1]);
     ::_exit(127);
   }
@@ -252,32 +252,21 @@ std::string duration_text(double seconds) {
   return buffer;
 }
 
-// For the lifetime of the object: SIGCHLD blocked (the batch learns of its children's ends from
-// their pipes) and SIGPIPE ignored (a run sent to a worker that died since its last run fails
-// with EPIPE instead of killing the batch); the children get the mask from before.
-class ChildSignalBlock {
+// Ignores SIGPIPE for the lifetime of the object: a run sent to a worker that died since its
+// last run then fails with EPIPE instead of killing the batch.
+class SigpipeIgnored {
  public:
-  ChildSignalBlock() {
-    sigemptyset(&set_);
-    sigaddset(&set_, SIGCHLD);
-    pthread_sigmask(SIG_BLOCK, &set_, &previous_);
+  SigpipeIgnored() {
     struct sigaction ignore {};
     ignore.sa_handler = SIG_IGN;
-    sigaction(SIGPIPE, &ignore, &previous_pipe_action_);
+    sigaction(SIGPIPE, &ignore, &previous_);
   }
-  ~ChildSignalBlock() {
-    sigaction(SIGPIPE, &previous_pipe_action_, nullptr);
-    pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
-  }
-  ChildSignalBlock(const ChildSignalBlock&) = delete;
-  ChildSignalBlock& operator=(const ChildSignalBlock&) = delete;
-  const sigset_t& set() const { return set_; }
-  const sigset_t& previous() const { return previous_; }
+  ~SigpipeIgnored() { sigaction(SIGPIPE, &previous_, nullptr); }
+  SigpipeIgnored(const SigpipeIgnored&) = delete;
+  SigpipeIgnored& operator=(const SigpipeIgnored&) = delete;
 
  private:
-  sigset_t set_;
-  sigset_t previous_;
-  struct sigaction previous_pipe_action_ {};
+  struct sigaction previous_ {};
 };
 
 }  // namespace
@@ -404,7 +393,7 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
     }
   }
 
-  ChildSignalBlock block;
+  const SigpipeIgnored sigpipe_ignored;
   std::vector<Child> running;
   std::size_t next = 0;
   const Clock::time_point start = Clock::now();
@@ -439,9 +428,31 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
     for (const Child& c : running) fds.insert(fds.end(), {c.process.commands, c.process.reports});
     return fds;
   };
-  const auto end_process = [](const Process& p) {
+  // Closes the parent's ends of `p`'s pipes and waits for it to end (a worker reads the end of
+  // its commands and exits).
+  const auto retire = [](const Process& p, int* wait_status) {
     if (p.commands >= 0) ::close(p.commands);
     ::close(p.reports);
+    ::waitpid(p.pid, wait_status, 0);
+  };
+  // An idle worker (a fresh one if none) that has been sent run `index`. One that died since
+  // its last run (killed from outside, say) fails the write and a fresh one takes the run.
+  const auto hand_to_worker = [&](std::uint32_t index) {
+    for (;;) {
+      if (idle.empty()) {
+        idle.push_back(
+            spawn([&](int commands, int reports) { work(commands, reports, run_in_worker); }, true,
+                  parent_fds()));
+      }
+      const Process worker = idle.back();
+      idle.pop_back();
+      if (::write(worker.commands, &index, sizeof index) == sizeof index) return worker;
+      retire(worker, nullptr);
+      if (worker.runs == 0) {
+        throw std::runtime_error(std::string("batch: cannot reach a new worker: ") +
+                                 std::strerror(errno));
+      }
+    }
   };
   while (next < to_run.size() || !running.empty()) {
     while (running.size() < options.jobs && next < to_run.size()) {
@@ -452,26 +463,7 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
       Child child;
       child.run = &run;
       if (options.executable.empty()) {
-        for (;;) {
-          if (idle.empty()) {
-            idle.push_back(
-                spawn([&](int commands, int reports) { work(commands, reports, run_in_worker); },
-                      true, parent_fds(), block.previous()));
-          }
-          Process worker = idle.back();
-          idle.pop_back();
-          if (::write(worker.commands, &index, sizeof index) == sizeof index) {
-            child.process = worker;
-            break;
-          }
-          // It died since its last run (killed from outside, say): a fresh worker takes the run.
-          end_process(worker);
-          ::waitpid(worker.pid, nullptr, 0);
-          if (worker.runs == 0) {
-            throw std::runtime_error(std::string("batch: cannot reach a new worker: ") +
-                                     std::strerror(errno));
-          }
-        }
+        child.process = hand_to_worker(index);
       } else {
         std::vector<std::string> argv = {options.executable.string(),
                                          "batch-run",
@@ -485,7 +477,7 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
           argv.push_back(o);
         }
         child.process = spawn([&](int, int reports) { exec_child(reports, dir / "run.log", argv); },
-                              false, parent_fds(), block.previous());
+                              false, parent_fds());
       }
       ++child.process.runs;
       child.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -524,12 +516,10 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
         if (c.process.runs < kRunsPerWorker) {
           idle.push_back(c.process);
         } else {
-          end_process(c.process);
-          ::waitpid(c.process.pid, nullptr, 0);
+          retire(c.process, nullptr);
         }
       } else {
-        end_process(c.process);
-        ::waitpid(c.process.pid, &wait_status, 0);
+        retire(c.process, &wait_status);
       }
       const std::filesystem::path dir = run_directory(options.out_dir, c.run->id);
       record(*c.run, finished_child(c, wait_status, timeout_s, dir));
@@ -541,10 +531,7 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
       last_progress = now;
     }
   }
-  for (const Process& p : idle) {
-    end_process(p);
-    ::waitpid(p.pid, nullptr, 0);
-  }
+  for (const Process& p : idle) retire(p, nullptr);
   if (options.progress) print_progress(true);
 
   // Sorted by run index, so the file does not depend on the order the runs finished in.

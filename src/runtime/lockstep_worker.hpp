@@ -202,13 +202,13 @@ class LockstepWorker {
     turn_.store_and_notify((even_turn + 2U) & static_cast<std::uint32_t>(kCountMask << 1));
   }
 
-  // Spins until `ready()` or for `budget` of wall time; true if ready.
+  // Spins until `ready()` or for `budget` of wall time.
   template <class Ready>
-  static bool spin_until(Ready ready, std::chrono::microseconds budget) {
+  static void spin_until(Ready ready, std::chrono::microseconds budget) {
     const auto deadline = std::chrono::steady_clock::now() + budget;
     for (int i = 1;; ++i) {
-      if (ready()) return true;
-      if (i % 32 == 0 && std::chrono::steady_clock::now() >= deadline) return false;
+      if (ready()) return;
+      if (i % 32 == 0 && std::chrono::steady_clock::now() >= deadline) return;
       detail::cpu_relax();
     }
   }
