@@ -23,7 +23,7 @@
 //           a control period per 250 µs the hand-off costs what a spin costs; slower, the worker
 //           sleeps and nothing spins for long.
 //           With fewer than 2 CPUs for the run (`cpus`: a one-CPU affinity mask, or a batch with
-//           a job per core), the worker is never woken and the sim thread runs every step at
+//           a job per core), no worker thread is started and the sim thread runs every step at
 //           once: two threads on one core can only add context switches.
 //
 // Measurement (bench/co_simulation_bench.cpp, case B end-to-end, 39.85 s simulated, idle 2-core
@@ -87,7 +87,7 @@ class LockstepWorker {
   // `depth` = how many requests may be in flight (compute delay + 1). `spin_iterations` bounds
   // the spin phases of kHybrid (about 30 ns each with pause on this VM's AMD EPYC: 200 ≈ 6 µs,
   // about one physics step). `cpus`: the CPUs the sim thread and the worker may count on; below
-  // 2, kHybrid never wakes the worker.
+  // 2, kHybrid starts no worker thread.
   LockstepWorker(Step step, HandoffMode mode, int depth, int spin_iterations = 200, int cpus = 2)
       : step_(std::move(step)),
         mode_(mode),
@@ -96,13 +96,16 @@ class LockstepWorker {
         requests_(static_cast<std::size_t>(depth)),
         responses_(static_cast<std::size_t>(depth)) {
     if (depth < 1) throw std::invalid_argument("LockstepWorker depth must be >= 1");
-    thread_ = std::thread([this] { run(); });
+    // With one CPU no worker thread: a sleeping one could still take a step (a wait that
+    // returns early sees a new request) and would only ever cost a context switch.
+    if (!steal_only_) thread_ = std::thread([this] { run(); });
   }
 
   LockstepWorker(const LockstepWorker&) = delete;
   LockstepWorker& operator=(const LockstepWorker&) = delete;
 
   ~LockstepWorker() {
+    if (!thread_.joinable()) return;
     stop_.store(true, std::memory_order_release);
     ring(static_cast<std::uint32_t>(((submitted_count_ + 1) & kCountMask) << 1));
     thread_.join();

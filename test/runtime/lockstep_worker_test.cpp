@@ -79,8 +79,8 @@ INSTANTIATE_TEST_SUITE_P(AllModes, LockstepWorkerModes,
                                            HandoffMode::kHybrid),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
-// With one CPU a second thread can only add context switches: the hybrid hand-off never wakes
-// the worker, and every step runs on the sim thread, in order.
+// With one CPU a second thread can only add context switches: the hybrid hand-off starts no
+// worker thread, and every step runs on the sim thread, in order.
 TEST(LockstepWorker, HybridOnOneCpuRunsEveryStepOnTheSimThread) {
   for (int delay : {0, 2}) {
     int on_caller = 0;
