@@ -22,8 +22,9 @@ nominal:
 
 world:
   # 20 contact-solver iterations instead of 50: the friction grasp still holds (box drift in
-  # the palm 0.7 mm, `aerowrench manipulation` checks it) at ~1.25x the speed; with 10 the
-  # drift reaches 3.5 cm in test/experiment/manipulation_test.cpp.
+  # the palm 2.8 mm, `aerowrench manipulation` checks it) at ~1.25x the speed; with 10 the
+  # drift reaches 3.5 cm in test/experiment/manipulation_test.cpp. The box sleeps while it
+  # rests on a table (sleep_speed_mps), and the fingers wake it.
   solver_iterations: 20
 
 objects:

@@ -168,10 +168,12 @@ int SceneObjects::add(const SceneObjectSpec& spec) {
   info.m_rollingFriction = spec.rolling_friction;
   info.m_spinningFriction = spec.spinning_friction;
   info.m_restitution = spec.restitution >= 0.0 ? spec.restitution : settings.contact_restitution;
-  info.m_linearSleepingThreshold = 0.0;
-  info.m_angularSleepingThreshold = 0.0;
+  info.m_linearSleepingThreshold = settings.sleep_speed_mps;
+  info.m_angularSleepingThreshold = settings.sleep_angular_speed_radps;
   o.body = std::make_unique<btRigidBody>(info);
-  o.body->setActivationState(DISABLE_DEACTIVATION);
+  // No DISABLE_DEACTIVATION: a fixture keeps the ISLAND_SLEEPING state addRigidBody gives it,
+  // so that a sleeping object on it is not tested against it, and a free object sleeps by the
+  // thresholds (a zero threshold is never undercut).
   if (fixture) {
     o.body->setCollisionFlags(o.body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
     world_.bullet_world().addRigidBody(
@@ -222,6 +224,10 @@ SceneObjects::Object& SceneObjects::object(int i) {
 
 Eigen::Isometry3d SceneObjects::pose_W(int i) const {
   return to_eigen(object(i).body->getWorldTransform());
+}
+
+bool SceneObjects::is_asleep(int i) const {
+  return object(i).body->getActivationState() == ISLAND_SLEEPING && !is_static(i);
 }
 
 Eigen::Vector3d SceneObjects::linear_velocity_W(int i) const {

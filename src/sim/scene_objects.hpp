@@ -21,9 +21,10 @@
 // 60.1 µs vs 66.5 µs. Contacts dominate: held with 10 solver iterations 23.6 µs (still held);
 // attached (fixed constraint, fingers open) 21.3 µs.
 //
-// Settings, against Bullet's defaults: damping 0 (Bullet 0), sleeping off (Bullet lets a body
-// at rest fall asleep, and a sleeping object would ignore a finger closing on it:
-// DISABLE_DEACTIVATION), friction from the spec (Bullet 0.5; default WorldSettings::
+// Settings, against Bullet's defaults: damping 0 (Bullet 0), sleeping below
+// WorldSettings::sleep_speed_mps and sleep_angular_speed_radps for 2 s (Bullet 0.8 m/s and
+// 1 rad/s; a finger or another moving body touching a sleeping object wakes it in the step of
+// contact, contact_island_world.hpp), friction from the spec (Bullet 0.5; default WorldSettings::
 // contact_friction, combined by product with the other side), rolling and spinning friction 0
 // unless given, restitution 0 unless given, collision margin WorldSettings::collision_margin_m
 // (Bullet 0.04 m), continuous collision detection optional (for small fast objects: motion
@@ -84,6 +85,8 @@ class SceneObjects {
   int index(std::string_view name) const;
   const SceneObjectSpec& spec(int i) const { return object(i).spec; }
   bool is_static(int i) const { return object(i).spec.mass_kg == 0.0; }
+  // A free object at rest that Bullet has stopped solving (WorldSettings::sleep_speed_mps).
+  bool is_asleep(int i) const;
   double mass_kg(int i) const { return object(i).spec.mass_kg; }
 
   Eigen::Isometry3d pose_W(int i) const;                  // X_WO

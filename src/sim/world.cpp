@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "sim/bullet_conversions.hpp"
+#include "sim/contact_island_world.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -135,7 +136,7 @@ World::World(const WorldSettings& settings) : settings_(settings) {
   pair_filter_ = std::make_unique<PairFilter>();
   broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(pair_filter_.get());
   solver_ = std::make_unique<btMultiBodyConstraintSolver>();
-  dynamics_world_ = std::make_unique<btMultiBodyDynamicsWorld>(
+  dynamics_world_ = std::make_unique<ContactIslandWorld>(
       dispatcher_.get(), broadphase_.get(), solver_.get(), collision_configuration_.get());
   dynamics_world_->setGravity(to_bullet(settings_.gravity_W));
   btContactSolverInfo& info = dynamics_world_->getSolverInfo();
@@ -151,6 +152,9 @@ World::World(const WorldSettings& settings) : settings_(settings) {
     ground_->setCollisionFlags(ground_->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
     ground_->setFriction(settings_.contact_friction);
     ground_->setRestitution(settings_.contact_restitution);
+    // Static, as Bullet marks a static rigid body: a sleeping object on the ground is then not
+    // tested against it (the dispatcher skips pairs of two inactive objects).
+    ground_->setActivationState(ISLAND_SLEEPING);
     dynamics_world_->addCollisionObject(
         ground_.get(), btBroadphaseProxy::StaticFilter,
         btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);

@@ -38,6 +38,12 @@ void WorldSettings::validate() const {
   if (!(contact_restitution >= 0.0 && contact_restitution <= 1.0)) {
     reject("contact_restitution", contact_restitution, "a value in [0, 1]");
   }
+  if (!(sleep_speed_mps >= 0.0) || !std::isfinite(sleep_speed_mps)) {
+    reject("sleep_speed_mps", sleep_speed_mps, "a finite value >= 0 m/s");
+  }
+  if (!(sleep_angular_speed_radps >= 0.0) || !std::isfinite(sleep_angular_speed_radps)) {
+    reject("sleep_angular_speed_radps", sleep_angular_speed_radps, "a finite value >= 0 rad/s");
+  }
   if (!(collision_margin_m > 0.0 && collision_margin_m <= 0.1)) {
     reject("collision_margin_m", collision_margin_m, "a value in (0, 0.1] m");
   }

@@ -14,9 +14,14 @@
 //  - Velocity clamp (setMaxCoordinateVelocity): 100 → 1e4. Bullet clips every base and joint
 //    velocity coordinate to it each step; 100 rad/s is within reach of a spinning part or a
 //    light finger in a collision, 1e4 is out of reach of this project's robots.
-//  - Sleeping (canSleep, activation state): off. A multibody that falls asleep ignores
-//    addBaseForce/addJointTorque — a hovering vehicle at rest on the ground would never take
-//    off. Robot builds with canSleep = false and every collider DISABLE_DEACTIVATION.
+//  - Sleeping (canSleep, activation state): off for robots. A multibody that falls asleep
+//    ignores addBaseForce/addJointTorque — a hovering vehicle at rest on the ground would never
+//    take off. Robot builds with canSleep = false and every collider DISABLE_DEACTIVATION.
+//    Free scene objects sleep as in Bullet (0.8 m/s, 1 rad/s → sleep_speed_mps,
+//    sleep_angular_speed_radps): one that has moved slower than both for 2 s (Bullet's
+//    gDeactivationTime, left as it is) stops and is no longer solved until something touches
+//    it. Islands join bodies in contact, not bodies that are merely near
+//    (contact_island_world.hpp), so a box resting on a table under the hovering arm sleeps.
 //  - Joint damping/friction: Bullet stores URDF <dynamics> but never applies it; Robot applies
 //    it as joint torques (robot.hpp).
 //  - Gyroscopic term: on (Bullet's default, kept): without it angular momentum drifts ~30%.
@@ -62,6 +67,12 @@ struct WorldSettings {
   double collision_margin_m = 0.001;
   // A static ground plane z = 0 (normal +z), with contact_friction and contact_restitution.
   bool ground_plane = true;
+  // A free scene object that moves slower than both for 2 s falls asleep: it stops (velocity
+  // set to zero) and its contacts are not solved until a moving body touches it [m/s, rad/s],
+  // >= 0; 0 = never. Bullet's 0.8 m/s and 1 rad/s would stop a slowly sliding object; these
+  // are below the creep of a box resting under 20 solver iterations (~1e-7 m/s).
+  double sleep_speed_mps = 0.01;
+  double sleep_angular_speed_radps = 0.05;
 
   // Throws std::invalid_argument naming the field, its value and the allowed range, e.g.
   // "world.solver_iterations = 0: expected >= 1".

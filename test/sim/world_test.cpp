@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sim/ground_contact.hpp"
@@ -83,6 +84,14 @@ TEST(World, RejectsBadSettingsAndSteps) {
   WorldSettings settings;
   settings.solver_iterations = 0;
   EXPECT_THROW(World{settings}, std::invalid_argument);
+  settings = WorldSettings{};
+  settings.sleep_speed_mps = -0.01;
+  try {
+    World{settings};
+    ADD_FAILURE() << "a negative sleep_speed_mps was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sleep_speed_mps = -0.01"), std::string::npos) << e.what();
+  }
   World world;
   EXPECT_THROW(world.step(0.0), std::invalid_argument);
   EXPECT_THROW(world.step(-1e-3), std::invalid_argument);
