@@ -99,9 +99,9 @@ const GraspStatus& GraspMonitor::update(double dt_s) {
   }
   const Eigen::Isometry3d X_WT = robot_.link_pose_W(tool_);
   const Eigen::Vector3d p_WO = objects_.pose_W(object_).translation();
+  const LinkVelocity tool_velocity = robot_.link_velocity_W(tool_);
   const Eigen::Vector3d v_gripper =
-      robot_.link_linear_velocity_W(tool_) +
-      robot_.link_angular_velocity_W(tool_).cross(p_WO - X_WT.translation());
+      tool_velocity.v_W_mps + tool_velocity.w_W_radps.cross(p_WO - X_WT.translation());
   const Eigen::Vector3d v_object = objects_.linear_velocity_W(object_);
   status_.relative_speed_mps = (v_object - v_gripper).norm();
   status_.p_object_T_m = X_WT.inverse() * p_WO;

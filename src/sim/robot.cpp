@@ -474,7 +474,7 @@ std::vector<Eigen::Isometry3d> Robot::link_poses_W() const {
   return X_WL;
 }
 
-Eigen::Vector3d Robot::link_angular_velocity_W(int link) const {
+LinkVelocity Robot::link_velocity_W(int link) const {
   check_link(link);
   const int n = multibody_->getNumLinks();
   btAlignedObjectArray<btVector3> omega, vel;
@@ -483,22 +483,18 @@ Eigen::Vector3d Robot::link_angular_velocity_W(int link) const {
   multibody_->compTreeLinkVelocities(&omega[0], &vel[0]);  // in each body's COM frame
   const int body = body_of_link_[static_cast<std::size_t>(link)] + 1;
   const btTransform& X_WC = body_pose_W(*multibody_, static_cast<std::size_t>(body));
-  return to_eigen(X_WC.getBasis() * omega[body]);
-}
-
-Eigen::Vector3d Robot::link_linear_velocity_W(int link) const {
-  check_link(link);
-  const int n = multibody_->getNumLinks();
-  btAlignedObjectArray<btVector3> omega, vel;
-  omega.resize(n + 1);
-  vel.resize(n + 1);
-  multibody_->compTreeLinkVelocities(&omega[0], &vel[0]);
-  const int body = body_of_link_[static_cast<std::size_t>(link)] + 1;
-  const btTransform& X_WC = body_pose_W(*multibody_, static_cast<std::size_t>(body));
   const Eigen::Vector3d w = to_eigen(X_WC.getBasis() * omega[body]);
   const Eigen::Vector3d v_c = to_eigen(X_WC.getBasis() * vel[body]);
   const Eigen::Isometry3d X_WL = compose(X_WC, X_CL_[static_cast<std::size_t>(link)]);
-  return v_c + w.cross(X_WL.translation() - to_eigen(X_WC.getOrigin()));
+  return {v_c + w.cross(X_WL.translation() - to_eigen(X_WC.getOrigin())), w};
+}
+
+Eigen::Vector3d Robot::link_angular_velocity_W(int link) const {
+  return link_velocity_W(link).w_W_radps;
+}
+
+Eigen::Vector3d Robot::link_linear_velocity_W(int link) const {
+  return link_velocity_W(link).v_W_mps;
 }
 
 double Robot::joint_position(int joint) const {

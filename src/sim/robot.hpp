@@ -50,6 +50,12 @@ class btCollisionShape;
 
 namespace aerowrench::sim {
 
+// Velocity of a URDF link frame in the world frame W.
+struct LinkVelocity {
+  Eigen::Vector3d v_W_mps;    // of the link frame origin [m/s]
+  Eigen::Vector3d w_W_radps;  // [rad/s]
+};
+
 struct RobotOptions {
   // false: a free-flying base (a vehicle). true: the root link is welded to the world at X_WB
   // (a static fixture such as a table; its meshes become static triangle meshes).
@@ -119,6 +125,7 @@ class Robot {
   std::vector<Eigen::Isometry3d> link_poses_W() const;      // all links, one pass
   Eigen::Vector3d link_linear_velocity_W(int link) const;   // of the link frame origin [m/s]
   Eigen::Vector3d link_angular_velocity_W(int link) const;  // [rad/s]
+  LinkVelocity link_velocity_W(int link) const;             // both from one pass over the tree
 
   double joint_position(int joint) const;
   double joint_position(std::string_view joint_name) const;
