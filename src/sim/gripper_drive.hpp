@@ -22,9 +22,14 @@
 // integral saturates and each finger presses with exactly F. Differential mode (the gear, not
 // current-limited), d = x₀ − x₁:  f_d = k_g·d + b_g·ḋ;  f₀ = f_c − f_d, f₁ = f_c + f_d. Without
 // it two force-controlled fingers and a held object could drift sideways together (a neutral
-// mode). Explicit stability needs b·dt < 2m, k_i·dt² < 4m, b_g·dt < m, k_g·dt² < 2m (m the
-// finger's effective mass): the defaults hold for m > 4 g at dt = 1 ms; for m = 8 g the common
-// mode has ζ = b/(2√(k_i m)) = 1, the differential mode ζ = b_g/√(2 k_g m) = 0.71.
+// mode). Explicit stability of the common mode needs b·dt < 2m, k_i·dt² < 4m (m the finger's
+// effective mass): the defaults hold for m > 4 g at dt = 1 ms, with ζ = b/(2√(k_i m)) = 1 at
+// m = 8 g. The differential mode obeys d̈ = −(2/m_d)(k_g·d + b_g·ḋ), m_d its effective mass:
+// 8 g for free fingers, 5.1–7.2 g on pelican_arm depending on the arm's pose (the fingers'
+// reactions turn the light wrist). Bullet's step (velocity first, then position with the new
+// velocity) is stable iff m_d > dt·b_g + dt²·k_g/2 — 3 g with the defaults, ζ = b_g/√(2 k_g m_d)
+// = 0.35 at 8 g, 0.44 at 5.1 g. (b_g = 4 N s/m needed m_d > 5 g: in flight the open fingers'
+// differential mode grew ×1.1 per step whenever they were off their joint limit.)
 
 #include <Eigen/Core>
 #include <string>
@@ -38,15 +43,15 @@ namespace aerowrench::sim {
 struct GripperDriveParams {
   // Exactly two prismatic joints, positive opening.
   std::vector<std::string> finger_joints = {"finger_left_joint", "finger_right_joint"};
-  double max_force_N = 10.0;           // current limit per finger [N], > 0
-  double closing_speed_mps = 0.05;     // free closing speed [m/s], > 0
-  double opening_speed_mps = 0.1;      // free opening speed [m/s], > 0
-  double open_position_m = 0.03;       // finger position when open [m]
+  double max_force_N = 10.0;        // current limit per finger [N], > 0
+  double closing_speed_mps = 0.05;  // free closing speed [m/s], > 0
+  double opening_speed_mps = 0.1;   // free opening speed [m/s], > 0
+  double open_position_m = 0.03;  // finger position when open [m]
   double open_gain_per_s = 20.0;       // k_open [1/s], > 0
   double velocity_gain_Nspm = 8.0;     // b [N s/m], > 0
   double integral_gain_Npm = 2000.0;   // k_i [N/m], > 0
   double gear_stiffness_Npm = 2000.0;  // k_g [N/m], > 0
-  double gear_damping_Nspm = 4.0;      // b_g [N s/m], > 0
+  double gear_damping_Nspm = 2.0;      // b_g [N s/m], > 0 (see the stability bound above)
 
   void validate(std::string_view prefix = "gripper") const;  // throws std::invalid_argument
 };

@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 
 #include "sim/world.hpp"
 
@@ -63,7 +65,7 @@ TEST(GripperDrive, ClosesAtSpeedPressesWithTheForceAndOpens) {
   EXPECT_NEAR(rig.drive.applied_forces().sum(), -20.0, 1e-3);
   rig.drive.open();
   for (int k = 0; k < 1500; ++k) rig.step();
-  EXPECT_NEAR(rig.left(), 0.03, 5e-4);
+  EXPECT_NEAR(rig.left(), GripperDriveParams{}.open_position_m, 5e-4);
   EXPECT_NEAR(rig.left_velocity(), 0.0, 1e-3);
 }
 
@@ -75,6 +77,53 @@ TEST(GripperDrive, RejectsBadInput) {
   params = {};
   params.finger_joints = {"arm_joint_1", "finger_left_joint"};
   EXPECT_THROW(GripperDrive(rig.robot, params), std::invalid_argument);
+}
+
+// The differential mode at the arm pose where it is lightest (the fold of pick_and_place, wrist
+// bent back): its effective mass m_d (measured with a unit force pair), the stability bound of
+// the header, and a 2 cm/s kick of ḋ decaying to nothing within 60 steps without ever growing
+// (b_g = 4 N s/m: |λ| = 0.93 per step, ḋ still 2e-4 m/s after 60 steps).
+TEST(GripperDrive, DifferentialModeIsDampedAtTheLightestArmPose) {
+  WorldSettings no_gravity;
+  no_gravity.gravity_W.setZero();
+  World world(no_gravity);
+  Robot& robot = world.load_robot(
+      std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "urdf/pelican_arm.urdf", Rig::fixed_at_1m());
+  const Eigen::Vector3d q_fold(0.0, 0.16, -1.635);  // [rad]
+  for (int j = 0; j < 3; ++j) {
+    robot.set_joint_position(robot.joint_index("arm_joint_" + std::to_string(j + 1)), q_fold[j]);
+  }
+  const int left = robot.joint_index("finger_left_joint");
+  const int right = robot.joint_index("finger_right_joint");
+  auto differential_velocity = [&] {
+    return robot.joint_velocity(left) - robot.joint_velocity(right);
+  };
+  for (int j : {left, right}) robot.set_joint_position(j, 0.02);
+  robot.apply_joint_torque(left, 1.0);
+  robot.apply_joint_torque(right, -1.0);
+  world.step(kDt);
+  const double m_d = 2.0 * kDt / differential_velocity();  // d̈ = 2 f / m_d [kg]
+  EXPECT_GT(m_d, 0.004);
+  EXPECT_LT(m_d, 0.008);
+  GripperDriveParams params;
+  params.open_position_m = 0.02;  // held open away from the limits (0 and 0.03 m)
+  EXPECT_GT(m_d, 1.5 * (kDt * params.gear_damping_Nspm + kDt * kDt * params.gear_stiffness_Npm / 2))
+      << "m_d = " << m_d << " kg";
+  GripperDrive drive(robot, params);
+  for (int j : {left, right}) {
+    robot.set_joint_position(j, 0.02);
+    robot.set_joint_velocity(j, 0.0);
+  }
+  robot.set_joint_velocity(left, 0.01);
+  robot.set_joint_velocity(right, -0.01);
+  const double kick = differential_velocity();
+  for (int k = 0; k < 60; ++k) {
+    drive.apply(robot, kDt);
+    world.step(kDt);
+    ASSERT_LE(std::abs(differential_velocity()), std::abs(kick)) << "step " << k;
+  }
+  EXPECT_LT(std::abs(differential_velocity()), 1e-6);
+  EXPECT_LT(std::abs(robot.joint_position(left) - robot.joint_position(right)), 1e-5);
 }
 
 }  // namespace
