@@ -21,11 +21,14 @@ nominal:
   inertia_diagonal_kgm2: [0.015, 0.015, 0.006]
 
 world:
-  # 20 contact-solver iterations instead of 50: the friction grasp still holds (box drift in
-  # the palm 2.8 mm, `aerowrench manipulation` checks it) at ~1.25x the speed; with 10 the
-  # drift reaches 3.5 cm in test/experiment/manipulation_test.cpp. The box sleeps while it
-  # rests on a table (sleep_speed_mps), and the fingers wake it.
-  solver_iterations: 20
+  # 10 contact-solver iterations instead of 50: with friction anchors (world.friction_anchors,
+  # on by default) the friction grasp holds at 5, 10 and 20 (box drift in the palm 0.1–2.7 mm
+  # for six box positions within 2 mm of this one; `aerowrench manipulation` and
+  # test/experiment/manipulation_test.cpp check it), at 1.1x the speed of 20 and 1.7x that of
+  # 50. (At 50 one of the six, x + 2 mm, pivots 3.1 cm in the palm as it is lifted: the palm
+  # rests on the box's top edge during before_grasp and one finger closes on an edge.) The box
+  # sleeps while it rests on a table (sleep_speed_mps), and the fingers wake it.
+  solver_iterations: 10
 
 objects:
   - {name: table_a, shape: box, size_m: [0.3, 0.3, 0.7], mass_kg: 0.0, position_m: [0.22, 0.0, 0.35]}

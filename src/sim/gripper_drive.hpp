@@ -46,7 +46,9 @@ struct GripperDriveParams {
   double max_force_N = 10.0;        // current limit per finger [N], > 0
   double closing_speed_mps = 0.05;  // free closing speed [m/s], > 0
   double opening_speed_mps = 0.1;   // free opening speed [m/s], > 0
-  double open_position_m = 0.03;  // finger position when open [m]
+  // Finger position when open [m]: 1 mm inside the shipped fingers' 0.03 m limit, so that the
+  // open fingers are not held by (and Bullet builds no rows for) their limit constraints.
+  double open_position_m = 0.029;
   double open_gain_per_s = 20.0;       // k_open [1/s], > 0
   double velocity_gain_Nspm = 8.0;     // b [N s/m], > 0
   double integral_gain_Npm = 2000.0;   // k_i [N/m], > 0

@@ -180,6 +180,10 @@ int SceneObjects::add(const SceneObjectSpec& spec) {
         o.body.get(), btBroadphaseProxy::StaticFilter,
         btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
   } else {
+    if (settings.friction_anchors) {
+      o.body->setCollisionFlags(o.body->getCollisionFlags() |
+                                btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    }
     o.body->setLinearVelocity(to_bullet(spec.v_WO_mps));
     o.body->setAngularVelocity(to_bullet(spec.w_WO_radps));
     if (spec.continuous_collision) {

@@ -42,6 +42,31 @@ double mean_f_hat_z(const std::vector<runtime::LogRow>& rows, double begin_s, do
   return n > 0 ? sum / n : std::nan("");
 }
 
+// Runs scenario `s` with its task sequence cut after the carry, hovering at its start point;
+// the log rows go to `rows` unless it is null.
+runtime::RunStatus run_to_the_end_of_the_carry(Scenario s, std::vector<runtime::LogRow>* rows) {
+  std::size_t carry_end = 0;
+  for (std::size_t i = 0; i < s.sim.tasks.size(); ++i) {
+    if (s.sim.tasks[i].name == "carry") carry_end = i + 1;
+  }
+  if (carry_end == 0) throw std::runtime_error("no task named carry");
+  s.sim.tasks.resize(carry_end);
+  s.sim.controller_thread = false;
+  runtime::CoSimulation sim(s.sim, build_disturbances(s.disturbances, s.seed),
+                            build_sensor(s.sensors, s.seed));
+  const Eigen::Vector3d p0 = s.sim.initial_position_W_m;
+  return sim.run(
+      40.0,
+      [&](double) {
+        runtime::ReferenceWorld r;
+        r.p_W_m = p0;
+        return r;
+      },
+      [&](const runtime::LogRow& row) {
+        if (rows) rows->push_back(row);
+      });
+}
+
 std::string error_of(const std::string& text) {
   try {
     parse_scenario(text, kFile);
@@ -91,27 +116,9 @@ sequencer: {arm_kp_scale: 10.0}
 }
 
 TEST(Manipulation, GraspHoldsThroughTheCarryAndTheEstimateSeesTheWeight) {
-  Scenario s = load_scenario(kFile);
-  int carry_index = -1;
-  for (std::size_t i = 0; i < s.sim.tasks.size(); ++i) {
-    if (s.sim.tasks[i].name == "carry") carry_index = static_cast<int>(i);
-  }
-  ASSERT_GE(carry_index, 0);
-  s.sim.tasks.resize(static_cast<std::size_t>(carry_index) + 1);  // end with the carry
-  s.sim.controller_thread = false;
-  runtime::CoSimulation sim(s.sim, build_disturbances(s.disturbances, s.seed),
-                            build_sensor(s.sensors, s.seed));
   std::vector<runtime::LogRow> rows;
-  const Eigen::Vector3d p0 = s.sim.initial_position_W_m;
+  const runtime::RunStatus status = run_to_the_end_of_the_carry(load_scenario(kFile), &rows);
   double end_s = 0.0;
-  const runtime::RunStatus status = sim.run(
-      40.0,
-      [&](double) {
-        runtime::ReferenceWorld r;
-        r.p_W_m = p0;
-        return r;
-      },
-      [&](const runtime::LogRow& row) { rows.push_back(row); });
   ASSERT_EQ(status.status, "ok") << status.reason;
   for (const auto& r : status.tasks) {
     EXPECT_EQ(r.status, runtime::TaskStatus::ok)
@@ -133,6 +140,25 @@ TEST(Manipulation, GraspHoldsThroughTheCarryAndTheEstimateSeesTheWeight) {
   const double weight_N = 0.2 * 9.80665;
   EXPECT_NEAR(f_loaded - f_before, -weight_N, 0.1 * weight_N)
       << "f_hat_z before the grasp " << f_before << " N, loaded " << f_loaded << " N";
+}
+
+// The friction grasp does not hinge on where exactly the box stands: offsets of up to 2 mm
+// from the scenario's position (the fingers close on other points of its faces) all hold
+// through lift, hold and carry within 1 cm. Without friction anchors four of these five slip
+// 2.4–3.7 cm (world_settings.hpp).
+TEST(Manipulation, GraspHoldsForBoxPositionsWithin2mm) {
+  for (const Eigen::Vector2d& offset_m :
+       {Eigen::Vector2d(-0.002, 0.0), Eigen::Vector2d(0.002, 0.0), Eigen::Vector2d(0.0, 0.002),
+        Eigen::Vector2d(0.0, -0.002), Eigen::Vector2d(-0.001, 0.001)}) {
+    Scenario s = load_scenario(kFile);
+    for (auto& object : s.sim.objects) {
+      if (object.name == "box") object.X_WO.translation().head<2>() += offset_m;
+    }
+    const runtime::RunStatus status = run_to_the_end_of_the_carry(s, nullptr);
+    ASSERT_EQ(status.status, "ok") << status.reason;
+    EXPECT_TRUE(status.tasks_ok) << "offset " << offset_m.transpose();
+    EXPECT_LT(status.max_grasp_drift_m, 0.01) << "offset " << offset_m.transpose();
+  }
 }
 
 }  // namespace
