@@ -711,7 +711,9 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
         s.robot->apply_torque_W(0, total.torque_W_Nm);
       }
       s.world->step(dt);
-      if (s.monitor) s.monitor->update(dt);
+      // Its status is read once per period (the tasks, the attachment) and holds no memory of
+      // earlier steps, so it is refreshed after the period's last step only.
+      if (s.monitor && i == steps_per_period - 1) s.monitor->update(dt);
     }
     ++status.periods;
   }

@@ -68,7 +68,8 @@ class GraspMonitor {
   GraspMonitor(const GraspMonitor&) = delete;
   GraspMonitor& operator=(const GraspMonitor&) = delete;
 
-  // Reads the contacts of the step of dt_s [s] just taken. Call after every World::step().
+  // Reads the contacts of the step of dt_s [s] just taken (call it after a World::step()); keeps
+  // nothing from earlier calls, so it may be called after some steps only.
   const GraspStatus& update(double dt_s);
   const GraspStatus& status() const { return status_; }
   const GraspMonitorParams& params() const { return params_; }
