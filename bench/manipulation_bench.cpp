@@ -6,7 +6,9 @@
 //
 // Args: scenario (0 pick_and_place, 1 arm_swing, 2 payload_drop), solver iterations (0: the
 // scenario's own), controller thread (0 inline, 1 hybrid hand-off; on one CPU both run inline).
-// Counter: rtf = simulated seconds per wall second.
+// Counters: rtf = simulated seconds per wall second of the whole run_scenario (gain check, world
+// and scene built, co-simulation, metrics); rtf_loop = the same for the co-simulation loop
+// alone, the real_time_factor that `aerowrench run` prints and summary.json reports.
 // Run on one core: taskset -c 1 build/release/bench/aerowrench_manipulation_bench
 //   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -32,7 +34,7 @@ void BM_Manipulation(benchmark::State& state) {
       (std::string(kScenarios.at(static_cast<std::size_t>(state.range(0)))) + ".yaml"));
   if (state.range(1) > 0) scenario.sim.world.solver_iterations = static_cast<int>(state.range(1));
   scenario.sim.controller_thread = state.range(2) != 0;
-  double rtf_sum = 0.0;
+  double rtf_sum = 0.0, rtf_loop_sum = 0.0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     const experiment::RunOutcome outcome = experiment::run_scenario(scenario, {});
@@ -43,8 +45,10 @@ void BM_Manipulation(benchmark::State& state) {
       break;
     }
     rtf_sum += outcome.status.sim_time_s / wall_s;
+    rtf_loop_sum += outcome.status.sim_time_s / outcome.wall_time_s;
   }
   state.counters["rtf"] = rtf_sum / static_cast<double>(state.iterations());
+  state.counters["rtf_loop"] = rtf_loop_sum / static_cast<double>(state.iterations());
 }
 
 BENCHMARK(BM_Manipulation)
