@@ -25,8 +25,9 @@
 // mode). Explicit stability of the common mode needs b·dt < 2m, k_i·dt² < 4m (m the finger's
 // effective mass): the defaults hold for m > 4 g at dt = 1 ms, with ζ = b/(2√(k_i m)) = 1 at
 // m = 8 g. The differential mode obeys d̈ = −(2/m_d)(k_g·d + b_g·ḋ), m_d its effective mass:
-// 8 g for free fingers, 5.1–7.2 g on pelican_arm depending on the arm's pose (the fingers'
-// reactions turn the light wrist). Bullet's step (velocity first, then position with the new
+// 8 g for free fingers; on pelican_arm 8.0 g with the arm straight down and 5.1 g at the fold
+// of pick_and_place, the lightest pose found on a grid of arm poses (the fingers' reactions
+// turn the light wrist). Bullet's step (velocity first, then position with the new
 // velocity) is stable iff m_d > dt·b_g + dt²·k_g/2 — 3 g with the defaults, ζ = b_g/√(2 k_g m_d)
 // = 0.35 at 8 g, 0.44 at 5.1 g. (b_g = 4 N s/m needed m_d > 5 g: in flight the open fingers'
 // differential mode grew ×1.1 per step whenever they were off their joint limit.)

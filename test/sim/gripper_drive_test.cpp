@@ -79,8 +79,8 @@ TEST(GripperDrive, RejectsBadInput) {
   EXPECT_THROW(GripperDrive(rig.robot, params), std::invalid_argument);
 }
 
-// The differential mode at the arm pose where it is lightest (the fold of pick_and_place, wrist
-// bent back): its effective mass m_d (measured with a unit force pair), the stability bound of
+// The differential mode at the lightest arm pose found (the fold of pick_and_place, wrist bent
+// back): its effective mass m_d (measured with a unit force pair), the stability bound of
 // the header, and a 2 cm/s kick of ḋ decaying to nothing within 60 steps without ever growing
 // (b_g = 4 N s/m: |λ| = 0.93 per step, ḋ still 2e-4 m/s after 60 steps).
 TEST(GripperDrive, DifferentialModeIsDampedAtTheLightestArmPose) {
