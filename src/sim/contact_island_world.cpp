@@ -34,7 +34,7 @@ class ContactIslandManager final : public btSimulationIslandManager {
 ContactIslandWorld::ContactIslandWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase,
                                        btMultiBodyConstraintSolver* solver,
                                        btCollisionConfiguration* collision_configuration)
-    : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, collision_configuration) {
+    : DiscreteMultiBodyWorld(dispatcher, broadphase, solver, collision_configuration) {
   // btDiscreteDynamicsWorld's constructor made its own manager this way and its destructor
   // frees m_islandManager the same way (through the virtual destructor).
   m_islandManager->~btSimulationIslandManager();

@@ -1,6 +1,6 @@
 #pragma once
-// A btMultiBodyDynamicsWorld whose simulation islands join bodies that touch, not bodies whose
-// broadphase boxes overlap.
+// A multibody world (discrete_multibody_world.hpp) whose simulation islands join bodies that
+// touch, not bodies whose broadphase boxes overlap.
 //
 // Bullet puts two bodies in one island when their fattened broadphase boxes overlap (each box
 // grown by 5 cm plus the predicted motion; btSimulationIslandManager::findUnions walks the pair
@@ -17,11 +17,11 @@
 // Bullet solves lies within one island either way. Only sleeping changes: test/sim/
 // contact_island_world_test.cpp.
 
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include "sim/discrete_multibody_world.hpp"
 
 namespace aerowrench::sim {
 
-class ContactIslandWorld final : public btMultiBodyDynamicsWorld {
+class ContactIslandWorld final : public DiscreteMultiBodyWorld {
  public:
   ContactIslandWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase,
                      btMultiBodyConstraintSolver* solver,

@@ -254,6 +254,7 @@ void SceneObjects::set_pose_W(int i, const Eigen::Isometry3d& X_WO) {
   btRigidBody& b = body(i);
   b.setWorldTransform(to_bullet(X_WO));
   b.setInterpolationWorldTransform(b.getWorldTransform());
+  b.activate();  // a sleeping object is neither integrated nor solved
 }
 
 void SceneObjects::set_velocity_W(int i, const Eigen::Vector3d& v_WO, const Eigen::Vector3d& w_WO) {
@@ -262,6 +263,7 @@ void SceneObjects::set_velocity_W(int i, const Eigen::Vector3d& v_WO, const Eige
   }
   body(i).setLinearVelocity(to_bullet(v_WO));
   body(i).setAngularVelocity(to_bullet(w_WO));
+  body(i).activate();
 }
 
 int SceneObjects::find_body(const void* collision_object) const {

@@ -90,11 +90,12 @@ class SceneObjects {
   bool is_asleep(int i) const;
   double mass_kg(int i) const { return object(i).spec.mass_kg; }
 
-  Eigen::Isometry3d pose_W(int i) const;                  // X_WO
-  Eigen::Vector3d linear_velocity_W(int i) const;         // of O [m/s]
-  Eigen::Vector3d angular_velocity_W(int i) const;        // [rad/s]
-  Eigen::Matrix3d inertia_O(int i) const;                 // about O, in O [kg m²]
-  void set_pose_W(int i, const Eigen::Isometry3d& X_WO);  // teleport (free objects only)
+  Eigen::Isometry3d pose_W(int i) const;            // X_WO
+  Eigen::Vector3d linear_velocity_W(int i) const;   // of O [m/s]
+  Eigen::Vector3d angular_velocity_W(int i) const;  // [rad/s]
+  Eigen::Matrix3d inertia_O(int i) const;           // about O, in O [kg m²]
+  // Both wake a sleeping object. Free objects only.
+  void set_pose_W(int i, const Eigen::Isometry3d& X_WO);  // teleport
   void set_velocity_W(int i, const Eigen::Vector3d& v_WO, const Eigen::Vector3d& w_WO);
 
   // Bullet access (contact queries, attachment constraints).

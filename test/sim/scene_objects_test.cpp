@@ -1,7 +1,8 @@
 // Tests of scene objects: free fall against the semi-implicit Euler recursion and g·t, a box
 // dropped on a table and a sphere and a cylinder dropped on the ground coming to rest at the
-// heights the geometry gives (to the collision margin), static fixtures staying put, the solid
-// inertias by hand, and bad specs rejected with the field named.
+// heights the geometry gives (to the collision margin), static fixtures staying put, a sleeping
+// object woken by a new velocity or pose, the solid inertias by hand, and bad specs rejected
+// with the field named.
 
 #include "sim/scene_objects.hpp"
 
@@ -70,6 +71,31 @@ TEST(SceneObjects, BoxDroppedOnTableRestsOnIt) {
   // The table has not moved.
   EXPECT_NEAR((objects.pose_W(table).translation() - Eigen::Vector3d(1, 0, 0.25)).norm(), 0.0,
               1e-15);
+}
+
+// An object asleep on a table (Bullet neither integrates nor solves it) is woken when it is given
+// a velocity or a pose: one thrown up at 0.5 m/s rises 0.5·t − g t²/2, one set 0.1 m above the
+// table falls g t²/2 (t = 0.05 s, to 1 mm: the Euler steps and the contact release).
+TEST(SceneObjects, SettingVelocityOrPoseWakesASleepingObject) {
+  World world;
+  SceneObjects objects(world);
+  objects.add(table_spec("table", Eigen::Vector3d(0.6, 0.8, 0.5), Eigen::Vector3d(1, 0, 0.5)));
+  const int a = objects.add(box("a", 0.04, 0.2, Eigen::Vector3d(1.05, 0.1, 0.5205)));
+  const int b = objects.add(box("b", 0.04, 0.2, Eigen::Vector3d(0.9, -0.1, 0.5205)));
+  for (int k = 0; k < 3000; ++k) world.step(kDt);
+  ASSERT_TRUE(objects.is_asleep(a));
+  ASSERT_TRUE(objects.is_asleep(b));
+  const double z_a0 = objects.pose_W(a).translation().z();
+  objects.set_velocity_W(a, Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d::Zero());
+  Eigen::Isometry3d X_b = objects.pose_W(b);
+  X_b.translation().z() += 0.1;
+  objects.set_pose_W(b, X_b);
+  const double t = 0.05;
+  for (int k = 0; k < 50; ++k) world.step(kDt);
+  EXPECT_FALSE(objects.is_asleep(a));
+  EXPECT_FALSE(objects.is_asleep(b));
+  EXPECT_NEAR(objects.pose_W(a).translation().z() - z_a0, 0.5 * t - 0.5 * kG * t * t, 1e-3);
+  EXPECT_NEAR(X_b.translation().z() - objects.pose_W(b).translation().z(), 0.5 * kG * t * t, 1e-3);
 }
 
 TEST(SceneObjects, SphereAndCylinderRestOnTheGround) {
