@@ -13,10 +13,20 @@ Mat3 skew(const Vec3& a) {
   return s;
 }
 
-Mat3 rotation_from_euler(const Vec3& eta_rad) {
-  const double sphi = std::sin(eta_rad[0]), cphi = std::cos(eta_rad[0]);
-  const double sth = std::sin(eta_rad[1]), cth = std::cos(eta_rad[1]);
-  const double spsi = std::sin(eta_rad[2]), cpsi = std::cos(eta_rad[2]);
+EulerTrig::EulerTrig(const Vec3& eta_rad)
+    : sin_phi(std::sin(eta_rad[0])),
+      cos_phi(std::cos(eta_rad[0])),
+      sin_theta(std::sin(eta_rad[1])),
+      cos_theta(std::cos(eta_rad[1])),
+      sin_psi(std::sin(eta_rad[2])),
+      cos_psi(std::cos(eta_rad[2])) {}
+
+Mat3 rotation_from_euler(const Vec3& eta_rad) { return rotation_from_euler(EulerTrig(eta_rad)); }
+
+Mat3 rotation_from_euler(const EulerTrig& t) {
+  const double sphi = t.sin_phi, cphi = t.cos_phi;
+  const double sth = t.sin_theta, cth = t.cos_theta;
+  const double spsi = t.sin_psi, cpsi = t.cos_psi;
   Mat3 R;
   R << cth * cpsi, sphi * sth * cpsi - cphi * spsi, cphi * sth * cpsi + sphi * spsi,  //
       cth * spsi, sphi * sth * spsi + cphi * cpsi, cphi * sth * spsi - sphi * cpsi,   //
@@ -25,8 +35,12 @@ Mat3 rotation_from_euler(const Vec3& eta_rad) {
 }
 
 Mat3 euler_rate_to_body_rate(const Vec3& eta_rad) {
-  const double sphi = std::sin(eta_rad[0]), cphi = std::cos(eta_rad[0]);
-  const double sth = std::sin(eta_rad[1]), cth = std::cos(eta_rad[1]);
+  return euler_rate_to_body_rate(EulerTrig(eta_rad));
+}
+
+Mat3 euler_rate_to_body_rate(const EulerTrig& t) {
+  const double sphi = t.sin_phi, cphi = t.cos_phi;
+  const double sth = t.sin_theta, cth = t.cos_theta;
   Mat3 Q;
   Q << 1.0, 0.0, -sth,         //
       0.0, cphi, cth * sphi,   //
@@ -35,8 +49,12 @@ Mat3 euler_rate_to_body_rate(const Vec3& eta_rad) {
 }
 
 Mat3 euler_rate_to_body_rate_derivative(const Vec3& eta_rad, const Vec3& eta_dot_radps) {
-  const double sphi = std::sin(eta_rad[0]), cphi = std::cos(eta_rad[0]);
-  const double sth = std::sin(eta_rad[1]), cth = std::cos(eta_rad[1]);
+  return euler_rate_to_body_rate_derivative(EulerTrig(eta_rad), eta_dot_radps);
+}
+
+Mat3 euler_rate_to_body_rate_derivative(const EulerTrig& t, const Vec3& eta_dot_radps) {
+  const double sphi = t.sin_phi, cphi = t.cos_phi;
+  const double sth = t.sin_theta, cth = t.cos_theta;
   const double phi_dot = eta_dot_radps[0], theta_dot = eta_dot_radps[1];
   Mat3 Q_dot;
   Q_dot << 0.0, 0.0, -cth * theta_dot,                                       //

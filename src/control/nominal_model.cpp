@@ -11,16 +11,22 @@ Mat3 euler_inertia_matrix(const Vec3& eta_rad, const Mat3& inertia_body_kgm2) {
 
 Mat3 euler_inertia_matrix_derivative(const Vec3& eta_rad, const Vec3& eta_dot_radps,
                                      const Mat3& inertia_body_kgm2) {
-  const Mat3 Q = euler_rate_to_body_rate(eta_rad);
-  const Mat3 Q_dot = euler_rate_to_body_rate_derivative(eta_rad, eta_dot_radps);
+  const EulerTrig trig(eta_rad);
+  const Mat3 Q = euler_rate_to_body_rate(trig);
+  const Mat3 Q_dot = euler_rate_to_body_rate_derivative(trig, eta_dot_radps);
   const Mat3 QT_I_Qdot = Q.transpose() * inertia_body_kgm2 * Q_dot;
   return QT_I_Qdot.transpose() + QT_I_Qdot;
 }
 
 Mat3 euler_coriolis_matrix(const Vec3& eta_rad, const Vec3& eta_dot_radps,
                            const Mat3& inertia_body_kgm2) {
-  const Mat3 Q = euler_rate_to_body_rate(eta_rad);
-  const Mat3 Q_dot = euler_rate_to_body_rate_derivative(eta_rad, eta_dot_radps);
+  return euler_coriolis_matrix(EulerTrig(eta_rad), eta_dot_radps, inertia_body_kgm2);
+}
+
+Mat3 euler_coriolis_matrix(const EulerTrig& trig, const Vec3& eta_dot_radps,
+                           const Mat3& inertia_body_kgm2) {
+  const Mat3 Q = euler_rate_to_body_rate(trig);
+  const Mat3 Q_dot = euler_rate_to_body_rate_derivative(trig, eta_dot_radps);
   const Vec3 omega_B = Q * eta_dot_radps;  // (1c)
   return -Q.transpose() * skew(inertia_body_kgm2 * omega_B) * Q +
          Q.transpose() * inertia_body_kgm2 * Q_dot;

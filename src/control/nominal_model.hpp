@@ -9,6 +9,7 @@
 //   C(η, η̇) = −Qᵀ S(I_b Q η̇) Q + Qᵀ I_b Q̇.
 // Then Ṁ − 2C = (Q̇ᵀI_bQ − QᵀI_bQ̇) + 2QᵀS(I_bω)Q is skew and C + Cᵀ = Ṁ, for every v.
 
+#include "control/euler_kinematics.hpp"
 #include "control/types.hpp"
 
 namespace aerowrench::control {
@@ -22,6 +23,8 @@ Mat3 euler_inertia_matrix_derivative(const Vec3& eta_rad, const Vec3& eta_dot_ra
 
 // C(η, η̇) satisfying (6), (8) and skew-symmetry of Ṁ − 2C (see the file comment).
 Mat3 euler_coriolis_matrix(const Vec3& eta_rad, const Vec3& eta_dot_radps,
+                           const Mat3& inertia_body_kgm2);
+Mat3 euler_coriolis_matrix(const EulerTrig& trig, const Vec3& eta_dot_radps,
                            const Mat3& inertia_body_kgm2);
 
 // The closed form printed under (4b). Kept only so tests can show it fails (8); never use it.

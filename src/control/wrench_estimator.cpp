@@ -61,7 +61,7 @@ WrenchEstimator::WrenchEstimator(const VehicleParams& nominal, const EstimatorPa
     : nominal_(nominal),
       params_(params),
       period_s_(period_s),
-      coriolis_(coriolis != nullptr ? coriolis : &euler_coriolis_matrix) {
+      coriolis_(coriolis != nullptr ? coriolis : CoriolisMatrixFn{&euler_coriolis_matrix}) {
   nominal.validate();
   params.validate();
   require_positive("estimator.period_s", period_s);

@@ -20,11 +20,12 @@ void GroundTruthWrench::begin_period(const BodyStatePaper& state, double thrust_
 }
 
 void GroundTruthWrench::add_step(const BodyStatePaper& state, double dt_s) {
-  const control::Mat3 R = control::rotation_from_euler(state.eta_rad);
+  const control::EulerTrig trig(state.eta_rad);
+  const control::Mat3 R = control::rotation_from_euler(trig);
   force_integral_ += dt_s * thrust_N_ * R.col(2);  // u R i₃
-  const control::Mat3 C = control::euler_coriolis_matrix(state.eta_rad, state.eta_dot_radps,
-                                                         nominal_.inertia_body_kgm2);
-  const control::Mat3 Q = control::euler_rate_to_body_rate(state.eta_rad);
+  const control::Mat3 C =
+      control::euler_coriolis_matrix(trig, state.eta_dot_radps, nominal_.inertia_body_kgm2);
+  const control::Mat3 Q = control::euler_rate_to_body_rate(trig);
   moment_integral_ +=
       dt_s * (C.transpose() * state.eta_dot_radps + Q.transpose() * torque_B_Nm_);  // (9)
   duration_s_ += dt_s;
