@@ -55,16 +55,28 @@ double Rotor::step(double command_radps, double dt_s) {
   const double wc = std::clamp(command, params_.min_speed_radps, params_.max_speed_radps);
   clamped_command_radps_ = wc;
   const double e0 = speed_radps_ - wc;  // w(t) = wc + e0·exp(−t/T) over the step
-  const double tau = wc > speed_radps_ ? params_.time_constant_up_s : params_.time_constant_down_s;
-  const double a = std::exp(-dt_s / tau);
+  const bool rising = wc > speed_radps_;
+  const double tau = rising ? params_.time_constant_up_s : params_.time_constant_down_s;
+  LagFactors& lag = rising ? lag_up_ : lag_down_;
+  if (lag.dt_s != dt_s) lag = lag_factors(dt_s, tau);
+  const double a = lag.a;
+  const double one_minus_a = lag.one_minus_a;
+  const double one_minus_a2 = lag.one_minus_a2;
   // Mean of w(t)² over [0, dt]: wc² + 2·wc·e0·(T/dt)(1 − a) + e0²·(T/(2dt))(1 − a²).
-  // −expm1 keeps (1 − a) accurate when dt ≪ T.
-  const double one_minus_a = -std::expm1(-dt_s / tau);
-  const double one_minus_a2 = -std::expm1(-2.0 * dt_s / tau);
   mean_speed_squared_ = wc * wc + 2.0 * wc * e0 * (tau / dt_s) * one_minus_a +
                         e0 * e0 * (0.5 * tau / dt_s) * one_minus_a2;
   speed_radps_ = wc + e0 * a;
   return speed_radps_;
+}
+
+Rotor::LagFactors Rotor::lag_factors(double dt_s, double tau_s) {
+  LagFactors lag;
+  lag.dt_s = dt_s;
+  lag.a = std::exp(-dt_s / tau_s);
+  // −expm1 keeps (1 − a) accurate when dt ≪ T.
+  lag.one_minus_a = -std::expm1(-dt_s / tau_s);
+  lag.one_minus_a2 = -std::expm1(-2.0 * dt_s / tau_s);
+  return lag;
 }
 
 double Rotor::reaction_torque_Nm() const {

@@ -73,7 +73,16 @@ class Rotor {
   double efficiency() const { return efficiency_; }
 
  private:
+  // a = exp(−dt/T), 1 − a and 1 − a² for one time constant T and step dt: three exponentials
+  // that a fixed step would otherwise recompute at every step.
+  struct LagFactors {
+    double dt_s = 0.0;  // 0: not computed yet
+    double a = 0.0, one_minus_a = 0.0, one_minus_a2 = 0.0;
+  };
+  static LagFactors lag_factors(double dt_s, double tau_s);
+
   RotorParams params_;
+  LagFactors lag_up_, lag_down_;  // T = time_constant_up_s / time_constant_down_s
   double command_radps_ = 0.0;
   double clamped_command_radps_ = 0.0;
   double speed_radps_ = 0.0;
