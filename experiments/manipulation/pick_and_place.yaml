@@ -25,9 +25,12 @@ world:
   # on by default) the friction grasp holds at 5, 10 and 20 (box drift in the palm 0.1–2.7 mm
   # for six box positions within 2 mm of this one; `aerowrench manipulation` and
   # test/experiment/manipulation_test.cpp check it), at 1.1x the speed of 20 and 1.7x that of
-  # 50. (At 50 one of the six, x + 2 mm, pivots 3.1 cm in the palm as it is lifted: the palm
-  # rests on the box's top edge during before_grasp and one finger closes on an edge.) The box
-  # sleeps while it rests on a table (sleep_speed_mps), and the fingers wake it.
+  # 50. Not at every count: at 50, x + 2 mm pivots 3.1 cm in the palm, and at 7, x − 2 mm
+  # slips 2.4 cm at lift-off (one finger's contact thins from 4 points to 1 as the palm, which
+  # rests on the box's top edge, comes off it); the other five hold within 1.2 mm at both. The
+  # palm's press is part of the grasp: with the approach 4–8 mm higher, 1–3 of the six slip at
+  # most counts. The box sleeps while it rests on a table (sleep_speed_mps), and the fingers
+  # wake it.
   solver_iterations: 10
 
 objects:
