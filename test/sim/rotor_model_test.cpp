@@ -66,6 +66,26 @@ TEST(Rotor, SpinDownUsesTheDownTimeConstant) {
   }
 }
 
+// One rotor spun up, then down, then up again at a new step size: each leg follows its own time
+// constant (the rotor keeps the lag factors of a step size between steps).
+TEST(Rotor, UpDownAndUpAgainEachFollowTheirTimeConstant) {
+  Rotor rotor(pelican_rotor());
+  double w0 = 50.0;
+  int k_total = 0;
+  auto leg = [&](double wc, double tau, double dt, int steps) {
+    for (int k = 1; k <= steps; ++k) {
+      rotor.step(wc, dt);
+      const double expected = wc + (w0 - wc) * std::exp(-k * dt / tau);
+      ASSERT_NEAR(rotor.speed_radps(), expected, 1e-12 * 700.0) << "step " << k_total + k;
+    }
+    k_total += steps;
+    w0 = rotor.speed_radps();
+  };
+  leg(700.0, 0.0125, 1e-3, 30);
+  leg(300.0, 0.025, 1e-3, 30);
+  leg(600.0, 0.0125, 2e-3, 30);
+}
+
 TEST(Rotor, ExactDiscretizationDoesNotDependOnTheStepSize) {
   Rotor coarse(pelican_rotor());
   Rotor fine(pelican_rotor());
