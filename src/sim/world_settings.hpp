@@ -72,15 +72,16 @@ struct WorldSettings {
   // >= 0; 0 = never. Bullet's 0.8 m/s and 1 rad/s would stop a slowly sliding object; these
   // are below the creep of a box resting under 20 solver iterations (~1e-7 m/s).
   double sleep_speed_mps = 0.01;
+  double sleep_angular_speed_radps = 0.05;
   // Static friction without creep on every contact of a free scene object (Bullet's friction
   // anchors, CF_HAS_FRICTION_ANCHOR, off by default in Bullet): a contact point that stays inside
   // its friction cone keeps its points on both bodies, and the friction rows correct their
   // tangential drift as the normal row corrects penetration. Without them a box held by friction
   // creeps ~0.2 mm/s in the palm, its four face contacts thin to an edge and it slips: of five
   // box positions within ±2 mm of pick_and_place's, 2 slip 2.6–3.7 cm at 20 solver iterations,
-  // 4 slip 2.4–3.7 cm at 10; with anchors none moves more than 2.7 mm, at 5 iterations too.
+  // 4 slip 2.4–3.7 cm at 10; with anchors none moves more than 2.7 mm at 5, 10 or 20 (though one
+  // slips at 7 and one at 50: docs/scenario.md, solver_iterations).
   bool friction_anchors = true;
-  double sleep_angular_speed_radps = 0.05;
 
   // Throws std::invalid_argument naming the field, its value and the allowed range, e.g.
   // "world.solver_iterations = 0: expected >= 1".
