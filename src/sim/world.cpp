@@ -19,6 +19,7 @@
 
 #include "sim/bullet_conversions.hpp"
 #include "sim/contact_island_world.hpp"
+#include "sim/contact_row_solver.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -135,7 +136,8 @@ World::World(const WorldSettings& settings) : settings_(settings) {
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   pair_filter_ = std::make_unique<PairFilter>();
   broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(pair_filter_.get());
-  solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+  // Bullet's solver, with a multibody's contact rows set up against one M⁻¹ per step.
+  solver_ = std::make_unique<ContactRowSolver>();
   dynamics_world_ = std::make_unique<ContactIslandWorld>(
       dispatcher_.get(), broadphase_.get(), solver_.get(), collision_configuration_.get());
   dynamics_world_->setGravity(to_bullet(settings_.gravity_W));

@@ -1,0 +1,170 @@
+#include "sim/joint_space_inertia.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace aerowrench::sim {
+bool JointSpaceInertia::supports(const btMultiBody& body) {
+  if (body.isBaseKinematic()) return false;
+  for (int i = 0; i < body.getNumLinks(); ++i) {
+    const btMultibodyLink::eFeatherstoneJointType type = body.getLink(i).m_jointType;
+    const bool one_axis_or_none = type == btMultibodyLink::eRevolute ||
+                                  type == btMultibodyLink::ePrismatic ||
+                                  type == btMultibodyLink::eFixed;
+    if (!one_axis_or_none || body.isLinkKinematic(i)) return false;
+  }
+  return true;
+}
+
+bool JointSpaceInertia::update(const btMultiBody& body) {
+  body_ = &body;
+  coordinates_ = body.getNumDofs() + 6;
+  fixed_base_ = body.hasFixedBase();
+  base_position_W_ = body.getBasePos();
+  const int links = body.getNumLinks();
+  world_to_link_.resize(links);
+  com_W_.resize(links);
+  axis_top_W_.resize(links);
+  axis_bottom_W_.resize(links);
+  const btMatrix3x3 world_to_base(body.getWorldToBaseRot());
+  for (int i = 0; i < links; ++i) {
+    const btMultibodyLink& link = body.getLink(i);
+    const int parent = link.m_parent;  // Bullet orders parents before their children
+    const btMatrix3x3& world_to_parent = parent < 0 ? world_to_base : world_to_link_[parent];
+    const btVector3& parent_com_W = parent < 0 ? base_position_W_ : com_W_[parent];
+    world_to_link_[i] = btMatrix3x3(link.m_cachedRotParentToThis) * world_to_parent;
+    const btMatrix3x3 link_to_world = world_to_link_[i].transpose();
+    com_W_[i] = parent_com_W + link_to_world * link.m_cachedRVector;
+    if (link.m_dofCount == 1) {
+      axis_top_W_[i] = link_to_world * link.getAxisTop(0);
+      axis_bottom_W_[i] = link_to_world * link.getAxisBottom(0);
+    }
+  }
+
+  mass_matrix_.assign(coordinates_ * coordinates_, 0.0);
+  column_index_.resize(coordinates_);
+  column_angular_.resize(coordinates_);
+  column_linear_.resize(coordinates_);
+  add_body(-1, body.getBaseMass(), body.getBaseInertia(), world_to_base, base_position_W_);
+  for (int i = 0; i < links; ++i) {
+    const btMultibodyLink& link = body.getLink(i);
+    add_body(i, link.m_mass, link.m_inertiaLocal, world_to_link_[i], com_W_[i]);
+  }
+
+  return factorize();
+}
+
+// M = L Lᵀ over the coordinates that move (all but a fixed base's six), by Cholesky's rows.
+bool JointSpaceInertia::factorize() {
+  const int n = coordinates_;
+  const int first = fixed_base_ ? 6 : 0;
+  cholesky_factor_.assign(n * n, 0.0);
+  for (int j = first; j < n; ++j) {
+    double diagonal = mass_matrix_[j * n + j];
+    for (int k = first; k < j; ++k)
+      diagonal -= cholesky_factor_[j * n + k] * cholesky_factor_[j * n + k];
+    if (!(diagonal > 0.0)) return false;
+    const double l_jj = std::sqrt(diagonal);
+    cholesky_factor_[j * n + j] = l_jj;
+    for (int i = j + 1; i < n; ++i) {
+      double value = mass_matrix_[j * n + i];  // M(i, j) from the upper triangle
+      for (int k = first; k < j; ++k)
+        value -= cholesky_factor_[i * n + k] * cholesky_factor_[j * n + k];
+      cholesky_factor_[i * n + j] = value / l_jj;
+    }
+  }
+  // L⁻¹ (lower triangular) by forward substitution, then M⁻¹ = L⁻ᵀ L⁻¹; a fixed base's rows and
+  // columns stay zero.
+  inverse_factor_.assign(n * n, 0.0);
+  for (int j = first; j < n; ++j) {
+    inverse_factor_[j * n + j] = 1.0 / cholesky_factor_[j * n + j];
+    for (int i = j + 1; i < n; ++i) {
+      double value = 0.0;
+      for (int k = j; k < i; ++k) value -= cholesky_factor_[i * n + k] * inverse_factor_[k * n + j];
+      inverse_factor_[i * n + j] = value / cholesky_factor_[i * n + i];
+    }
+  }
+  inverse_mass_.assign(n * n, 0.0);
+  for (int i = first; i < n; ++i) {
+    for (int j = first; j <= i; ++j) {
+      double value = 0.0;
+      for (int k = i; k < n; ++k) value += inverse_factor_[k * n + i] * inverse_factor_[k * n + j];
+      inverse_mass_[i * n + j] = value;
+      inverse_mass_[j * n + i] = value;
+    }
+  }
+  return true;
+}
+
+void JointSpaceInertia::add_body(int first_link, double mass_kg,
+                                 const btVector3& principal_inertia_kgm2,
+                                 const btMatrix3x3& world_to_body, const btVector3& com_W) {
+  // The body's velocity Jacobian, column by column: the coordinates that move it (the base's six
+  // and its joints'), each with its angular velocity and the velocity of the centre of mass.
+  int columns = 0;
+  const btVector3 lever_W = com_W - base_position_W_;
+  for (int k = 0; k < 3; ++k) {
+    btVector3 unit(0, 0, 0);
+    unit[k] = 1.0;
+    column_index_[columns] = k;  // base angular velocity
+    column_angular_[columns] = unit;
+    column_linear_[columns++] = unit.cross(lever_W);
+  }
+  for (int k = 0; k < 3; ++k) {
+    btVector3 unit(0, 0, 0);
+    unit[k] = 1.0;
+    column_index_[columns] = 3 + k;  // base linear velocity
+    column_angular_[columns] = btVector3(0, 0, 0);
+    column_linear_[columns++] = unit;
+  }
+  for (int l = first_link; l >= 0; l = body_->getLink(l).m_parent) {
+    const btMultibodyLink& link = body_->getLink(l);
+    if (link.m_dofCount != 1) continue;
+    column_index_[columns] = 6 + link.m_dofOffset;
+    column_angular_[columns] = axis_top_W_[l];
+    column_linear_[columns++] = axis_top_W_[l].cross(com_W - com_W_[l]) + axis_bottom_W_[l];
+  }
+  // M += m Jᵥᵀ Jᵥ + J_ωᵀ I_W J_ω over the upper triangle; I_W = R diag(I) Rᵀ, R body to world.
+  const btMatrix3x3 body_to_world = world_to_body.transpose();
+  const btMatrix3x3 inertia_W =
+      body_to_world.scaled(principal_inertia_kgm2) * body_to_world.transpose();
+  for (int j = 0; j < columns; ++j) {
+    const btVector3 inertia_times_angular = inertia_W * column_angular_[j];
+    const btVector3 mass_times_linear = mass_kg * column_linear_[j];
+    for (int i = 0; i <= j; ++i) {
+      const int row = std::min(column_index_[i], column_index_[j]);
+      const int column = std::max(column_index_[i], column_index_[j]);
+      mass_matrix_[row * coordinates_ + column] +=
+          column_angular_[i].dot(inertia_times_angular) + column_linear_[i].dot(mass_times_linear);
+    }
+  }
+}
+
+void JointSpaceInertia::contact_jacobian(int link, const btVector3& point_W,
+                                         const btVector3& direction_W, btScalar* jacobian) const {
+  const btVector3 base_torque_axis = (point_W - base_position_W_).cross(direction_W);
+  for (int i = 0; i < 3; ++i) {
+    jacobian[i] = base_torque_axis[i];
+    jacobian[3 + i] = direction_W[i];
+  }
+  for (int i = 6; i < coordinates_; ++i) jacobian[i] = 0.0;
+  for (int l = link; l >= 0; l = body_->getLink(l).m_parent) {
+    const btMultibodyLink& joint = body_->getLink(l);
+    if (joint.m_dofCount != 1) continue;
+    jacobian[6 + joint.m_dofOffset] =
+        direction_W.dot(axis_top_W_[l].cross(point_W - com_W_[l]) + axis_bottom_W_[l]);
+  }
+}
+
+void JointSpaceInertia::apply_inverse(const btScalar* generalized_impulse,
+                                      btScalar* velocity_change) const {
+  const int n = coordinates_;
+  for (int i = 0; i < n; ++i) velocity_change[i] = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double impulse = generalized_impulse[k];
+    const double* column = inverse_mass_.data() + k * n;
+    for (int i = 0; i < n; ++i) velocity_change[i] += column[i] * impulse;
+  }
+}
+
+}  // namespace aerowrench::sim
