@@ -1,25 +1,31 @@
 #pragma once
-// A btMultiBodyConstraintSolver whose contact rows on a multibody share one inverse mass matrix.
+// A btMultiBodyConstraintSolver whose contact rows on a multibody share one mass matrix a step.
 //
-// A contact row needs the velocity response of each body to a unit impulse along it; for a
-// multibody that is M⁻¹ Jᵀ (M: the joint-space mass matrix, J: the row's Jacobian), which
-// Bullet's solver computes for every row with a pass of the articulated-body algorithm over the
-// whole tree (btMultiBody::calcAccelerationDeltasMultiDof). M does not change while a step's rows
-// are set up, so when a multibody has more contact rows than velocity coordinates (6 + its
-// joints), this solver forms M⁻¹ once, column by column with that same pass, and gives each row
-// its response as a matrix-vector product. A friction grasp by pelican_arm has 24 rows on its 11
-// coordinates (8 finger points, each a normal and two friction directions): 11 passes a step
-// instead of 24. With fewer rows the per-row pass is cheaper, and is kept.
+// A contact row needs each body's velocity response to a unit impulse along it; for a multibody
+// that is M⁻¹ Jᵀ (M: the joint-space mass matrix, J: the row's Jacobian). Bullet's solver walks
+// the tree once for J (btMultiBody::fillContactJacobianMultiDof) and runs the articulated-body
+// algorithm once for M⁻¹ Jᵀ (calcAccelerationDeltasMultiDof) for every row: ~6 k instructions a
+// row on pelican_arm, whose friction grasp has 24 rows (8 finger points, each a normal and two
+// friction directions). M does not change while a step's rows are set up, so this solver forms M
+// and its Cholesky factor once per multibody and step (joint_space_inertia.hpp) and gives each row
+// its Jacobian and response from them.
 //
 // Everything else about a row is what Bullet 3.24's btMultiBodyConstraintSolver sets up for a
-// contact point: Jacobians by btMultiBody::fillContactJacobianMultiDof, the rigid-body side, the
-// ERP/CFM (per point where the point says so), restitution, friction anchors, the friction pair
-// of Bullet's plane space of the normal, the row order. Taken over for the solver modes World
-// uses (two friction directions; no friction-direction caching, no articulated warm starting) and
-// contact points without spinning or rolling friction; any other manifold, and every manifold
-// without a multibody, goes to Bullet's own conversion. Tests (test/sim/contact_row_solver_test
-// .cpp): with the per-row pass every row field and every step equals Bullet's bit for bit; with
-// the shared M⁻¹ the rows agree to rounding.
+// contact point: the rigid-body side, the ERP/CFM (per point where the point says so),
+// restitution, friction anchors, the friction pair of Bullet's plane space of the normal, the row
+// order. Taken over for the solver modes World uses (two friction directions; no
+// friction-direction caching, no articulated warm starting), for contact points without spinning
+// or rolling friction and multibodies JointSpaceInertia supports (revolute, prismatic and fixed
+// joints); any other manifold, and every manifold without a multibody, goes to Bullet's own
+// conversion.
+//
+// The sweeps over the rows (solveSingleIteration) are Bullet's, in its order and arithmetic,
+// with the vector loops inlined (contact_row_iterations.cpp). Where spinning or rolling friction
+// rows exist, or the implicit friction cone is off, Bullet's own sweep runs.
+//
+// Tests (test/sim/contact_row_solver_test.cpp): with Bullet's per-row Jacobian and response
+// (shared_inverse_mass = false) every row field and every step equals Bullet's solver bit for
+// bit; with the shared M the rows and the motion agree with Bullet's to rounding.
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
@@ -41,6 +47,13 @@ class ContactRowSolver : public btMultiBodyConstraintSolver {
  protected:
   void convertContacts(btPersistentManifold** manifolds, int manifold_count,
                        const btContactSolverInfo& info) override;
+  // One sweep over the rows (contact_row_iterations.cpp); Bullet's own where spinning or rolling
+  // friction rows exist or the friction cone is off.
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int body_count,
+                                btPersistentManifold** manifolds, int manifold_count,
+                                btTypedConstraint** constraints, int constraint_count,
+                                const btContactSolverInfo& info,
+                                btIDebugDraw* debug_drawer) override;
 
  private:
   // A multibody of the manifolds being converted and its mass matrix, inertias_[index], formed
@@ -61,6 +74,16 @@ class ContactRowSolver : public btMultiBodyConstraintSolver {
                                 const btVector3& direction_W, int& delta_velocity_index,
                                 int& jacobian_index);
   const JointSpaceInertia* shared_inertia(btMultiBody& body);
+
+  // The impulse that would bring the row's relative velocity to its target, given the bodies'
+  // velocity changes so far.
+  double row_velocity(const btMultiBodySolverConstraint& row);
+  void apply_row_impulse(const btMultiBodySolverConstraint& row, double impulse);
+  // Projected Gauss-Seidel updates of one row within its limits, and of a friction pair within
+  // its cone; each returns its velocity change along the row(s), the sweep's residual.
+  double resolve_row(const btMultiBodySolverConstraint& row);
+  double resolve_friction_pair(const btMultiBodySolverConstraint& first,
+                               const btMultiBodySolverConstraint& second);
 
   bool shared_inverse_mass_;
   std::vector<BodyInertia> bodies_;
