@@ -1,6 +1,12 @@
 // ContactRowSolver's projected Gauss-Seidel sweep over the multibody rows: Bullet 3.24's order
 // and arithmetic (btMultiBodyConstraintSolver::solveSingleIteration and its row updates), with
-// the bodies' blocks reached through plain pointers and the vector loops inlined here.
+// the vector loops inlined here.
+//
+// A multibody's velocity change so far is kept once, in the multibody (btMultiBody's delta
+// velocity vector, which the world adds to its velocities after the solve). Bullet's sweep
+// keeps a second copy in the solver's data (m_deltaVelocities), updated with the same impulses
+// in the same order, so equal bit for bit, and reads that one; nothing after the sweeps reads it
+// (solveGroupCacheFriendlyFinish writes back applied impulses and constraint forces only).
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
@@ -15,10 +21,6 @@ double dot(const btScalar* a, const btScalar* b, int n) {
   return sum;
 }
 
-void add_scaled(btScalar* target, const btScalar* direction, double scale, int n) {
-  for (int i = 0; i < n; ++i) target[i] += direction[i] * scale;
-}
-
 void mark_moved(const btMultiBodySolverConstraint& row) {
   if (row.m_multiBodyA != nullptr) row.m_multiBodyA->setPosUpdated(false);
   if (row.m_multiBodyB != nullptr) row.m_multiBodyB->setPosUpdated(false);
@@ -31,7 +33,7 @@ double ContactRowSolver::row_velocity(const btMultiBodySolverConstraint& row) {
   double velocity_B = 0.0;
   if (row.m_multiBodyA != nullptr) {
     velocity_A =
-        dot(&m_data.m_jacobians[row.m_jacAindex], &m_data.m_deltaVelocities[row.m_deltaVelAindex],
+        dot(&m_data.m_jacobians[row.m_jacAindex], row.m_multiBodyA->getDeltaVelocityVector(),
             row.m_multiBodyA->getNumDofs() + 6);
   } else if (row.m_solverBodyIdA >= 0) {
     btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
@@ -40,7 +42,7 @@ double ContactRowSolver::row_velocity(const btMultiBodySolverConstraint& row) {
   }
   if (row.m_multiBodyB != nullptr) {
     velocity_B =
-        dot(&m_data.m_jacobians[row.m_jacBindex], &m_data.m_deltaVelocities[row.m_deltaVelBindex],
+        dot(&m_data.m_jacobians[row.m_jacBindex], row.m_multiBodyB->getDeltaVelocityVector(),
             row.m_multiBodyB->getNumDofs() + 6);
   } else if (row.m_solverBodyIdB >= 0) {
     btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
@@ -56,20 +58,16 @@ double ContactRowSolver::row_velocity(const btMultiBodySolverConstraint& row) {
 
 void ContactRowSolver::apply_row_impulse(const btMultiBodySolverConstraint& row, double impulse) {
   if (row.m_multiBodyA != nullptr) {
-    const int n = row.m_multiBodyA->getNumDofs() + 6;
-    const btScalar* response = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
-    add_scaled(&m_data.m_deltaVelocities[row.m_deltaVelAindex], response, impulse, n);
-    row.m_multiBodyA->applyDeltaVeeMultiDof2(response, impulse);
+    row.m_multiBodyA->applyDeltaVeeMultiDof2(&m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex],
+                                             impulse);
   } else if (row.m_solverBodyIdA >= 0) {
     btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
     body.internalApplyImpulse(row.m_contactNormal1 * body.internalGetInvMass(),
                               row.m_angularComponentA, impulse);
   }
   if (row.m_multiBodyB != nullptr) {
-    const int n = row.m_multiBodyB->getNumDofs() + 6;
-    const btScalar* response = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex];
-    add_scaled(&m_data.m_deltaVelocities[row.m_deltaVelBindex], response, impulse, n);
-    row.m_multiBodyB->applyDeltaVeeMultiDof2(response, impulse);
+    row.m_multiBodyB->applyDeltaVeeMultiDof2(&m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex],
+                                             impulse);
   } else if (row.m_solverBodyIdB >= 0) {
     btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
     body.internalApplyImpulse(row.m_contactNormal2 * body.internalGetInvMass(),

@@ -159,11 +159,12 @@ void JointSpaceInertia::contact_jacobian(int link, const btVector3& point_W,
 void JointSpaceInertia::apply_inverse(const btScalar* generalized_impulse,
                                       btScalar* velocity_change) const {
   const int n = coordinates_;
-  for (int i = 0; i < n; ++i) velocity_change[i] = 0.0;
+  double* __restrict change = velocity_change;  // never this object's storage
+  for (int i = 0; i < n; ++i) change[i] = 0.0;
   for (int k = 0; k < n; ++k) {
     const double impulse = generalized_impulse[k];
-    const double* column = inverse_mass_.data() + k * n;
-    for (int i = 0; i < n; ++i) velocity_change[i] += column[i] * impulse;
+    const double* __restrict column = inverse_mass_.data() + k * n;
+    for (int i = 0; i < n; ++i) change[i] += column[i] * impulse;
   }
 }
 

@@ -141,6 +141,9 @@ World::World(const WorldSettings& settings) : settings_(settings) {
   dynamics_world_ = std::make_unique<ContactIslandWorld>(
       dispatcher_.get(), broadphase_.get(), solver_.get(), collision_configuration_.get());
   dynamics_world_->setGravity(to_bullet(settings_.gravity_W));
+  // Broadphase boxes of active objects only: static fixtures and the ground cannot move
+  // (SceneObjects refuses to), and a sleeping object is not integrated; a robot never sleeps.
+  dynamics_world_->setForceUpdateAllAabbs(false);
   btContactSolverInfo& info = dynamics_world_->getSolverInfo();
   info.m_numIterations = settings_.solver_iterations;
   // Only ever OR into m_solverMode: the world's constructor already set flags there.
