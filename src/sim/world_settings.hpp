@@ -77,10 +77,10 @@ struct WorldSettings {
   // anchors, CF_HAS_FRICTION_ANCHOR, off by default in Bullet): a contact point that stays inside
   // its friction cone keeps its points on both bodies, and the friction rows correct their
   // tangential drift as the normal row corrects penetration. Without them a box held by friction
-  // creeps ~0.2 mm/s in the palm, its four face contacts thin to an edge and it slips: of five
-  // box positions within ±2 mm of pick_and_place's, 2 slip 2.6–3.7 cm at 20 solver iterations,
-  // 4 slip 2.4–3.7 cm at 10; with anchors none moves more than 2.7 mm at 5, 10 or 20 (though one
-  // slips at 7 and one at 50: docs/scenario.md, solver_iterations).
+  // creeps ~0.2 mm/s in the palm, its four face contacts thin to an edge and it slips: of six
+  // box positions within ±2 mm of pick_and_place's (its own among them), 4 slip 2.4–3.5 cm at 10
+  // solver iterations and 3 slip 2.4–3.3 cm at 20; with anchors none moves more than 2.3 mm at
+  // 5, 7 or 10 (though one slips at 20 and one at 50: docs/scenario.md, solver_iterations).
   bool friction_anchors = true;
 
   // Throws std::invalid_argument naming the field, its value and the allowed range, e.g.
