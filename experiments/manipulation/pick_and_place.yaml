@@ -22,15 +22,16 @@ nominal:
 
 world:
   # 10 contact-solver iterations instead of 50: with friction anchors (world.friction_anchors,
-  # on by default) the friction grasp holds at 5, 7 and 10 (box drift in the palm 0.1–2.3 mm
-  # for six box positions within 2 mm of this one; `aerowrench manipulation` and
+  # on by default) the friction grasp holds at 5 and 10 (box drift in the palm ≤ 0.5 mm for six
+  # box positions within 2 mm of this one; `aerowrench manipulation` and
   # test/experiment/manipulation_test.cpp check it), at 1.1x the speed of 20 and 1.7x that of
-  # 50. Not at every count: at 20 this position slips 2.6 cm and at 50 x − 2 mm 1.6 cm (one
-  # finger's contact thins as the palm, which rests on the box's top edge, comes off it at
-  # lift-off); the other five hold within 0.4 mm at both. The palm's press is part of the
-  # grasp: with the approach 4–8 mm higher, 1–3 of the six slipped at most counts (measured
-  # with Bullet's own contact rows, before sim/contact_row_solver.hpp). The box sleeps while it
-  # rests on a table (sleep_speed_mps), and the fingers wake it.
+  # 50. Not at every count: at 7, 20 and 50 one or two of the six slip 3.0–3.5 cm, one finger's
+  # contact thinning as the palm, which rests on the box's top edge, comes off it at lift-off;
+  # which of the six slip changed with rounding-level changes of the contact solver, the counts
+  # at which all hold did not. The palm's press is part of the grasp: with the approach 4–8 mm
+  # higher, 1–3 of the six slipped at most counts (measured with Bullet's own contact rows,
+  # before sim/contact_row_solver.hpp). The box sleeps while it rests on a table
+  # (sleep_speed_mps), and the fingers wake it.
   solver_iterations: 10
 
 objects:

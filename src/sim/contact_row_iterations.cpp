@@ -1,6 +1,7 @@
 // ContactRowSolver's projected Gauss-Seidel sweep over the multibody rows: Bullet 3.24's order
 // and arithmetic (btMultiBodyConstraintSolver::solveSingleIteration and its row updates), with
-// the vector loops inlined here.
+// the vector loops inlined here, and the friction cone's projection by a quotient instead of
+// trigonometry (resolve_friction_pair).
 //
 // A multibody's velocity change so far is kept once, in the multibody (btMultiBody's delta
 // velocity vector, which the world adds to its velocities after the solve). Bullet's sweep
@@ -9,6 +10,8 @@
 // (solveGroupCacheFriendlyFinish writes back applied impulses and constraint forces only).
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+
+#include <cmath>
 
 #include "sim/contact_row_solver.hpp"
 
@@ -94,8 +97,10 @@ double ContactRowSolver::resolve_row(const btMultiBodySolverConstraint& row) {
 double ContactRowSolver::resolve_friction_pair(const btMultiBodySolverConstraint& first,
                                                const btMultiBodySolverConstraint& second) {
   // Both rows' unconstrained updates against the same velocities (second first, as Bullet),
-  // then the pair's total clipped to the friction circle of radius −lower limit (the ellipse of
-  // the two limits), componentwise along the direction of the unclipped total.
+  // then, outside the friction cone, the pair's total clipped componentwise to the cone's edge
+  // along the direction of the unclipped total t: |limit| t_k / ‖t‖. Bullet takes the direction's
+  // cosine and sine as cos and sin of atan2 (three libm calls); the quotient is the same to
+  // rounding.
   double impulse_second = row_velocity(second);
   const double total_second = second.m_appliedImpulse + impulse_second;
   double impulse_first = row_velocity(first);
@@ -114,9 +119,12 @@ double ContactRowSolver::resolve_friction_pair(const btMultiBodySolverConstraint
   };
   if (total_first * total_first + total_second * total_second >=
       first.m_lowerLimit * second.m_lowerLimit) {
-    const double angle = btAtan2(total_first, total_second);
-    clip(first, total_first, btFabs(first.m_lowerLimit * btSin(angle)), impulse_first);
-    clip(second, total_second, btFabs(second.m_lowerLimit * btCos(angle)), impulse_second);
+    const double length = std::sqrt(total_first * total_first + total_second * total_second);
+    // A zero total sits at the apex of a zero cone (no normal impulse): both clip to 0.
+    const double cosine_first = length > 0.0 ? total_first / length : 0.0;
+    const double cosine_second = length > 0.0 ? total_second / length : 0.0;
+    clip(first, total_first, std::abs(first.m_lowerLimit * cosine_first), impulse_first);
+    clip(second, total_second, std::abs(second.m_lowerLimit * cosine_second), impulse_second);
   } else {
     first.m_appliedImpulse = total_first;
     second.m_appliedImpulse = total_second;

@@ -20,12 +20,13 @@
 // conversion.
 //
 // The sweeps over the rows (solveSingleIteration) are Bullet's, in its order and arithmetic,
-// with the vector loops inlined (contact_row_iterations.cpp). Where spinning or rolling friction
-// rows exist, or the implicit friction cone is off, Bullet's own sweep runs.
+// with the vector loops inlined and the friction cone's projection by a quotient instead of
+// atan2, sin and cos (contact_row_iterations.cpp). Where spinning or rolling friction rows
+// exist, or the implicit friction cone is off, Bullet's own sweep runs.
 //
 // Tests (test/sim/contact_row_solver_test.cpp): with Bullet's per-row Jacobian and response
-// (shared_inverse_mass = false) every row field and every step equals Bullet's solver bit for
-// bit; with the shared M the rows and the motion agree with Bullet's to rounding.
+// (shared_inverse_mass = false) and Bullet's sweep, every row field and every step equals
+// Bullet's solver bit for bit; this sweep, and the shared M, agree with Bullet's to rounding.
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 

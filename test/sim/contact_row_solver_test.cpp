@@ -1,7 +1,10 @@
 // ContactRowSolver sets up the contact rows of multibodies itself (contact_row_solver.hpp).
 // Tests, on a multibody falling onto a slab with a box falling onto it (restitution, friction
 // anchors, rows with the multibody as either body and rigid-static contacts):
-//  - with Bullet's per-row passes, every step equals Bullet's own solver bit for bit;
+//  - its rows with Bullet's per-row passes, swept by Bullet: every step equals Bullet's own
+//    solver bit for bit;
+//  - its own sweep: the motion is Bullet's sweep's to rounding, through steps that slide on the
+//    friction cone's edge;
 //  - with the shared M⁻¹, every row (Jacobian, unit-impulse response, effective mass, right-hand
 //    side, limits) agrees with Bullet's to rounding, and so does the motion;
 //  - manifolds it does not take over (rolling friction) are Bullet's, bit for bit.
@@ -30,6 +33,20 @@ struct RowsOf : SolverT {
 
 struct PerRowSolver : ContactRowSolver {
   PerRowSolver() : ContactRowSolver(/*shared_inverse_mass=*/false) {}
+};
+
+// ContactRowSolver's rows, Bullet's sweep over them.
+template <class SolverT>
+struct BulletSweep : SolverT {
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int body_count,
+                                btPersistentManifold** manifolds, int manifold_count,
+                                btTypedConstraint** constraints, int constraint_count,
+                                const btContactSolverInfo& info,
+                                btIDebugDraw* debug_drawer) override {
+    return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, body_count,
+                                                             manifolds, manifold_count, constraints,
+                                                             constraint_count, info, debug_drawer);
+  }
 };
 
 template <class SolverT>
@@ -106,9 +123,9 @@ double state_difference(const std::vector<double>& a, const std::vector<double>&
   return worst;
 }
 
-TEST(ContactRowSolver, WithPerRowPassesStepsAsBulletBitForBit) {
+TEST(ContactRowSolver, RowsWithPerRowPassesStepAsBulletsBitForBit) {
   Scene<btMultiBodyConstraintSolver> bullet;
-  Scene<PerRowSolver> ours;
+  Scene<BulletSweep<PerRowSolver>> ours;
   add_restitution_and_anchors(bullet);
   add_restitution_and_anchors(ours);
   int steps_with_rows = 0;
@@ -136,6 +153,30 @@ TEST(ContactRowSolver, WithPerRowPassesStepsAsBulletBitForBit) {
   }
   EXPECT_GT(steps_with_rows, 1000);
   EXPECT_GT(steps_with_rigid_rows, 500);  // the box on the multibody
+}
+
+TEST(ContactRowSolver, SweepIsBulletsToRounding) {
+  Scene<BulletSweep<PerRowSolver>> bullet;
+  Scene<PerRowSolver> ours;
+  add_restitution_and_anchors(bullet);
+  add_restitution_and_anchors(ours);
+  double worst_state = 0.0;
+  int pairs_on_the_cone = 0;
+  for (int k = 0; k < 1500; ++k) {
+    bullet.world->stepSimulation(kDt, 0, kDt);
+    ours.world->stepSimulation(kDt, 0, kDt);
+    worst_state = std::max(worst_state, state_difference(bullet.state(), ours.state()));
+    const auto& friction = ours.solver.m_multiBodyFrictionContactConstraints;
+    for (int r = 0; r + 1 < friction.size(); r += 2) {
+      const double limit = -friction[r].m_lowerLimit;
+      const double total =
+          std::hypot(friction[r].m_appliedImpulse, friction[r + 1].m_appliedImpulse);
+      if (limit > 0.0 && total > (1.0 - 1e-9) * limit) ++pairs_on_the_cone;
+    }
+  }
+  EXPECT_LT(worst_state, 1e-9);
+  EXPECT_GT(worst_state, 0.0);       // not Bullet's trigonometry
+  EXPECT_GT(pairs_on_the_cone, 20);  // the projection onto the cone's edge ran
 }
 
 TEST(ContactRowSolver, SharedInverseMassRowsAreBulletsToRounding) {
