@@ -99,24 +99,29 @@ bool JointSpaceInertia::factorize() {
 void JointSpaceInertia::add_body(int first_link, double mass_kg,
                                  const btVector3& principal_inertia_kgm2,
                                  const btMatrix3x3& world_to_body, const btVector3& com_W) {
-  // The body's velocity Jacobian, column by column: the coordinates that move it (the base's six
-  // and its joints'), each with its angular velocity and the velocity of the centre of mass.
+  // M += m Jᵥᵀ Jᵥ + J_ωᵀ I_W J_ω over the upper triangle; I_W = R diag(I) Rᵀ, R body to world.
+  const btMatrix3x3 body_to_world = world_to_body.transpose();
+  const btMatrix3x3 inertia_W =
+      body_to_world.scaled(principal_inertia_kgm2) * body_to_world.transpose();
+  const int n = coordinates_;
+  double* M = mass_matrix_.data();
+
+  // The base's block. Its angular velocity ω moves the centre of mass at ω × r, r the lever from
+  // the base's: columns e_k × r of Jᵥ; its linear velocity at v: columns e_k.
+  const btVector3 r = com_W - base_position_W_;
+  const btVector3 lever_columns[3] = {btVector3(0, -r.z(), r.y()), btVector3(r.z(), 0, -r.x()),
+                                      btVector3(-r.y(), r.x(), 0)};  // e_k × r
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j) {
+      M[i * n + j] += inertia_W[i][j] + mass_kg * lever_columns[i].dot(lever_columns[j]);
+    }
+    for (int j = 0; j < 3; ++j) M[i * n + 3 + j] += mass_kg * lever_columns[i][j];
+    M[(3 + i) * n + 3 + i] += mass_kg;
+  }
+
+  // The joints that move the body: angular velocity a and centre-of-mass velocity l per unit
+  // rate; with the base ((e_k·I_W a) + m (r × l)_k, m l_k) and with each other.
   int columns = 0;
-  const btVector3 lever_W = com_W - base_position_W_;
-  for (int k = 0; k < 3; ++k) {
-    btVector3 unit(0, 0, 0);
-    unit[k] = 1.0;
-    column_index_[columns] = k;  // base angular velocity
-    column_angular_[columns] = unit;
-    column_linear_[columns++] = unit.cross(lever_W);
-  }
-  for (int k = 0; k < 3; ++k) {
-    btVector3 unit(0, 0, 0);
-    unit[k] = 1.0;
-    column_index_[columns] = 3 + k;  // base linear velocity
-    column_angular_[columns] = btVector3(0, 0, 0);
-    column_linear_[columns++] = unit;
-  }
   for (int l = first_link; l >= 0; l = body_->getLink(l).m_parent) {
     const btMultibodyLink& link = body_->getLink(l);
     if (link.m_dofCount != 1) continue;
@@ -124,17 +129,19 @@ void JointSpaceInertia::add_body(int first_link, double mass_kg,
     column_angular_[columns] = axis_top_W_[l];
     column_linear_[columns++] = axis_top_W_[l].cross(com_W - com_W_[l]) + axis_bottom_W_[l];
   }
-  // M += m Jᵥᵀ Jᵥ + J_ωᵀ I_W J_ω over the upper triangle; I_W = R diag(I) Rᵀ, R body to world.
-  const btMatrix3x3 body_to_world = world_to_body.transpose();
-  const btMatrix3x3 inertia_W =
-      body_to_world.scaled(principal_inertia_kgm2) * body_to_world.transpose();
   for (int j = 0; j < columns; ++j) {
+    const int c = column_index_[j];
     const btVector3 inertia_times_angular = inertia_W * column_angular_[j];
     const btVector3 mass_times_linear = mass_kg * column_linear_[j];
+    const btVector3 angular_row = inertia_times_angular + r.cross(mass_times_linear);
+    for (int k = 0; k < 3; ++k) {
+      M[k * n + c] += angular_row[k];
+      M[(3 + k) * n + c] += mass_times_linear[k];
+    }
     for (int i = 0; i <= j; ++i) {
-      const int row = std::min(column_index_[i], column_index_[j]);
-      const int column = std::max(column_index_[i], column_index_[j]);
-      mass_matrix_[row * coordinates_ + column] +=
+      const int row = std::min(column_index_[i], c);
+      const int column = std::max(column_index_[i], c);
+      M[row * n + column] +=
           column_angular_[i].dot(inertia_times_angular) + column_linear_[i].dot(mass_times_linear);
     }
   }
@@ -161,7 +168,16 @@ void JointSpaceInertia::apply_inverse(const btScalar* generalized_impulse,
   const int n = coordinates_;
   double* __restrict change = velocity_change;  // never this object's storage
   for (int i = 0; i < n; ++i) change[i] = 0.0;
-  for (int k = 0; k < n; ++k) {
+  // Two columns of M⁻¹ a pass.
+  int k = 0;
+  for (; k + 1 < n; k += 2) {
+    const double impulse_0 = generalized_impulse[k];
+    const double impulse_1 = generalized_impulse[k + 1];
+    const double* __restrict column_0 = inverse_mass_.data() + k * n;
+    const double* __restrict column_1 = column_0 + n;
+    for (int i = 0; i < n; ++i) change[i] += column_0[i] * impulse_0 + column_1[i] * impulse_1;
+  }
+  if (k < n) {
     const double impulse = generalized_impulse[k];
     const double* __restrict column = inverse_mass_.data() + k * n;
     for (int i = 0; i < n; ++i) change[i] += column[i] * impulse;
