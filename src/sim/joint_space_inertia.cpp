@@ -168,16 +168,7 @@ void JointSpaceInertia::apply_inverse(const btScalar* generalized_impulse,
   const int n = coordinates_;
   double* __restrict change = velocity_change;  // never this object's storage
   for (int i = 0; i < n; ++i) change[i] = 0.0;
-  // Two columns of M⁻¹ a pass.
-  int k = 0;
-  for (; k + 1 < n; k += 2) {
-    const double impulse_0 = generalized_impulse[k];
-    const double impulse_1 = generalized_impulse[k + 1];
-    const double* __restrict column_0 = inverse_mass_.data() + k * n;
-    const double* __restrict column_1 = column_0 + n;
-    for (int i = 0; i < n; ++i) change[i] += column_0[i] * impulse_0 + column_1[i] * impulse_1;
-  }
-  if (k < n) {
+  for (int k = 0; k < n; ++k) {
     const double impulse = generalized_impulse[k];
     const double* __restrict column = inverse_mass_.data() + k * n;
     for (int i = 0; i < n; ++i) change[i] += column[i] * impulse;
