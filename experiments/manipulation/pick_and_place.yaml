@@ -22,16 +22,16 @@ nominal:
 
 world:
   # 10 contact-solver iterations instead of 50: with friction anchors (world.friction_anchors,
-  # on by default) the friction grasp holds at 5 and 10 (box drift in the palm ≤ 0.5 mm for six
-  # box positions within 2 mm of this one; `aerowrench manipulation` and
-  # test/experiment/manipulation_test.cpp check it), at 1.1x the speed of 20 and 1.7x that of
-  # 50. Not at every count: at 7, 20 and 50 one or two of the six slip 3.0–3.5 cm, one finger's
-  # contact thinning as the palm, which rests on the box's top edge, comes off it at lift-off;
-  # which of the six slip changed with rounding-level changes of the contact solver, the counts
-  # at which all hold did not. The palm's press is part of the grasp: with the approach 4–8 mm
-  # higher, 1–3 of the six slipped at most counts (measured with Bullet's own contact rows,
-  # before sim/contact_row_solver.hpp). The box sleeps while it rests on a table
-  # (sleep_speed_mps), and the fingers wake it.
+  # on by default) the friction grasp holds for six box positions within 2 mm of this one at 5,
+  # 7, 10, 20 and 50 (box drift in the palm ≤ 4.4 mm; `aerowrench manipulation` and
+  # test/experiment/manipulation_test.cpp check it at 10), at 1.1x the speed of 20 and 1.7x that
+  # of 50. With little margin: versions of the contact solver that differ from this one only in
+  # rounding made one or two of the six slip 1.5–3.5 cm at 7, 20 or 50, and once x − 2 mm 1.5 cm
+  # at 10 — one finger's contact thinning as the palm, which rests on the box's top edge, comes
+  # off it at lift-off. The palm's press is part of the grasp: with the approach 4–8 mm higher,
+  # 1–3 of the six slipped at most counts (measured with Bullet's own contact rows, before
+  # sim/contact_row_solver.hpp). The box sleeps while it rests on a table (sleep_speed_mps), and
+  # the fingers wake it.
   solver_iterations: 10
 
 objects:

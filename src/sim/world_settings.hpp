@@ -78,9 +78,9 @@ struct WorldSettings {
   // its friction cone keeps its points on both bodies, and the friction rows correct their
   // tangential drift as the normal row corrects penetration. Without them a box held by friction
   // creeps ~0.2 mm/s in the palm, its four face contacts thin to an edge and it slips: of six
-  // box positions within ±2 mm of pick_and_place's (its own among them), 5 slip 1.8–3.4 cm at 10
-  // solver iterations and 3 slip 3.3–3.6 cm at 20; with anchors none moves more than 0.5 mm at 5
-  // or 10 (at 7, 20 and 50 one or two do slip: docs/scenario.md, solver_iterations).
+  // box positions within ±2 mm of pick_and_place's (its own among them), 4 slip 2.4–3.5 cm at 10
+  // solver iterations and 3 slip 3.2–3.6 cm at 20; with anchors none moves more than 4.4 mm at 5
+  // to 50 (with little margin: docs/scenario.md, solver_iterations).
   bool friction_anchors = true;
 
   // Throws std::invalid_argument naming the field, its value and the allowed range, e.g.
