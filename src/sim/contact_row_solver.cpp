@@ -59,15 +59,13 @@ void ContactRowSolver::convertContacts(btPersistentManifold** manifolds, int man
   bodies_.clear();
   inertias_used_ = 0;
   bullet_manifolds_.clear();
-  taken_manifolds_.clear();
   for (int i = 0; i < manifold_count; ++i) {
     if (takes_over(*manifolds[i])) {
-      taken_manifolds_.push_back(manifolds[i]);
+      add_contact_rows(*manifolds[i], info);
     } else {
       bullet_manifolds_.push_back(manifolds[i]);
     }
   }
-  for (btPersistentManifold* manifold : taken_manifolds_) add_contact_rows(*manifold, info);
   // The rest of the contacts, and the rows of the multibody constraints (joint limits, motors).
   btMultiBodyConstraintSolver::convertContacts(bullet_manifolds_.data(),
                                                static_cast<int>(bullet_manifolds_.size()), info);

@@ -14,10 +14,10 @@
 // contact point: the rigid-body side, the ERP/CFM (per point where the point says so),
 // restitution, friction anchors, the friction pair of Bullet's plane space of the normal, the row
 // order. Taken over for the solver modes World uses (two friction directions; no
-// friction-direction caching, no articulated warm starting), for contact points without spinning
-// or rolling friction and multibodies JointSpaceInertia supports (revolute, prismatic and fixed
-// joints); any other manifold, and every manifold without a multibody, goes to Bullet's own
-// conversion.
+// friction-direction caching, no articulated warm starting) and contact points without spinning
+// or rolling friction; any other manifold, and every manifold without a multibody, goes to
+// Bullet's own conversion. A multibody JointSpaceInertia does not support (spherical or planar
+// joints, kinematic links) gets its rows' Jacobians and responses by Bullet's per-row passes.
 //
 // The sweeps over the rows (solveSingleIteration) are Bullet's, in its order and arithmetic,
 // with the vector loops inlined and the friction cone's projection by a quotient instead of
@@ -90,7 +90,6 @@ class ContactRowSolver : public btMultiBodyConstraintSolver {
   std::vector<BodyInertia> bodies_;
   std::vector<JointSpaceInertia> inertias_;  // reused from call to call: no allocation per step
   int inertias_used_ = 0;
-  std::vector<btPersistentManifold*> taken_manifolds_;
   std::vector<btPersistentManifold*> bullet_manifolds_;
 };
 
