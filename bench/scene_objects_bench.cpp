@@ -25,6 +25,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "sim/arm_setup.hpp"
 #include "sim/bullet_conversions.hpp"
 #include "sim/grasp_monitor.hpp"
 #include "sim/gripper_drive.hpp"
@@ -40,6 +41,10 @@ using namespace aerowrench;
 constexpr double kDt = 1e-3;
 constexpr int kSteps = 1000;
 const std::filesystem::path kUrdfDir = std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "urdf";
+
+sim::GripperConfig pelican_arm_gripper() {
+  return *sim::load_vehicle_config(kUrdfDir / "pelican_arm.yaml").arms.at(0).gripper;
+}
 
 enum class Body { none, rigid_body, multibody };
 enum class Situation { resting, held, held_10_iterations, attached };
@@ -74,7 +79,8 @@ struct Scene {
       if (p.joint.rfind("arm_joint_", 0) == 0) arm_servos.push_back(p);
     }
     servos = std::make_unique<sim::ServoSet>(arm_servos, *robot);
-    gripper = std::make_unique<sim::GripperDrive>(*robot);
+    gripper = std::make_unique<sim::GripperDrive>(
+        *robot, sim::gripper_drive_params(pelican_arm_gripper(), robot->model()));
     if (held) gripper->close(5.0);
     objects = std::make_unique<sim::SceneObjects>(*world);
     const Eigen::Vector3d p_box =
@@ -112,7 +118,9 @@ struct Scene {
     for (int k = 0; k < 500; ++k) step();
     if (situation == Situation::attached && body == Body::rigid_body) {
       // Latched: attach while grasped, then open the fingers; the constraint alone holds it.
-      monitor = std::make_unique<sim::GraspMonitor>(*world, *robot, *objects, 1);
+      monitor = std::make_unique<sim::GraspMonitor>(
+          *world, *robot, *objects, 1,
+          sim::grasp_monitor_params(pelican_arm_gripper(), robot->model()));
       monitor->update(kDt);
       if (!monitor->attach(kDt)) throw std::runtime_error("bench: no grasp to attach");
       gripper->open();

@@ -394,6 +394,20 @@ servos:
   # (nor make Bullet contacts penetrate).
   - {{joint: finger_left_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: {fmt(f_v)}}}
   - {{joint: finger_right_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: {fmt(f_v)}}}
+# The arm that reach, grasp and place tasks use (src/sim/vehicle_config.hpp "arms"). Tool point:
+# the middle of the finger pads; the finger joints sit 0.0805 m below joint 3 and the pads'
+# boxes (0.045 m long) are centred 0.0225 m below the finger frames.
+arms:
+  - name: arm
+    joints: [arm_joint_1, arm_joint_2, arm_joint_3]
+    tool_link: arm_link_3
+    tool_point_m: [0.0, 0.0, -0.103]
+    gripper:
+      finger_joints: [finger_left_joint, finger_right_joint]
+      finger_links: [finger_left, finger_right]
+      palm_link: arm_link_3
+      open_m: 0.029      # 1 mm inside the fingers' 0.03 m limit: no limit rows while open
+      max_force_N: 10.0  # the finger servos' current limit
 """
 
 

@@ -113,8 +113,8 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
     if (scenario.write_log) {
-      log.emplace(options.out_dir / "log.csv", co_simulation.logged_joint_names(),
-                  co_simulation.logs_tool_position());
+      log.emplace(options.out_dir / "log.csv", co_simulation.rotor_count(),
+                  co_simulation.logged_joint_names(), co_simulation.logs_tool_position());
     }
   }
 

@@ -1,30 +1,28 @@
 #pragma once
 // The co-simulation: the Bullet world (sim thread) and the controller stack (its own thread),
-// in deterministic lockstep (DESIGN.md "Timing and the controller thread").
+// in deterministic lockstep (docs/design.md "Timing and the controller thread").
 //
 // Every control period T = N·dt, at t_k = k·T:
-//   1. the sensors sample the simulated base; the sample (paper frames) and the planner's
+//   0. observe: the true state; the tasks (task_driver.hpp) and the servo faults set the period's
+//      targets; the reference is taken; the failure checks (failure_check.hpp) may end the run;
+//   1. sample: the sensors sample the simulated base; the sample (paper frames) and the
 //      reference go to the controller thread as request k;
-//   2. the runtime takes the response to request k − d (d = compute delay) — waiting for it if
-//      it is not there yet — and holds its rotor commands over [t_k, t_{k+1}) (zero-order hold);
-//      before the first response the initial command (hover thrust, zero torque) is held;
-//   3. N physics steps follow: motor lag, rotor forces, servo torques, disturbances, Bullet.
+//   2. hand-off: the runtime takes the response to request k − d (d = compute delay) — waiting
+//      for it if it is not there yet — and holds its rotor commands over [t_k, t_{k+1})
+//      (zero-order hold); before the first response the initial command (hover thrust, zero
+//      torque) is held;
+//   3. physics: N steps — rotor faults, motor lag, rotor forces, servo and gripper forces,
+//      disturbances, Bullet.
 // The physics never runs ahead of the command it needs, and the controller thread sees the same
 // requests in the same order whatever the scheduling, so a run is bit-identical every time.
 //
-// A LogRow per period pairs the state at t_k with the estimate r_k and the true unknown wrench
-// averaged over [t_{k−1}, t_k] (ground_truth_wrench.hpp).
+// A LogRow per period (period_log.hpp) pairs the state at t_k with the estimate r_k and the true
+// unknown wrench averaged over [t_{k−1}, t_k] (ground_truth_wrench.hpp).
 //
-// Tasks. With config.tasks the co-simulation adds config.objects to the world and runs a
-// TaskSequencer (task_sequence.hpp) once per period, at t_k before the reference is taken, on
-// the true base state, the arm joints and the grasp monitor's status of config.grasp_object.
-// Its arm targets go to the arm servos; when the vehicle file has the two finger servos they are
-// driven by a sim::GripperDrive instead of the ServoSet (open at the start). The reference
-// function is used until the sequencer first changes the vehicle goal; from then on the
-// reference is a quintic rest-to-rest move (JointTrajectory over x, y, z, yaw within
-// vehicle_speed_mps, vehicle_accel_mps2, vehicle_yaw_rate_radps) from the reference at that
-// moment to the goal, then a hold there. A failed or timed-out task does not stop the run: the
-// records go to RunStatus::tasks and tasks_ok says whether every task succeeded.
+// Tasks. With config.tasks the plant (plant.hpp) adds config.objects to the world, and a
+// TaskDriver (task_driver.hpp) runs the TaskSequencer (task_sequence.hpp) once per period, at t_k
+// before the reference is taken. A failed or timed-out task does not stop the run: the records
+// go to RunStatus::tasks and tasks_ok says whether every task succeeded.
 //
 // Faults. config.faults are injected as runtime/fault_injection.hpp describes: the sensor faults
 // on the sample after the sensors, rotor thrust loss on the rotors every physics step, a servo
@@ -40,20 +38,11 @@
 #include "runtime/co_simulation_config.hpp"
 #include "runtime/fault_detection.hpp"
 #include "runtime/log_row.hpp"
+#include "runtime/reference.hpp"
 #include "runtime/state_sensor.hpp"
 #include "sim/disturbance.hpp"
 
 namespace aerowrench::runtime {
-
-// The planner's output in the world frame (z up).
-struct ReferenceWorld {
-  Eigen::Vector3d p_W_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v_W_mps = Eigen::Vector3d::Zero();
-  Eigen::Vector3d a_W_mps2 = Eigen::Vector3d::Zero();
-  double yaw_rad = 0.0;
-  double yaw_rate_radps = 0.0;
-  double yaw_accel_radps2 = 0.0;
-};
 
 struct RunStatus {
   std::string status = "ok";  // ok | nan | diverged | crashed | saturated | error
@@ -77,7 +66,7 @@ struct RunStatus {
 
 class CoSimulation {
  public:
-  using ReferenceFunction = std::function<ReferenceWorld(double t_s)>;
+  using ReferenceFunction = runtime::ReferenceFunction;
   using RowSink = std::function<void(const LogRow&)>;
 
   // Loads the URDF and vehicle file, applies the mismatch, builds the world. Throws
@@ -92,6 +81,8 @@ class CoSimulation {
   // Runs for duration_s [s] or until a failure; every period's row goes to `sink`.
   RunStatus run(double duration_s, const ReferenceFunction& reference, const RowSink& sink);
 
+  // Rotors of the vehicle (LogRow::rotor_cmd_radps entries).
+  int rotor_count() const;
   // Names of the servo-driven joints, in LogRow::joint_q order.
   const std::vector<std::string>& logged_joint_names() const;
   // True when rows carry the tool position LogRow::p_tool_W_m (runs with tasks: an arm chain).

@@ -20,6 +20,11 @@ void append(std::string& line, const Eigen::Matrix<double, N, 1>& v) {
   for (int i = 0; i < N; ++i) append(line, v[i]);
 }
 
+// One value per rotor; a row without them (none yet) gets NaN.
+void append_rotors(std::string& line, const Eigen::VectorXd& v, Eigen::Index rotor_count) {
+  for (Eigen::Index i = 0; i < rotor_count; ++i) append(line, i < v.size() ? v[i] : std::nan(""));
+}
+
 void add_vector(std::vector<std::string>& names, const std::string& stem, const char* suffix,
                 const std::vector<std::string>& components) {
   for (const auto& c : components) names.push_back(stem + "_" + c + suffix);
@@ -27,9 +32,12 @@ void add_vector(std::vector<std::string>& names, const std::string& stem, const 
 
 }  // namespace
 
-std::vector<std::string> CsvLogWriter::column_names(const std::vector<std::string>& joint_names,
+std::vector<std::string> CsvLogWriter::column_names(int rotor_count,
+                                                    const std::vector<std::string>& joint_names,
                                                     bool tool_columns) {
   const std::vector<std::string> xyz{"x", "y", "z"}, rpy{"roll", "pitch", "yaw"};
+  std::vector<std::string> rotors;
+  for (int i = 1; i <= rotor_count; ++i) rotors.push_back(std::to_string(i));
   std::vector<std::string> names{"t_s"};
   add_vector(names, "p", "_W_m", xyz);
   add_vector(names, "p_d", "_W_m", xyz);
@@ -41,8 +49,8 @@ std::vector<std::string> CsvLogWriter::column_names(const std::vector<std::strin
   add_vector(names, "tau_hat", "_W_Nm", xyz);
   add_vector(names, "f_true", "_W_N", xyz);
   add_vector(names, "tau_true", "_W_Nm", xyz);
-  add_vector(names, "rotor_cmd", "_radps", {"1", "2", "3", "4"});
-  add_vector(names, "rotor_applied", "_radps", {"1", "2", "3", "4"});
+  add_vector(names, "rotor_cmd", "_radps", rotors);
+  add_vector(names, "rotor_applied", "_radps", rotors);
   names.push_back("thrust_cmd_N");
   names.push_back("mixer_saturated");
   for (const auto& j : joint_names) names.push_back("q_" + j);
@@ -51,10 +59,12 @@ std::vector<std::string> CsvLogWriter::column_names(const std::vector<std::strin
   return names;
 }
 
-CsvLogWriter::CsvLogWriter(std::filesystem::path path, const std::vector<std::string>& joint_names,
-                           bool tool_columns, int flush_every)
+CsvLogWriter::CsvLogWriter(std::filesystem::path path, int rotor_count,
+                           const std::vector<std::string>& joint_names, bool tool_columns,
+                           int flush_every)
     : path_(std::move(path)),
       part_path_(path_.string() + ".part"),
+      rotor_count_(rotor_count),
       joint_count_(joint_names.size()),
       tool_columns_(tool_columns),
       flush_every_(flush_every) {
@@ -63,7 +73,7 @@ CsvLogWriter::CsvLogWriter(std::filesystem::path path, const std::vector<std::st
     throw std::runtime_error(part_path_.string() + ": cannot open the log for writing");
   }
   std::string header;
-  for (const auto& name : column_names(joint_names, tool_columns)) {
+  for (const auto& name : column_names(rotor_count, joint_names, tool_columns)) {
     header += (header.empty() ? "" : ",") + name;
   }
   header.push_back('\n');
@@ -89,8 +99,8 @@ void CsvLogWriter::write(const LogRow& row) {
   append<3>(line_, row.tau_hat_W_Nm);
   append<3>(line_, row.f_true_W_N);
   append<3>(line_, row.tau_true_W_Nm);
-  append<4>(line_, row.rotor_cmd_radps);
-  append<4>(line_, row.rotor_applied_radps);
+  append_rotors(line_, row.rotor_cmd_radps, rotor_count_);
+  append_rotors(line_, row.rotor_applied_radps, rotor_count_);
   append(line_, row.thrust_cmd_N);
   line_ += row.mixer_saturated ? ",1" : ",0";
   for (std::size_t j = 0; j < joint_count_; ++j) append(line_, row.joint_q.at(j));

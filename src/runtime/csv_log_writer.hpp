@@ -15,10 +15,13 @@ namespace aerowrench::runtime {
 
 class CsvLogWriter {
  public:
-  // Throws std::runtime_error naming the path when it cannot be opened. tool_columns: also write
-  // p_tool_{x,y,z}_W_m (LogRow::p_tool_W_m, NaN when a row has none) after the joint columns.
-  CsvLogWriter(std::filesystem::path path, const std::vector<std::string>& joint_names,
-               bool tool_columns = false, int flush_every = 100);
+  // Throws std::runtime_error naming the path when it cannot be opened. rotor_count: the
+  // columns rotor_cmd_<i>_radps, rotor_applied_<i>_radps, i = 1..rotor_count. tool_columns: also
+  // write p_tool_{x,y,z}_W_m (LogRow::p_tool_W_m, NaN when a row has none) after the joint
+  // columns.
+  CsvLogWriter(std::filesystem::path path, int rotor_count,
+               const std::vector<std::string>& joint_names, bool tool_columns = false,
+               int flush_every = 100);
   ~CsvLogWriter();
   CsvLogWriter(const CsvLogWriter&) = delete;
   CsvLogWriter& operator=(const CsvLogWriter&) = delete;
@@ -27,13 +30,15 @@ class CsvLogWriter {
   // Flushes, closes and renames PATH.part to PATH. Idempotent.
   void close();
 
-  static std::vector<std::string> column_names(const std::vector<std::string>& joint_names,
+  static std::vector<std::string> column_names(int rotor_count,
+                                               const std::vector<std::string>& joint_names,
                                                bool tool_columns = false);
 
  private:
   std::filesystem::path path_;
   std::filesystem::path part_path_;
   std::FILE* file_ = nullptr;
+  Eigen::Index rotor_count_;
   std::size_t joint_count_;
   bool tool_columns_;
   int flush_every_;

@@ -1,5 +1,6 @@
 #include "runtime/fault_injection.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -139,6 +140,55 @@ BodyStateWorld SensorFaults::apply(double t_s, const BodyStateWorld& measured,
   last_ = out;
   has_last_ = true;
   return out;
+}
+
+ActuatorFaults::ActuatorFaults(const std::vector<FaultSpec>& faults,
+                               std::vector<std::string> servo_joints) {
+  for (const FaultSpec& f : faults) {
+    if (f.kind == FaultKind::rotor_thrust_loss) rotor_faults_.push_back(&f);
+    if (f.kind == FaultKind::servo_stall) {
+      stall_faults_.push_back(&f);
+      stall_servo_.push_back(static_cast<int>(
+          std::find(servo_joints.begin(), servo_joints.end(), f.joint) - servo_joints.begin()));
+    }
+  }
+  stall_hold_.resize(stall_faults_.size());
+}
+
+void ActuatorFaults::apply_rotor_faults(double t_s, sim::RotorSet& rotors) const {
+  for (int r = 0; r < rotors.size(); ++r) {
+    double efficiency = 1.0;
+    for (const FaultSpec* f : rotor_faults_) {
+      if (f->rotor == r + 1 && f->active(t_s)) efficiency *= f->remaining_fraction;
+    }
+    rotors.set_efficiency(r, efficiency);
+  }
+}
+
+void ActuatorFaults::restore_commanded_targets(sim::ServoSet& servos) const {
+  if (commanded_targets_.size() > 0) servos.set_targets(commanded_targets_);
+}
+
+ServoObservation ActuatorFaults::stall_servos(double t_s, sim::ServoSet& servos,
+                                              const sim::Robot& robot) {
+  ServoObservation seen;
+  commanded_targets_ = servos.targets();
+  seen.commanded = commanded_targets_;
+  seen.q.resize(servos.size());
+  seen.qd.resize(servos.size());
+  for (int i = 0; i < servos.size(); ++i) {
+    seen.q[i] = robot.joint_position(servos.joint_index(i));
+    seen.qd[i] = robot.joint_velocity(servos.joint_index(i));
+  }
+  for (std::size_t f = 0; f < stall_faults_.size(); ++f) {
+    if (!stall_faults_[f]->active(t_s)) {
+      stall_hold_[f].reset();
+      continue;
+    }
+    if (!stall_hold_[f]) stall_hold_[f] = seen.q[stall_servo_[f]];
+    servos.set_target(stall_servo_[f], *stall_hold_[f]);
+  }
+  return seen;
 }
 
 }  // namespace aerowrench::runtime

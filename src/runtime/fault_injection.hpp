@@ -1,6 +1,6 @@
 #pragma once
-// Faults injected into a run (docs/scenario.md "faults"), as plain data, and the stage that
-// applies the sensor faults to the measured state. The co-simulation applies the others:
+// Faults injected into a run (docs/scenario.md "faults"), as plain data, and the stages that
+// apply them: SensorFaults on the measured state, ActuatorFaults on the rotors and servos:
 //  - rotor_thrust_loss: rotor `rotor` (1-based, the vehicle file's order) keeps
 //    remaining_fraction η of its thrust AND of its reaction torque (sim::Rotor::set_efficiency)
 //    over [start_s, end_s), checked every physics step. The controller is not told.
@@ -20,8 +20,10 @@
 //    sim::make_stream(seed, "fault.noise_burst", index) (other streams are unchanged).
 // A fault is active at t when start_s − 1 ns ≤ t < end_s − 1 ns.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,6 +31,9 @@
 #include "runtime/sensor_suite.hpp"
 #include "runtime/state_sensor.hpp"
 #include "sim/random.hpp"
+#include "sim/robot.hpp"
+#include "sim/rotor_model.hpp"
+#include "sim/servo_model.hpp"
 
 namespace aerowrench::runtime {
 
@@ -88,6 +93,40 @@ class SensorFaults {
   ImuParams imu_noise_;
   bool has_last_ = false;
   BodyStateWorld last_;  // what the controller got last period
+};
+
+// What the servos were asked for and did at one control period (for the fault detector).
+struct ServoObservation {
+  Eigen::VectorXd commanded;  // targets before any stall [rad or m]
+  Eigen::VectorXd q;          // joint positions [rad or m]
+  Eigen::VectorXd qd;         // joint velocities [rad/s or m/s]
+};
+
+// Applies the rotor_thrust_loss and servo_stall faults of a list.
+class ActuatorFaults {
+ public:
+  // servo_joints: the servos' joints, in ServoSet order.
+  ActuatorFaults(const std::vector<FaultSpec>& faults, std::vector<std::string> servo_joints);
+
+  bool has_rotor_faults() const { return !rotor_faults_.empty(); }
+  bool has_servo_stalls() const { return !stall_faults_.empty(); }
+
+  // Every physics step at t_s: each rotor's efficiency is the product of the remaining
+  // fractions of its active faults (1 without one).
+  void apply_rotor_faults(double t_s, sim::RotorSet& rotors) const;
+  // At a period's start, before anything sets new targets: the servos get back the targets
+  // they were commanded (stalls held them elsewhere over the last period).
+  void restore_commanded_targets(sim::ServoSet& servos) const;
+  // After the period's targets are set at t_s: remembers them as commanded, then holds each
+  // stalled joint where it was at the fault's first period. Returns what the detector sees.
+  ServoObservation stall_servos(double t_s, sim::ServoSet& servos, const sim::Robot& robot);
+
+ private:
+  std::vector<const FaultSpec*> rotor_faults_;
+  std::vector<const FaultSpec*> stall_faults_;
+  std::vector<int> stall_servo_;                   // servo index of each stall fault
+  std::vector<std::optional<double>> stall_hold_;  // held position per stall fault
+  Eigen::VectorXd commanded_targets_;
 };
 
 // The configured std where it is > 0, else the sensor's default std (per component).

@@ -21,9 +21,9 @@ struct LogRow {
   Eigen::Vector3d tau_hat_W_Nm = Eigen::Vector3d::Zero();  // estimated unknown moment
   Eigen::Vector3d f_true_W_N = Eigen::Vector3d::Zero();    // ground truth, period average
   Eigen::Vector3d tau_true_W_Nm = Eigen::Vector3d::Zero();
-  Eigen::Vector4d rotor_cmd_radps = Eigen::Vector4d::Zero();      // commanded speeds
-  Eigen::Vector4d rotor_applied_radps = Eigen::Vector4d::Zero();  // after lag and limits
-  double thrust_cmd_N = 0.0;                                      // u
+  Eigen::VectorXd rotor_cmd_radps;      // commanded speeds, one per rotor (vehicle file order)
+  Eigen::VectorXd rotor_applied_radps;  // after lag and limits
+  double thrust_cmd_N = 0.0;            // u
   bool mixer_saturated = false;
   std::vector<double> joint_q;    // arm/gripper joint positions [rad or m]
   std::vector<double> joint_tau;  // servo torques applied [N m or N]

@@ -33,13 +33,14 @@ class btMultiBodyFixedConstraint;
 namespace aerowrench::sim {
 
 struct GraspMonitorParams {
-  std::vector<std::string> finger_links = {"finger_left", "finger_right"};  // >= 1
-  std::string tool_link = "arm_link_3";  // the palm: the link the fingers slide on
-  double contact_distance_m = 1e-3;      // a manifold point counts at distance <= this [m], >= 0
-  double grasp_force_N = 1.0;            // per finger, > 0
-  double slip_speed_mps = 0.005;         // relative speed that counts as slip [m/s], > 0
-  double fall_speed_mps = 0.05;          // downward speed that counts as falling [m/s], > 0
-  double attachment_max_force_N = 50.0;  // per constraint row [N], > 0
+  // From the vehicle file's gripper (sim/arm_setup.hpp).
+  std::vector<std::string> finger_links;  // >= 1
+  std::string tool_link;                  // the palm: the link the fingers slide on
+  double contact_distance_m = 1e-3;       // a manifold point counts at distance <= this [m], >= 0
+  double grasp_force_N = 1.0;             // per finger, > 0
+  double slip_speed_mps = 0.005;          // relative speed that counts as slip [m/s], > 0
+  double fall_speed_mps = 0.05;           // downward speed that counts as falling [m/s], > 0
+  double attachment_max_force_N = 50.0;   // per constraint row [N], > 0
 
   // Throws std::invalid_argument naming `prefix`.field, its value and the allowed range.
   void validate(std::string_view prefix = "grasp") const;
@@ -63,7 +64,7 @@ class GraspMonitor {
   // Resolves the links (ModelError naming the missing link) and checks the parameters
   // (std::invalid_argument). `object` must be a free object of `objects`.
   GraspMonitor(World& world, Robot& robot, SceneObjects& objects, int object,
-               const GraspMonitorParams& params = {});
+               const GraspMonitorParams& params);
   ~GraspMonitor();  // removes an attachment
   GraspMonitor(const GraspMonitor&) = delete;
   GraspMonitor& operator=(const GraspMonitor&) = delete;

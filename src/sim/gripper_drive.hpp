@@ -42,13 +42,12 @@
 namespace aerowrench::sim {
 
 struct GripperDriveParams {
-  // Exactly two prismatic joints, positive opening.
-  std::vector<std::string> finger_joints = {"finger_left_joint", "finger_right_joint"};
+  // Exactly two prismatic joints, positive opening (from the vehicle file: sim/arm_setup.hpp).
+  std::vector<std::string> finger_joints;
   double max_force_N = 10.0;        // current limit per finger [N], > 0
   double closing_speed_mps = 0.05;  // free closing speed [m/s], > 0
   double opening_speed_mps = 0.1;   // free opening speed [m/s], > 0
-  // Finger position when open [m]: 1 mm inside the shipped fingers' 0.03 m limit, so that the
-  // open fingers are not held by (and Bullet builds no rows for) their limit constraints.
+  // Finger position when open [m] (sim/arm_setup.hpp: 1 mm inside the upper limit by default).
   double open_position_m = 0.029;
   double open_gain_per_s = 20.0;       // k_open [1/s], > 0
   double velocity_gain_Nspm = 8.0;     // b [N s/m], > 0
@@ -64,7 +63,7 @@ class GripperDrive {
   // Resolves the joints (ModelError) and checks that they are two prismatic joints
   // (std::invalid_argument).
   // Starts open.
-  GripperDrive(const Robot& robot, const GripperDriveParams& params = {});
+  GripperDrive(const Robot& robot, const GripperDriveParams& params);
 
   // Close pressing with force_N per finger (clamped to (0, max_force_N]); open.
   void close(double force_N);

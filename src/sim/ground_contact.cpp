@@ -1,6 +1,7 @@
 #include "sim/ground_contact.hpp"
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -34,6 +35,19 @@ std::vector<int> links_touching_ground(World& world, const Robot& robot, double 
   }
   std::sort(links.begin(), links.end());
   return links;
+}
+
+std::optional<LinkBelowGround> first_link_below_ground(World& world, const Robot& robot,
+                                                       double depth_m) {
+  if (!world.ground()) return std::nullopt;
+  for (int link = 0; link < robot.link_count(); ++link) {
+    btVector3 lo, hi;
+    const btMultiBodyLinkCollider& collider = robot.collider(link);
+    const auto* shape = static_cast<const btCompoundShape*>(collider.getCollisionShape());
+    shape->getAabb(collider.getWorldTransform(), lo, hi);
+    if (shape->getNumChildShapes() > 0 && lo.z() < -depth_m) return LinkBelowGround{link, -lo.z()};
+  }
+  return std::nullopt;
 }
 
 }  // namespace aerowrench::sim

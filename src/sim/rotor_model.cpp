@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/model_error.hpp"
 #include "sim/parameter_check.hpp"
 #include "sim/robot.hpp"
 
@@ -12,6 +13,10 @@ namespace aerowrench::sim {
 
 std::string_view to_string(SpinDirection spin) {
   return spin == SpinDirection::counter_clockwise ? "ccw" : "cw";
+}
+
+std::string_view to_string(RotorHub hub) {
+  return hub == RotorHub::link_origin ? "link_origin" : "inertial_origin";
 }
 
 double spin_sign(SpinDirection spin) {
@@ -92,11 +97,23 @@ void Rotor::set_efficiency(double efficiency) {
   efficiency_ = efficiency;
 }
 
+Eigen::Vector3d rotor_hub_in_link(const UrdfModel& model, const RotorParams& rotor) {
+  const Link& link = model.links[static_cast<std::size_t>(model.link_index(rotor.link))];
+  if (rotor.hub == RotorHub::link_origin) return Eigen::Vector3d::Zero();
+  if (!link.inertial) {
+    throw ModelError(model.source_path.string() + ": rotor link '" + rotor.link +
+                     "' has no <inertial>, so hub: inertial_origin has no point to take; give the "
+                     "link an <inertial> origin or use hub: link_origin");
+  }
+  return link.inertial->X_LI.translation();
+}
+
 RotorSet::RotorSet(std::vector<RotorParams> params, const UrdfModel& model) {
   rotors_.reserve(params.size());
   links_.reserve(params.size());
   for (auto& p : params) {
     links_.push_back(model.link_index(p.link));
+    hubs_L_.push_back(rotor_hub_in_link(model, p));
     rotors_.emplace_back(std::move(p));
   }
 }
@@ -130,8 +147,9 @@ void RotorSet::apply(Robot& robot) const {
     const int link = links_[static_cast<std::size_t>(i)];
     const Eigen::Isometry3d X_WL = robot.link_pose_W(link);  // the rotor links only
     const Eigen::Vector3d z_W = X_WL.linear().col(2);
-    robot.apply_force_W(link, rotor.thrust_N() * z_W, X_WL.translation());  // (3a)
-    robot.apply_torque_W(link, rotor.reaction_torque_Nm() * z_W);           // (3d)
+    const Eigen::Vector3d hub_W = X_WL * hubs_L_[static_cast<std::size_t>(i)];
+    robot.apply_force_W(link, rotor.thrust_N() * z_W, hub_W);      // (3a)
+    robot.apply_torque_W(link, rotor.reaction_torque_Nm() * z_W);  // (3d)
   }
 }
 

@@ -5,11 +5,12 @@
 // (the ESC saturates its input, so the lag never winds up beyond the range):
 //   ẇ = (w_c − w)/T,  T = T_up if w_c > w else T_down             (first-order motor lag)
 // discretized exactly with w_c held over the step:  w⁺ = w_c + (w − w_c)·exp(−dt/T).
-// Thrust ρ_u w² acts along +z of the rotor link at its origin; the reaction torque on the body
-// is −s·c·w² about that axis, s = +1 for a rotor spinning counter-clockwise seen from above
-// (propeller angular velocity along +z), −1 for clockwise — (3) of the paper in the URDF frame.
-// The thrust and torque applied over a step use the mean of w² over that step, so the impulse
-// they deliver equals that of the continuous lag model exactly.
+// Thrust ρ_u w² acts along +z of the rotor link at its hub (the link frame's origin, or the
+// link's declared <inertial> origin where PyBullet-style files put the propeller: RotorHub); the
+// reaction torque on the body is −s·c·w² about that axis, s = +1 for a rotor spinning
+// counter-clockwise seen from above (propeller angular velocity along +z), −1 for clockwise — (3)
+// of the paper in the URDF frame. The thrust and torque applied over a step use the mean of w² over
+// that step, so the impulse they deliver equals that of the continuous lag model exactly.
 //
 // Rotor is pure math (no Bullet). RotorSet binds rotors to a robot's links and applies them.
 
@@ -31,16 +32,25 @@ std::string_view to_string(SpinDirection spin);
 // +1 for counter-clockwise (propeller angular velocity along +z of the link), −1 for clockwise.
 double spin_sign(SpinDirection spin);
 
+// Where a rotor's thrust acts, in its URDF link: the link frame's origin, or the origin of the
+// link's <inertial> element (which cf2x-style files use for a massless propeller link on a
+// fixed joint without an origin of its own).
+enum class RotorHub { link_origin, inertial_origin };
+
+// "link_origin" or "inertial_origin".
+std::string_view to_string(RotorHub hub);
+
 // Defaults: the paper's Pelican (Section 7.1) and the RotorS Pelican motor (pelican.xacro).
 struct RotorParams {
-  std::string link;  // URDF link: origin = thrust point, +z = thrust direction
+  std::string link;  // URDF link: +z = thrust direction
   SpinDirection spin = SpinDirection::counter_clockwise;
-  double thrust_coeff_Ns2 = 1.8e-5;     // ρ_u in (3): thrust = ρ_u w² [N s²/rad²]
-  double drag_coeff_Nms2 = 8.0e-7;      // c in (3): reaction torque = c w² [N m s²/rad²]
-  double min_speed_radps = 0.0;         // w_min [rad/s], >= 0
-  double max_speed_radps = 838.0;       // w_max [rad/s], > w_min (RotorS max_rot_velocity)
-  double time_constant_up_s = 0.0125;   // T_up [s], > 0 (RotorS time_constant_up)
-  double time_constant_down_s = 0.025;  // T_down [s], > 0 (RotorS time_constant_down)
+  RotorHub hub = RotorHub::link_origin;  // the thrust point in `link`
+  double thrust_coeff_Ns2 = 1.8e-5;      // ρ_u in (3): thrust = ρ_u w² [N s²/rad²]
+  double drag_coeff_Nms2 = 8.0e-7;       // c in (3): reaction torque = c w² [N m s²/rad²]
+  double min_speed_radps = 0.0;          // w_min [rad/s], >= 0
+  double max_speed_radps = 838.0;        // w_max [rad/s], > w_min (RotorS max_rot_velocity)
+  double time_constant_up_s = 0.0125;    // T_up [s], > 0 (RotorS time_constant_up)
+  double time_constant_down_s = 0.025;   // T_down [s], > 0 (RotorS time_constant_down)
 
   // Throws std::invalid_argument naming `prefix`.field, its value and the allowed range.
   void validate(std::string_view prefix = "rotor") const;
@@ -90,21 +100,30 @@ class Rotor {
   double efficiency_ = 1.0;
 };
 
+// The hub of a rotor in its link's frame [m]: zero for RotorHub::link_origin, the <inertial>
+// origin for RotorHub::inertial_origin. Throws ModelError naming the file and link when the link
+// declares no <inertial>.
+Eigen::Vector3d rotor_hub_in_link(const UrdfModel& model, const RotorParams& rotor);
+
 // The rotors of one robot, in the order of the vehicle configuration (rotor 1 first).
 class RotorSet {
  public:
-  // Resolves each rotor's link in `model`; throws ModelError naming a missing link.
+  // Resolves each rotor's link and hub in `model`; throws ModelError naming a missing link.
   RotorSet(std::vector<RotorParams> params, const UrdfModel& model);
 
   int size() const { return static_cast<int>(rotors_.size()); }
   const Rotor& rotor(int i) const { return rotors_.at(static_cast<std::size_t>(i)); }
   int link_index(int i) const { return links_.at(static_cast<std::size_t>(i)); }
+  // rotor_hub_in_link() of rotor i [m].
+  const Eigen::Vector3d& hub_in_link(int i) const {
+    return hubs_L_.at(static_cast<std::size_t>(i));
+  }
 
   // Sets every rotor's applied speed (clamped). speeds.size() == size().
   void reset(const Eigen::VectorXd& speeds_radps);
   // Advances every motor by dt_s with the commands held. commands.size() == size().
   void step(const Eigen::VectorXd& commands_radps, double dt_s);
-  // Adds each rotor's thrust (at the rotor link origin, along its +z) and reaction torque (about
+  // Adds each rotor's thrust (at its hub, along its link's +z) and reaction torque (about
   // its +z) to `robot`, as left by the last step()/reset(). Call before World::step().
   void apply(Robot& robot) const;
   // Rotor::set_efficiency of rotor i (0-based).
@@ -120,6 +139,7 @@ class RotorSet {
  private:
   std::vector<Rotor> rotors_;
   std::vector<int> links_;
+  std::vector<Eigen::Vector3d> hubs_L_;  // per rotor, in its link frame [m]
 };
 
 }  // namespace aerowrench::sim

@@ -22,6 +22,7 @@
 #include "sim/servo_model.hpp"
 #include "sim/vehicle_config.hpp"
 #include "sim/world.hpp"
+#include "support/pelican_arm_gripper.hpp"
 
 namespace aerowrench::runtime {
 namespace {
@@ -324,7 +325,7 @@ TEST(TaskSequencerBullet, ArmPicksLiftsAndPutsBackABox) {
     arm_servos.push_back(p);
   }
   sim::ServoSet servos(arm_servos, robot);
-  sim::GripperDrive gripper(robot);
+  sim::GripperDrive gripper(robot, test::pelican_arm_gripper_drive(robot.model()));
   sim::SceneObjects objects(world);
   objects.add(
       sim::table_spec("table", Eigen::Vector3d(0.3, 0.3, 0.7), Eigen::Vector3d(0.22, 0.0, 0.70)));
@@ -334,7 +335,8 @@ TEST(TaskSequencerBullet, ArmPicksLiftsAndPutsBackABox) {
   box.mass_kg = 0.2;
   box.X_WO.translation() = Eigen::Vector3d(0.10, 0.0, 0.72);
   const int b = objects.add(box);
-  sim::GraspMonitor monitor(world, robot, objects, b);
+  sim::GraspMonitor monitor(world, robot, objects, b,
+                            test::pelican_arm_grasp_monitor(robot.model()));
   const sim::ArmKinematics arm(robot.model(), sim::pelican_arm_chain_spec());
   ASSERT_EQ(servos.size(), arm.size());
 

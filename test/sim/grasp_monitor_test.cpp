@@ -19,6 +19,7 @@
 #include "sim/model_error.hpp"
 #include "sim/servo_model.hpp"
 #include "sim/vehicle_config.hpp"
+#include "support/pelican_arm_gripper.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -49,7 +50,8 @@ struct Rig {
       if (p.joint.rfind("arm_joint_", 0) == 0) arm_servos.push_back(p);
     }
     servos = std::make_unique<ServoSet>(arm_servos, *robot);
-    gripper = std::make_unique<GripperDrive>(*robot);
+    gripper =
+        std::make_unique<GripperDrive>(*robot, test::pelican_arm_gripper_drive(robot->model()));
     objects = std::make_unique<SceneObjects>(*world);
     SceneObjectSpec spec;
     spec.name = "box";
@@ -60,7 +62,8 @@ struct Rig {
     spec.X_WO.translation() = Eigen::Vector3d(0, 0, 1.0 - 0.323);
     box = objects->add(spec);
     objects->body(box).setGravity(btVector3(0, 0, 0));
-    monitor = std::make_unique<GraspMonitor>(*world, *robot, *objects, box);
+    monitor = std::make_unique<GraspMonitor>(*world, *robot, *objects, box,
+                                             test::pelican_arm_grasp_monitor(robot->model()));
   }
 
   double finger(int f) const {
@@ -150,11 +153,12 @@ TEST(GraspMonitor, HeavyBoxSlipsUnlessAttached) {
 
 TEST(GraspMonitor, RejectsBadParameters) {
   Rig rig(0.2, 0.04);
-  GraspMonitorParams params;
+  const GraspMonitorParams good = test::pelican_arm_grasp_monitor(rig.robot->model());
+  GraspMonitorParams params = good;
   params.grasp_force_N = 0.0;
   EXPECT_THROW(GraspMonitor(*rig.world, *rig.robot, *rig.objects, rig.box, params),
                std::invalid_argument);
-  params = {};
+  params = good;
   params.finger_links = {"finger_middle"};
   EXPECT_THROW(GraspMonitor(*rig.world, *rig.robot, *rig.objects, rig.box, params), ModelError);
 }

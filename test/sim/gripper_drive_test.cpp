@@ -13,6 +13,7 @@
 #include <string>
 
 #include "sim/world.hpp"
+#include "support/pelican_arm_gripper.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -26,7 +27,7 @@ struct Rig {
   Rig()
       : robot(world.load_robot(
             std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "urdf/pelican_arm.urdf", fixed_at_1m())),
-        drive(robot) {
+        drive(robot, test::pelican_arm_gripper_drive(robot.model())) {
     robot.set_joint_position(robot.joint_index("finger_left_joint"), 0.03);
     robot.set_joint_position(robot.joint_index("finger_right_joint"), 0.03);
   }
@@ -65,16 +66,17 @@ TEST(GripperDrive, ClosesAtSpeedPressesWithTheForceAndOpens) {
   EXPECT_NEAR(rig.drive.applied_forces().sum(), -20.0, 1e-3);
   rig.drive.open();
   for (int k = 0; k < 1500; ++k) rig.step();
-  EXPECT_NEAR(rig.left(), GripperDriveParams{}.open_position_m, 5e-4);
+  EXPECT_NEAR(rig.left(), test::pelican_arm_gripper_drive(rig.robot.model()).open_position_m, 5e-4);
   EXPECT_NEAR(rig.left_velocity(), 0.0, 1e-3);
 }
 
 TEST(GripperDrive, RejectsBadInput) {
   Rig rig;
-  GripperDriveParams params;
+  const GripperDriveParams good = test::pelican_arm_gripper_drive(rig.robot.model());
+  GripperDriveParams params = good;
   params.velocity_gain_Nspm = 0.0;
   EXPECT_THROW(GripperDrive(rig.robot, params), std::invalid_argument);
-  params = {};
+  params = good;
   params.finger_joints = {"arm_joint_1", "finger_left_joint"};
   EXPECT_THROW(GripperDrive(rig.robot, params), std::invalid_argument);
 }
@@ -105,7 +107,7 @@ TEST(GripperDrive, DifferentialModeIsDampedAtTheLightestArmPose) {
   const double m_d = 2.0 * kDt / differential_velocity();  // d̈ = 2 f / m_d [kg]
   EXPECT_GT(m_d, 0.004);
   EXPECT_LT(m_d, 0.008);
-  GripperDriveParams params;
+  GripperDriveParams params = test::pelican_arm_gripper_drive(robot.model());
   params.open_position_m = 0.02;  // held open away from the limits (0 and 0.03 m)
   EXPECT_GT(m_d, 1.5 * (kDt * params.gear_damping_Nspm + kDt * kDt * params.gear_stiffness_Npm / 2))
       << "m_d = " << m_d << " kg";

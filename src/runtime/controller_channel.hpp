@@ -1,0 +1,41 @@
+#pragma once
+// The controller stack behind one interface, on its own thread (a LockstepWorker) or inline on
+// the sim thread: submit request k, later receive response k, in order.
+
+#include <deque>
+#include <functional>
+#include <memory>
+
+#include "runtime/controller_stack.hpp"
+#include "runtime/lockstep_worker.hpp"
+
+namespace aerowrench::runtime {
+
+class ControllerChannel {
+ public:
+  // threaded: a worker with `mode` and room for delay + 1 requests in flight; cpus: the CPUs the
+  // run may count on (0: the process's affinity mask). `hook` (may hold an empty function) runs
+  // on the controller's thread before every step.
+  ControllerChannel(std::unique_ptr<ControllerStack> stack, bool threaded, HandoffMode mode,
+                    int delay, int cpus, const std::function<void(int)>& hook);
+
+  void submit(const ControlRequest& request);
+  // A request follows shortly (see LockstepWorker::prepare).
+  void prepare() {
+    if (worker_) worker_->prepare();
+  }
+  int in_flight() const {
+    return worker_ ? worker_->in_flight() : static_cast<int>(inline_.size());
+  }
+  ControlResponse receive();
+
+ private:
+  ControlResponse step(const ControlRequest& request);
+
+  std::unique_ptr<ControllerStack> stack_;
+  const std::function<void(int)>& hook_;
+  std::deque<ControlResponse> inline_;
+  std::unique_ptr<LockstepWorker<ControlRequest, ControlResponse>> worker_;
+};
+
+}  // namespace aerowrench::runtime

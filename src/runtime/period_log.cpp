@@ -1,0 +1,67 @@
+#include "runtime/period_log.hpp"
+
+#include <Eigen/LU>
+
+#include "control/angle_wrap.hpp"
+#include "control/euler_kinematics.hpp"
+
+namespace aerowrench::runtime {
+
+using control::Vec3;
+
+Vec3 euler_world(const Vec3& eta_paper) { return {eta_paper[0], -eta_paper[1], -eta_paper[2]}; }
+
+Vec3 moment_world(const Vec3& tau_eta, const Vec3& eta_paper) {
+  const control::Mat3 Q = control::euler_rate_to_body_rate(eta_paper);
+  const Vec3 moment_Bp = Q.transpose().partialPivLu().solve(tau_eta);  // τ_η = Qᵀ τ_B
+  const control::Mat3 R_I_B = control::rotation_from_euler(eta_paper);
+  return inertial_to_world(R_I_B * moment_Bp);
+}
+
+void PeriodLog::begin(double t_s, const BodyStateWorld& truth, const BodyStatePaper& truth_paper,
+                      const ReferenceWorld& reference,
+                      const std::optional<control::Vec6>& truth_last_period, Plant& plant) {
+  LogRow row;
+  row.t_s = t_s;
+  row.p_W_m = truth.p_W_m;
+  row.p_d_W_m = reference.p_W_m;
+  row.eta_W_rad = euler_world(truth_paper.eta_rad);
+  row.e_p_norm_m = (truth.p_W_m - reference.p_W_m).norm();
+  if (truth_last_period) {
+    row.truth_paper = *truth_last_period;
+    row.f_true_W_N = inertial_to_world(truth_last_period->head<3>());
+    row.tau_true_W_Nm = moment_world(truth_last_period->tail<3>(), truth_paper.eta_rad);
+  }
+  row.rotor_applied_radps = plant.rotors().speeds_radps();
+  if (const sim::ServoSet* servos = plant.servos()) {
+    for (int i = 0; i < servos->size(); ++i) {
+      row.joint_q.push_back(plant.robot().joint_position(servos->joint_index(i)));
+      row.joint_tau.push_back(servos->applied_torques()[i]);
+    }
+  }
+  if (const sim::ArmKinematics* arm = plant.arm()) {
+    row.p_tool_W_m =
+        plant.robot().base_pose_W() * arm->tool_position_B(plant.arm_joint_positions());
+  }
+  pending_.push_back(std::move(row));
+}
+
+LogRow PeriodLog::complete(const ControlResponse& response) {
+  LogRow row = std::move(pending_.front());
+  pending_.pop_front();
+  const Vec3 eta_paper(row.eta_W_rad[0], -row.eta_W_rad[1], -row.eta_W_rad[2]);
+  row.estimate_paper = response.wrench_estimate;
+  row.f_hat_W_N = inertial_to_world(response.wrench_estimate.head<3>());
+  row.tau_hat_W_Nm = moment_world(response.wrench_estimate.tail<3>(), eta_paper);
+  row.eta_d_W_rad = euler_world(response.controller.eta_d_rad);
+  // The true attitude against the desired one (the controller's own e_η uses the measured one).
+  Vec3 e_eta = eta_paper - response.controller.eta_d_rad;
+  e_eta[2] = control::wrap_to_pi(e_eta[2]);
+  row.e_eta_norm_rad = e_eta.norm();
+  row.rotor_cmd_radps = response.rotor_speed_cmd_radps;
+  row.thrust_cmd_N = response.thrust_cmd_N;
+  row.mixer_saturated = response.mixer.saturated;
+  return row;
+}
+
+}  // namespace aerowrench::runtime
