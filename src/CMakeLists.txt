@@ -1,4 +1,4 @@
-# One library per layer; dependencies point down only (docs: DESIGN.md "Layers").
+# One library per layer; dependencies point down only (docs/design.md "Layers").
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(runtime)

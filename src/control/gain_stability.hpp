@@ -1,8 +1,7 @@
 #pragma once
 // Discrete-time stability of a gain set at hover, as it is flown: a controller sampled every T
 // with a zero-order hold, a first-order lag τ_m on each rotor's thrust and a delay of k control
-// periods between sampling and applying the command (DESIGN.md, "The paper, and what its
-// printed equations leave open", item 3).
+// periods between sampling and applying the command (docs/design.md "Paper pitfalls", item 3).
 //
 // The model. The nominal vehicle (4) is linearized about hover at ψ = 0 (η = 0, u = m g), where
 // Q = I, M = I_b, C η̇_r is of second order and the axes decouple into four channels:

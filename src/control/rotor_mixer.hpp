@@ -1,6 +1,6 @@
 #pragma once
-// Rotor mixer: the inverse of (3), with saturation. Rotor layout (helper rules / DESIGN.md):
-// rotor 1 back, 2 left, 3 front, 4 right at l from the centre; in the paper's body frame
+// Rotor mixer: the inverse of (3), with saturation. Rotor layout (docs/design.md "Paper pitfalls",
+// item 6): rotor 1 back, 2 left, 3 front, 4 right at l from the centre; in the paper's body frame
 // (x forward, y right, z down) r1 = (−l,0,0), r2 = (0,−l,0), r3 = (l,0,0), r4 = (0,l,0). Rotors
 // 1 and 3 spin counter-clockwise seen from above (reaction torque +c w² about z_b down), 2 and 4
 // clockwise. With s_i = w_i² [rad²/s²], (3) reads

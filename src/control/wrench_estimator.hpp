@@ -7,8 +7,9 @@
 // Continuous form. With the generalized momentum q = [m ṗ; M(η)η̇] of (7) and the known part
 // of its rate (9), β = [−u R(η)i3 + m g; Q(η)ᵀτ_b + C(η, η̇)ᵀη̇], (12) is, per component,
 //   ẋ = r + β,   ṙ = k1(−r + k2(q − x)),                        x(0) = q(0), r(0) = 0.
-// x(0) = q(0) replaces the paper's "q(0) = 0 before take-off" (DESIGN.md item 4): the estimator
-// may start anywhere at rest without a transient. With e = q − x and q̇ = β + w (9),
+// x(0) = q(0) replaces the paper's "q(0) = 0 before take-off" (docs/design.md "Paper pitfalls",
+// item 4): the estimator may start anywhere at rest without a transient. With e = q − x and
+// q̇ = β + w (9),
 //   ė = w − r,   ṙ = k1(k2 e − r)        ⇒   r̈ + k1 ṙ + k1 k2 r = k1 k2 w,   (13)
 // so r = G(s) w, and w itself is never needed: only q and β are.
 //
@@ -59,7 +60,8 @@ struct EstimatorParams {
   // Throws ParameterError naming `prefix`.field[i], its value and the allowed range (> 0).
   void validate(std::string_view prefix = "estimator") const;
 
-  // Gains of (12) from (11): k1 = 2ζω_n [1/s], k2 = ω_n²/k1 [1/s] (DESIGN.md item 5).
+  // Gains of (12) from (11): k1 = 2ζω_n [1/s], k2 = ω_n²/k1 [1/s] (docs/design.md "Paper pitfalls",
+  // item 5).
   Vec6 k1_per_s() const;
   Vec6 k2_per_s() const;
 };

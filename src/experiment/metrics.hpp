@@ -1,5 +1,5 @@
 #pragma once
-// The numbers a run is judged by (Section 7.2 and DESIGN.md "Ground truth for the estimator"),
+// The numbers a run is judged by (Section 7.2 and docs/design.md "Ground truth for the estimator"),
 // computed from its log rows over a metrics window [t_begin_s, t_end_s]. A row belongs to the
 // window when t_begin_s − 1 ns ≤ t_s ≤ t_end_s + 1 ns: both ends inclusive, with 1 ns of slack
 // so that t_k = k·T, rounded, does not fall out of a window given in round numbers.

@@ -16,8 +16,8 @@
 
 namespace aerowrench::runtime {
 
-// What the simulated vehicle has and the controller does not know (DESIGN.md: "everything else
-// is unknown wrench"). Applied to the URDF base link and the vehicle file's rotors.
+// What the simulated vehicle has and the controller does not know (docs/design.md "Unknown
+// wrench"). Applied to the URDF base link and the vehicle file's rotors.
 struct ModelMismatch {
   double added_mass_kg = 0.0;                                         // point mass on the base link
   Eigen::Vector3d added_mass_position_B_m = Eigen::Vector3d::Zero();  // in the URDF base frame

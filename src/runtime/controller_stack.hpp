@@ -5,9 +5,9 @@
 //
 // Compute delay. With a delay of d control periods the command computed from sample k is
 // applied from t_{k+d} to t_{k+d+1}. The estimator's known-input term must use the command that
-// was acting on the vehicle over the last period (DESIGN.md item 4), so the stack remembers its
-// last d + 1 commands: at sample k that is the command computed at k − 1 − d (before the first
-// commands exist, the initial command, which the runtime applies too).
+// was acting on the vehicle over the last period (docs/design.md "Paper pitfalls", item 4), so the
+// stack remembers its last d + 1 commands: at sample k that is the command computed at k − 1 − d
+// (before the first commands exist, the initial command, which the runtime applies too).
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
-// The unknown wrench the estimator is trying to find (DESIGN.md "Ground truth"): the residual
-// of the nominal model (4) under the commanded inputs,
+// The unknown wrench the estimator is trying to find (docs/design.md "Ground truth for the
+// estimator"): the residual of the nominal model (4) under the commanded inputs,
 //   f_u = m p̈ − m g + u R(η) i₃                     from (4a), Σi [N]
 //   τ_u = M(η)η̈ + C(η, η̇)η̇ − Q(η)ᵀτ_b              from (4b), Euler coordinates [N m]
 // averaged over a control period so it compares with a 100 Hz estimate. With (8),

@@ -1,6 +1,6 @@
 #pragma once
 // A worker thread that computes Response = step(Request) strictly in submission order, handing
-// data over through a fixed ring of slots (DESIGN.md "Timing and the controller thread").
+// data over through a fixed ring of slots (docs/design.md "Timing and the controller thread").
 //
 // The sim thread submit()s request k and later receive()s response k; with a compute delay of d
 // control periods it submits up to d + 1 requests before it waits for the first response. Which

@@ -47,8 +47,8 @@ struct RotorDragParams {
   double drag_coeff = 8.06428e-5;  // λ₁ [N s²/(m rad)], >= 0 (RotorS Pelican)
   double disc_radius_m = 0.128;    // rotor radius for the disc samples [m], >= 0 (RotorS Pelican)
   // Hub positions [m], B axes from the COM, one per rotor, in the order of the rotor speeds.
-  // Default: the project's layout (DESIGN.md): rotor 1 back, 2 left, 3 front, 4 right at
-  // l = 0.21 m, 5 cm above the COM (RotorS pelican.xacro rotor_offset_top).
+  // Default: the project's layout (docs/design.md "Paper pitfalls", item 6): rotor 1 back, 2 left,
+  // 3 front, 4 right at l = 0.21 m, 5 cm above the COM (RotorS pelican.xacro rotor_offset_top).
   std::vector<Eigen::Vector3d> hub_positions_B_m = {
       Eigen::Vector3d(-0.21, 0.0, 0.05), Eigen::Vector3d(0.0, 0.21, 0.05),
       Eigen::Vector3d(0.21, 0.0, 0.05), Eigen::Vector3d(0.0, -0.21, 0.05)};

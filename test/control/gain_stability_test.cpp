@@ -135,7 +135,8 @@ GainCheckInput with_timing(GainCheckInput in, double tau_m_s, int delay) {
   return in;
 }
 
-// DESIGN.md item 3: the printed gains cannot be flown at 100 Hz, with or without lag and delay.
+// docs/design.md "Paper pitfalls", item 3: the printed gains cannot be flown at 100 Hz, with or
+// without lag and delay.
 TEST(GainStability, PaperAttitudeGainsAreUnstableAt100Hz) {
   GainCheckInput in;
   in.controller.attitude = paper_attitude_gains();

@@ -276,10 +276,10 @@ TEST_P(NominalModelTest, EulerAngleModelReproducesIntegratedRigidBody) {
   EXPECT_GT(smallest_coriolis, 0.1);
 }
 
-// DESIGN.md item 1, quantified. (C_printed − C)ᵀη̇ = Qᵀ(ω × I_bω) with ω = Qη̇, so the printed
-// form biases the Cᵀη̇ term of (9) by the gyroscopic moment. With the Pelican inertia at
-// |η̇| = 3 rad/s this is a few 10⁻³ N m (measured over 500 random directions, |φ|, |θ|, |ψ| < 0.5:
-// median 4.2e-3, largest 7.9e-3 N m), to be compared with ~0.1 N m pendulum moments.
+// docs/design.md "Paper pitfalls", item 1, quantified. (C_printed − C)ᵀη̇ = Qᵀ(ω × I_bω) with ω =
+// Qη̇, so the printed form biases the Cᵀη̇ term of (9) by the gyroscopic moment. With the Pelican
+// inertia at |η̇| = 3 rad/s this is a few 10⁻³ N m (measured over 500 random directions, |φ|, |θ|,
+// |ψ| < 0.5: median 4.2e-3, largest 7.9e-3 N m), to be compared with ~0.1 N m pendulum moments.
 TEST(NominalModelPrinted, TransposedTermDiffersByGyroscopicMoment) {
   RandomStates states(17);
   const Mat3 inertia = pelican_inertia();

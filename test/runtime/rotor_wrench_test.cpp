@@ -1,4 +1,4 @@
-// The rotor chain end to end (DESIGN.md, "what the paper leaves open", 6): a commanded thrust u
+// The rotor chain end to end (docs/design.md "Paper pitfalls", item 6): a commanded thrust u
 // and torque τ in the paper's body frame (z down) → control::RotorMixer (inverse of (3)) → rotor
 // speeds → sim::RotorSet thrust ρ_u w² along each rotor's +z and reaction torque ∓c w², applied
 // in Bullet → the wrench the body actually receives, measured from the motion it causes, and

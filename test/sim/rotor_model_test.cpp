@@ -173,7 +173,7 @@ TEST(Rotor, ReactionTorqueOpposesTheSpin) {
 }
 
 TEST(Rotor, HoverSpeedAtThePapersThrustConstant) {
-  // DESIGN.md: "At the paper's ρ_u, hover needs about 404 rad/s per rotor".
+  // At the paper's ρ_u = 1.8e-5 N s², hover of 1.2 kg needs √(1.2·9.81/(4·1.8e-5)) = 404 rad/s.
   Rotor rotor(pelican_rotor());
   const double hover = std::sqrt(1.2 * 9.81 / (4.0 * 1.8e-5));
   for (int k = 0; k < 1000; ++k) rotor.step(hover, 1e-3);
