@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "sim/urdf_model.hpp"
@@ -225,6 +226,114 @@ TEST(VehicleConfig, CheckRejectsServoJointsThatAreMissingOrFixed) {
       "  - {joint: arm_joint_1, kp: 1, kd: 0.1, effort_limit: 1, velocity_limit: 1}\n");
   EXPECT_TRUE(contains(rejection_of(twice, true),
                        ":7:5: servos[1].joint = 'arm_joint_1': used by an earlier servo"));
+}
+
+// A number as text that reads back to the same double.
+std::string exact(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+// Constants in the units people publish: per rpm², and fitted from a thrust/torque curve.
+TEST(VehicleConfig, RotorConstantsInRpmUnitsAndCurvesConvertToSi) {
+  const double rad_per_rpm = 2.0 * 3.14159265358979323846 / 60.0;
+  const VehicleConfig rpm =
+      parse(with_rotors("rotor_defaults:\n  thrust_coeff_N_per_rpm2: 3.16e-10\n"
+                        "  drag_coeff_Nm_per_rpm2: 7.94e-12\n  max_speed_rpm: 21702.6\n"
+                        "  min_speed_rpm: 1000\n"));
+  EXPECT_NEAR(rpm.rotors[0].thrust_coeff_Ns2, 3.16e-10 / (rad_per_rpm * rad_per_rpm), 1e-20);
+  EXPECT_NEAR(rpm.rotors[1].drag_coeff_Nms2, 7.94e-12 / (rad_per_rpm * rad_per_rpm), 1e-22);
+  EXPECT_NEAR(rpm.rotors[0].max_speed_radps, 21702.6 * rad_per_rpm, 1e-9);
+  EXPECT_NEAR(rpm.rotors[0].min_speed_radps, 1000 * rad_per_rpm, 1e-9);
+  // A curve T = k w² sampled at three speeds (in rpm) gives k back; a non-quadratic one is refused.
+  const double k = 2e-5, w1 = 3000 * rad_per_rpm, w2 = 6000 * rad_per_rpm;
+  const std::string curve = "    thrust_curve: {speed_rpm: [0, 3000, 6000], thrust_N: [0, " +
+                            exact(k * w1 * w1) + ", " + exact(k * w2 * w2) + "]}\n";
+  const VehicleConfig fitted = parse(
+      "model: pelican_arm.urdf\nrotors:\n  - link: rotor_1\n"
+      "    spin: ccw\n" +
+      curve);
+  EXPECT_NEAR(fitted.rotors[0].thrust_coeff_Ns2, k, 1e-9 * k);
+  EXPECT_TRUE(contains(rejection_of(with_rotors("rotor_defaults:\n  torque_curve: {speed_radps: "
+                                                "[100, 200, 300], torque_Nm: [1, 1, 1]}\n")),
+                       "not quadratic in the speed"));
+  EXPECT_TRUE(contains(rejection_of(with_rotors("rotor_defaults:\n  thrust_curve: {speed_radps: "
+                                                "[100, 200], thrust_N: [1]}\n")),
+                       "1 values: expected the same number"));
+}
+
+TEST(VehicleConfig, RejectsTheSameQuantityGivenInTwoUnits) {
+  EXPECT_TRUE(contains(
+      rejection_of(with_rotors("rotor_defaults: {thrust_coeff_Ns2: 1e-5, "
+                               "thrust_coeff_N_per_rpm2: 1e-10}\n")),
+      "rotor_defaults.thrust_coeff_N_per_rpm2 and rotor_defaults.thrust_coeff_Ns2 give the same "
+      "quantity"));
+  EXPECT_TRUE(contains(rejection_of(with_rotors("rotor_defaults: {max_speed_radps: 800, "
+                                                "max_speed_rpm: 8000}\n")),
+                       "give the same quantity"));
+  // Defaults in one unit, an entry in another: the entry wins.
+  const VehicleConfig mixed = parse(
+      "model: pelican_arm.urdf\nrotor_defaults: {max_speed_radps: 800}\nrotors:\n"
+      "  - {link: rotor_1, spin: ccw, max_speed_rpm: 6000}\n");
+  EXPECT_NEAR(mixed.rotors[0].max_speed_radps, 6000 * 2.0 * 3.14159265358979323846 / 60.0, 1e-9);
+}
+
+TEST(VehicleConfig, HubIsTheLinkOriginOrItsInertialOrigin) {
+  EXPECT_EQ(parse(with_rotors()).rotors[0].hub, RotorHub::link_origin);
+  EXPECT_EQ(parse(with_rotors("rotor_defaults: {hub: inertial_origin}\n")).rotors[1].hub,
+            RotorHub::inertial_origin);
+  EXPECT_TRUE(contains(rejection_of(with_rotors("rotor_defaults: {hub: centre}\n")),
+                       "rotor_defaults.hub = 'centre': expected 'link_origin'"));
+}
+
+TEST(VehicleConfig, ShippedArmFilesDeclareTheArmAndItsGripper) {
+  for (const char* name : {"pelican_arm", "pelican_arm_pendulum"}) {
+    SCOPED_TRACE(name);
+    const VehicleConfig config = load_vehicle_config(kUrdfDir / (std::string(name) + ".yaml"));
+    ASSERT_EQ(config.arms.size(), 1u);
+    const ArmConfig& arm = config.arms[0];
+    EXPECT_EQ(arm.joints, (std::vector<std::string>{"arm_joint_1", "arm_joint_2", "arm_joint_3"}));
+    EXPECT_EQ(arm.tool_link, "arm_link_3");
+    // Finger joints 0.0805 m below joint 3, pads' centres 0.0225 m below the finger frames.
+    EXPECT_NEAR(arm.tool_point_m.z(), -(0.0805 + 0.0225), 1e-12);
+    ASSERT_TRUE(arm.gripper.has_value());
+    EXPECT_EQ(arm.gripper->finger_joints,
+              (std::vector<std::string>{"finger_left_joint", "finger_right_joint"}));
+    EXPECT_NO_THROW(check_vehicle_config(config, parse_urdf_file(config.model_path)));
+  }
+}
+
+TEST(VehicleConfig, CheckRejectsArmsTheModelCannotCarry) {
+  const std::string servos =
+      "servos:\n"
+      "  - {joint: arm_joint_1, kp: 1, kd: 0.1, effort_limit: 1, velocity_limit: 1}\n"
+      "  - {joint: arm_joint_2, kp: 1, kd: 0.1, effort_limit: 1, velocity_limit: 1}\n";
+  const auto arm = [&](const std::string& body) {
+    return rejection_of(with_rotors(servos + "arms:\n  - " + body + "\n"), true);
+  };
+  EXPECT_EQ(arm("{joints: [arm_joint_1, arm_joint_2], tool_point_m: [0, 0, -0.1]}"), "");
+  EXPECT_TRUE(contains(arm("{joints: [arm_joint_1, arm_joint_3], tool_point_m: [0, 0, 0]}"),
+                       "arms[0].joints[1] = 'arm_joint_3': has no servo"));
+  EXPECT_TRUE(contains(arm("{joints: [arm_joint_1, elbow], tool_point_m: [0, 0, 0]}"),
+                       "arms[0].joints[1] = 'elbow': no such joint"));
+  EXPECT_TRUE(contains(arm("{joints: [arm_joint_1], tool_point_m: [0, 0]}"),
+                       "arms[0].tool_point_m: 2 numbers: expected 3"));
+  EXPECT_TRUE(contains(arm("{joints: [arm_joint_1], tool_point_m: [0, 0, 0], tool_link: hand}"),
+                       "arms[0].tool_link = 'hand': no such link"));
+  EXPECT_TRUE(contains(arm("{joints: [arm_joint_1], tool_point_m: [0, 0, 0], home: [0, 1]}"),
+                       "arms[0].home: 2 values for 1 joints"));
+  EXPECT_TRUE(contains(arm("{joints: [arm_joint_1], tool_point_m: [0, 0, 0], gripper: "
+                           "{finger_joints: [arm_joint_2, finger_right_joint]}}"),
+                       "finger_joints[0] = 'arm_joint_2': the joint is revolute"));
+  EXPECT_TRUE(contains(arm("{joints: [arm_joint_1], tool_point_m: [0, 0, 0], gripper: "
+                           "{finger_joints: [finger_left_joint]}}"),
+                       "finger_joints: 1 joints: expected two"));
+  EXPECT_TRUE(
+      contains(arm("{joints: [arm_joint_1], tool_point_m: [0, 0, 0], gripper: "
+                   "{finger_joints: [finger_left_joint, finger_right_joint], open_m: 0.5}}"),
+               "open_m = 0.5: outside the limits"));
 }
 
 }  // namespace
