@@ -90,7 +90,44 @@ ArmKinematics::ArmKinematics(const UrdfModel& model, ArmChainSpec spec)
     throw ModelError(source_ + ": arm chain: joint '" + spec_.joints[next] +
                      "' is not on the path from the root to the tool link (chain out of order)");
   }
+  resolve_tool_link(model);
   analyse_closed_form();
+}
+
+void ArmKinematics::resolve_tool_link(const UrdfModel& model) {
+  const ChainJoint& last = joints_.back();
+  const int child = model.joints[static_cast<std::size_t>(last.model_index)].child_link;
+  const std::string& child_name = model.links[static_cast<std::size_t>(child)].name;
+  if (spec_.tool_link.empty()) spec_.tool_link = child_name;
+  const int tool = model.find_link(spec_.tool_link);
+  if (tool < 0) {
+    throw ModelError(source_ + ": arm chain: tool link '" + spec_.tool_link + "' does not exist");
+  }
+  // Joints from the tool link up to the last joint's child link, the tool link's first.
+  std::vector<int> tail;
+  int link = tool;
+  while (link != child && model.links[static_cast<std::size_t>(link)].parent_joint >= 0) {
+    tail.push_back(model.links[static_cast<std::size_t>(link)].parent_joint);
+    link = model.joints[static_cast<std::size_t>(tail.back())].parent_link;
+  }
+  if (link != child) {
+    throw ModelError(source_ + ": arm chain: tool link '" + spec_.tool_link +
+                     "' is not attached to '" + child_name +
+                     "', the child link of the last chain joint '" + last.name + "'");
+  }
+  X_C_L_ = Eigen::Isometry3d::Identity();
+  for (auto j = tail.rbegin(); j != tail.rend(); ++j) {
+    const Joint& joint = model.joints[static_cast<std::size_t>(*j)];
+    if (joint.moving()) {
+      throw ModelError(source_ + ": arm chain: tool link '" + spec_.tool_link + "' hangs from '" +
+                       child_name + "' through the " + std::string(to_string(joint.type)) +
+                       " joint '" + joint.name +
+                       "': only fixed joints may follow the last chain joint '" + last.name + "'");
+    }
+    X_C_L_ = X_C_L_ * joint.X_PJ;
+  }
+  tool_link_offset_ = !tail.empty();
+  p_tool_C_m_ = tool_link_offset_ ? Eigen::Vector3d(X_C_L_ * spec_.p_tool_L_m) : spec_.p_tool_L_m;
 }
 
 Eigen::Isometry3d ArmKinematics::tool_pose_B(const Eigen::VectorXd& q) const {
@@ -107,6 +144,7 @@ Eigen::Isometry3d ArmKinematics::tool_pose_B(const Eigen::VectorXd& q) const {
     joint.axis_J = cj.axis_J;
     X = X * joint_transform(joint, q[i]);
   }
+  if (tool_link_offset_) X = X * X_C_L_;
   X.translation() = X * spec_.p_tool_L_m;
   return X;
 }
@@ -146,7 +184,7 @@ void ArmKinematics::analyse_closed_form() {
     o[i] = X.translation();
     u[i] = (X.linear() * joints_[static_cast<std::size_t>(i)].axis_J).normalized();
   }
-  const Eigen::Vector3d tool = X * spec_.p_tool_L_m;
+  const Eigen::Vector3d tool = X * p_tool_C_m_;
   cf.u1 = u[0];
   cf.S = o[1];
   const Eigen::Vector3d off_axis = (o[1] - o[0]) - (o[1] - o[0]).dot(u[0]) * u[0];

@@ -1,7 +1,7 @@
 #pragma once
 // Kinematics of a serial arm on the vehicle, straight from the UrdfModel (no Bullet):
 // forward kinematics of any chain of joints from the root link (the vehicle base frame B) to a
-// tool point fixed in the chain's last link, and a closed-form inverse kinematics of the tool
+// tool point fixed in a tool link, and a closed-form inverse kinematics of the tool
 // position for the shipped arm structure (yaw joint + two parallel pitch joints).
 //
 // Frames: everything is in the root link frame B of the URDF (the vehicle base, x forward,
@@ -31,7 +31,10 @@ namespace aerowrench::sim {
 
 struct ArmChainSpec {
   std::vector<std::string> joints;  // moving joints from the root outwards, in chain order
-  // Tool point in the URDF frame of the last joint's child link [m].
+  // The link L whose frame holds the tool point: the last joint's child link (empty), or a link
+  // attached to it through fixed joints only (a flange or "tool0" frame).
+  std::string tool_link;
+  // Tool point in the URDF frame of the tool link L [m].
   Eigen::Vector3d p_tool_L_m = Eigen::Vector3d::Zero();
 };
 
@@ -55,11 +58,13 @@ struct IkResult {
 class ArmKinematics {
  public:
   // Resolves the chain in `model`: every joint must exist and move, each must be on the path
-  // from the root to the last joint's child link, in order, and the other joints on that path
-  // must be fixed. Throws ModelError naming the file and joint otherwise.
+  // from the root to the last joint's child link, in order, the other joints on that path must
+  // be fixed, and the tool link must hang from the last joint's child through fixed joints
+  // only. Throws ModelError naming the file and the joint or link otherwise.
   ArmKinematics(const UrdfModel& model, ArmChainSpec spec);
 
   int size() const { return static_cast<int>(joints_.size()); }
+  // The spec as given, with tool_link filled in when it was empty.
   const ArmChainSpec& spec() const { return spec_; }
   // Index of chain joint i in the UrdfModel.
   int model_joint(int i) const { return joints_.at(static_cast<std::size_t>(i)).model_index; }
@@ -67,7 +72,7 @@ class ArmKinematics {
   double lower_limit(int i) const { return joints_.at(static_cast<std::size_t>(i)).lower; }
   double upper_limit(int i) const { return joints_.at(static_cast<std::size_t>(i)).upper; }
 
-  // X_BT: the last link's orientation and the tool point, in the root frame B, for chain
+  // X_BT: the tool link's orientation and the tool point, in the root frame B, for chain
   // joint positions q (size() entries).
   Eigen::Isometry3d tool_pose_B(const Eigen::VectorXd& q) const;
   Eigen::Vector3d tool_position_B(const Eigen::VectorXd& q) const {
@@ -110,11 +115,17 @@ class ArmKinematics {
     double s3 = 1.0;  // +1 when joint 3's axis is u2, −1 when it is −u2
     double L2 = 0, L3 = 0, phi2 = 0, phi3 = 0, min_reach = 0, max_reach = 0;
   };
+  void resolve_tool_link(const UrdfModel& model);
   void analyse_closed_form();
 
   std::string source_;  // the URDF file, for messages
   ArmChainSpec spec_;
   std::vector<ChainJoint> joints_;
+  // Fixed joints from the last joint's child link C to the tool link L (identity, and unused,
+  // when L is C), and the tool point in C.
+  bool tool_link_offset_ = false;
+  Eigen::Isometry3d X_C_L_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d p_tool_C_m_ = Eigen::Vector3d::Zero();
   ClosedForm closed_form_;
 };
 
