@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <kdl/chain.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jntarray.hpp>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -16,6 +20,12 @@ namespace {
 constexpr double kGeometryTolerance = 1e-9;  // [m] or [-], structure checks
 constexpr double kResidualTolerance_m = 1e-9;
 constexpr double kYawAxisRadius_m = 1e-9;
+// Numeric solver: Levenberg–Marquardt iterations per run, and the joint increment below which a
+// run stops [rad or m].
+constexpr int kLmaMaxIterations = 200;
+constexpr double kLmaJointIncrement = 1e-12;
+// Numeric solver: a run iterates until |FK(q) − goal| < this × IkOptions::residual_tolerance_m.
+constexpr double kLmaTargetFraction = 1e-6;
 
 double wrap_to_pi(double angle) { return std::remainder(angle, 2.0 * std::numbers::pi); }
 
@@ -91,6 +101,17 @@ ArmKinematics::ArmKinematics(const UrdfModel& model, ArmChainSpec spec)
                      "' is not on the path from the root to the tool link (chain out of order)");
   }
   resolve_tool_link(model);
+  length_scale_m_ = 0.0;
+  for (std::size_t i = 1; i < joints_.size(); ++i) {
+    length_scale_m_ += joints_[i].X_prev_J.translation().norm();
+  }
+  length_scale_m_ += p_tool_C_m_.norm();
+  for (const ChainJoint& cj : joints_) {
+    if (cj.type == JointType::prismatic && std::isfinite(cj.lower) && std::isfinite(cj.upper)) {
+      length_scale_m_ += std::max(std::abs(cj.lower), std::abs(cj.upper));
+    }
+  }
+  if (!(length_scale_m_ > 1e-6)) length_scale_m_ = 1.0;
   analyse_closed_form();
 }
 
@@ -222,17 +243,280 @@ void ArmKinematics::analyse_closed_form() {
   cf.valid = true;
 }
 
+// The numeric solver of one inverse_kinematics() call (see the header).
+struct ArmKinematics::NumericIk {
+  // A joint position moved into its limits: `value` (revolute angles shifted by a multiple of
+  // 2π, the one nearest the seed), or, when no shift is within them, the nearest limit
+  // `value` with `outside` the shifted position nearest to them and `violation` > 0 its distance.
+  struct Placed {
+    double value = 0.0, outside = 0.0, violation = 0.0;
+  };
+  // One start's runs: the first ignores the limits; each next one locks the joints found outside.
+  struct Attempt {
+    bool reached = false;  // the first run reached the goal (limits ignored)
+    double reached_m = std::numeric_limits<double>::infinity();        // its residual
+    double within_limits_m = std::numeric_limits<double>::infinity();  // closest within limits
+    std::string violation;  // the first run's joints outside the limits, with the numbers
+    bool ok = false;
+    Eigen::VectorXd q;  // ok: within the limits, residual <= tolerance
+    double residual_m = 0.0;
+  };
+
+  NumericIk(const ArmKinematics& kinematics, const Eigen::Vector3d& goal_B,
+            const Eigen::VectorXd& seed_q, const IkOptions& ik_options)
+      : arm(kinematics),
+        p_goal_B(goal_B),
+        seed(seed_q),
+        options(ik_options),
+        n(kinematics.size()),
+        alpha(spread_increments(kinematics.size())) {}
+
+  const ArmKinematics& arm;
+  const Eigen::Vector3d& p_goal_B;
+  const Eigen::VectorXd& seed;
+  const IkOptions& options;
+  const int n;
+  const std::vector<double> alpha;  // of spread_start()
+
+  static KDL::Frame to_kdl(const Eigen::Isometry3d& X) {
+    const Eigen::Matrix3d R = X.linear();
+    const Eigen::Vector3d p = X.translation();
+    return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
+                                    R(2, 1), R(2, 2)),
+                      KDL::Vector(p.x(), p.y(), p.z()));
+  }
+
+  // The motion of chain joint i at q_i (no joint origin).
+  Eigen::Isometry3d motion(int i, double q_i) const {
+    const ChainJoint& cj = arm.joints_[static_cast<std::size_t>(i)];
+    Joint joint;
+    joint.type = cj.type;
+    joint.axis_J = cj.axis_J;
+    return joint_transform(joint, q_i);
+  }
+
+  // The KDL chain root → tool point, the `locked` joints rigid at their q: a fixed segment to each
+  // free joint's frame, the joint (axis through that frame's origin), and a fixed segment to the
+  // tool point in the tool link's orientation.
+  KDL::Chain chain(const Eigen::VectorXd& q, const std::vector<bool>& locked) const {
+    KDL::Chain c;
+    Eigen::Isometry3d X_pending = Eigen::Isometry3d::Identity();
+    for (int i = 0; i < n; ++i) {
+      const ChainJoint& cj = arm.joints_[static_cast<std::size_t>(i)];
+      X_pending = X_pending * cj.X_prev_J;
+      if (locked[static_cast<std::size_t>(i)]) {
+        X_pending = X_pending * motion(i, q[i]);
+        continue;
+      }
+      c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), to_kdl(X_pending)));
+      const KDL::Joint::JointType type =
+          cj.type == JointType::prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis;
+      c.addSegment(KDL::Segment(
+          cj.name, KDL::Joint(cj.name, KDL::Vector::Zero(),
+                              KDL::Vector(cj.axis_J.x(), cj.axis_J.y(), cj.axis_J.z()), type)));
+      X_pending = Eigen::Isometry3d::Identity();
+    }
+    if (arm.tool_link_offset_) X_pending = X_pending * arm.X_C_L_;
+    X_pending.translation() = X_pending * arm.spec_.p_tool_L_m;
+    c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), to_kdl(X_pending)));
+    return c;
+  }
+
+  // One Levenberg–Marquardt run from q over the free joints; writes their result into q. Task
+  // weights: position / length scale (so that the damping suits the chain's size), rotation 0.
+  void run(Eigen::VectorXd& q, const std::vector<bool>& locked) const {
+    const KDL::Chain c = chain(q, locked);
+    const unsigned int free_joints = c.getNrOfJoints();
+    if (free_joints == 0) return;
+    const double w = 1.0 / arm.length_scale_m_;
+    Eigen::Matrix<double, 6, 1> L;
+    L << w, w, w, 0.0, 0.0, 0.0;
+    KDL::ChainIkSolverPos_LMA lma(c, L, kLmaTargetFraction * options.residual_tolerance_m * w,
+                                  kLmaMaxIterations, kLmaJointIncrement);
+    KDL::JntArray q_init(free_joints), q_out(free_joints);
+    unsigned int k = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!locked[static_cast<std::size_t>(i)]) q_init(k++) = q[i];
+    }
+    lma.CartToJnt(q_init, KDL::Frame(KDL::Vector(p_goal_B.x(), p_goal_B.y(), p_goal_B.z())), q_out);
+    k = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!locked[static_cast<std::size_t>(i)]) q[i] = q_out(k++);
+    }
+  }
+
+  double residual(const Eigen::VectorXd& q) const {
+    const double r = (arm.tool_position_B(q) - p_goal_B).norm();
+    return std::isfinite(r) ? r : std::numeric_limits<double>::infinity();
+  }
+
+  Placed place(int i, double q_i) const {
+    const ChainJoint& cj = arm.joints_[static_cast<std::size_t>(i)];
+    Placed placed;
+    placed.value = q_i;
+    if (cj.type == JointType::prismatic) {
+      placed.outside = q_i;
+      placed.value = std::clamp(q_i, cj.lower, cj.upper);
+      placed.violation = std::abs(q_i - placed.value);
+      return placed;
+    }
+    const double turn = 2.0 * std::numbers::pi;
+    const double k_min = std::ceil((cj.lower - q_i) / turn);  // -inf without limits
+    const double k_max = std::floor((cj.upper - q_i) / turn);
+    const double k_seed = std::round((seed[i] - q_i) / turn);
+    if (k_min <= k_max) {
+      placed.value = std::clamp(q_i + std::clamp(k_seed, k_min, k_max) * turn, cj.lower, cj.upper);
+      return placed;
+    }
+    const double below = q_i + k_max * turn, above = q_i + k_min * turn;
+    const bool lower_nearer = cj.lower - below <= above - cj.upper;
+    placed.outside = lower_nearer ? below : above;
+    placed.value = lower_nearer ? cj.lower : cj.upper;
+    placed.violation = std::abs(placed.outside - placed.value);
+    return placed;
+  }
+
+  Attempt attempt(const Eigen::VectorXd& start) const {
+    Attempt a;
+    Eigen::VectorXd q = start;
+    std::vector<bool> locked(static_cast<std::size_t>(n), false);
+    const double tolerance = options.residual_tolerance_m;
+    for (int round = 0;; ++round) {
+      run(q, locked);
+      const double reached = residual(q);
+      Eigen::VectorXd q_placed = q;
+      std::vector<int> outside;
+      std::ostringstream violation;
+      for (int i = 0; i < n; ++i) {
+        if (locked[static_cast<std::size_t>(i)]) continue;
+        const Placed placed = place(i, q[i]);
+        q_placed[i] = placed.value;
+        if (placed.violation > 0.0) {
+          const ChainJoint& cj = arm.joints_[static_cast<std::size_t>(i)];
+          outside.push_back(i);
+          violation << (outside.size() > 1 ? ", " : "") << cj.name << " = " << placed.outside
+                    << " outside [" << cj.lower << ", " << cj.upper << "]";
+        }
+      }
+      a.within_limits_m = std::min(a.within_limits_m, residual(q_placed));
+      if (round == 0) {
+        a.reached_m = reached;
+        a.reached = reached <= tolerance;
+        a.violation = violation.str();
+      }
+      if (!(reached <= tolerance)) return a;
+      if (outside.empty()) {
+        a.residual_m = residual(q_placed);
+        a.ok = a.residual_m <= tolerance;
+        if (a.ok) a.q = q_placed;
+        return a;
+      }
+      for (const int i : outside) locked[static_cast<std::size_t>(i)] = true;
+      q = q_placed;
+    }
+  }
+
+  // Start k >= 1: the R_d quasi-random sequence (M. Roberts, "The unreasonable effectiveness of
+  // quasirandom sequences", 2018), t_i = frac(1/2 + k / φ^(i+1)) with φ^(n+1) = φ + 1, mapped
+  // onto [lower, upper], onto [−π, π] for unlimited revolute joints; unlimited prismatic joints
+  // start at the seed.
+  static std::vector<double> spread_increments(int joints) {
+    double phi = 2.0;  // the fixed point iteration φ ← (1 + φ)^(1/(n+1)) contracts
+    for (int it = 0; it < 64; ++it) phi = std::pow(1.0 + phi, 1.0 / (joints + 1));
+    std::vector<double> increments;
+    for (int i = 0; i < joints; ++i) increments.push_back(std::pow(1.0 / phi, i + 1));
+    return increments;
+  }
+  Eigen::VectorXd spread_start(int k) const {
+    Eigen::VectorXd q(n);
+    for (int i = 0; i < n; ++i) {
+      const ChainJoint& cj = arm.joints_[static_cast<std::size_t>(i)];
+      const double a = 0.5 + k * alpha[static_cast<std::size_t>(i)];
+      const double t = a - std::floor(a);
+      if (std::isfinite(cj.lower) && std::isfinite(cj.upper)) {
+        q[i] = cj.lower + t * (cj.upper - cj.lower);
+      } else if (cj.type == JointType::prismatic) {
+        q[i] = seed[i];
+      } else {
+        q[i] = (2.0 * t - 1.0) * std::numbers::pi;
+      }
+    }
+    return q;
+  }
+
+  IkResult solve() const {
+    IkResult result;
+    result.solver = IkSolver::numeric;
+    if (!p_goal_B.allFinite() || !seed.allFinite()) {
+      result.status = IkStatus::not_finite;
+      result.reason = "goal " + vec_str(p_goal_B) + " or seed is not finite";
+      return result;
+    }
+    const int starts = 1 + options.spread_starts;
+    double best_distance = std::numeric_limits<double>::infinity();
+    double closest_m = std::numeric_limits<double>::infinity();
+    double within_limits_m = std::numeric_limits<double>::infinity();
+    std::string violation;
+    bool reached = false;
+    for (int k = 0; k < starts; ++k) {
+      const Attempt a = attempt(k == 0 ? seed : spread_start(k));
+      closest_m = std::min(closest_m, a.reached_m);
+      within_limits_m = std::min(within_limits_m, a.within_limits_m);
+      if (a.reached && !reached) violation = a.violation;
+      reached = reached || a.reached;
+      if (!a.ok) continue;
+      const double distance = (a.q - seed).norm();
+      if (distance < best_distance) {
+        best_distance = distance;
+        result.q = a.q;
+        result.residual_m = a.residual_m;
+      }
+    }
+    if (result.q.size() > 0) {
+      result.status = IkStatus::ok;
+      return result;
+    }
+    std::ostringstream out;
+    out << "goal " << vec_str(p_goal_B) << " m: ";
+    if (reached) {
+      result.status = IkStatus::beyond_joint_limits;
+      result.closest_m = within_limits_m;
+      out << "reached only outside the joint limits (" << violation << "); within them the tool "
+          << "came no closer than " << within_limits_m << " m (" << starts << " starts)";
+    } else {
+      result.status = IkStatus::out_of_reach;
+      result.closest_m = closest_m;
+      out << "out of reach: the tool came no closer than " << closest_m << " m (" << starts
+          << " starts, joint limits ignored; tolerance " << options.residual_tolerance_m << " m)";
+    }
+    result.reason = out.str();
+    return result;
+  }
+};
+
 IkResult ArmKinematics::inverse_kinematics(const Eigen::Vector3d& p_goal_B,
-                                           const Eigen::VectorXd& seed) const {
-  const ClosedForm& cf = closed_form_;
-  if (!cf.valid) {
-    throw std::logic_error(source_ +
-                           ": arm chain: no closed-form inverse kinematics: " + cf.problem);
-  }
-  if (seed.size() != 3) {
+                                           const Eigen::VectorXd& seed,
+                                           const IkOptions& options) const {
+  if (seed.size() != size()) {
     throw std::invalid_argument("ArmKinematics::inverse_kinematics: seed has " +
-                                std::to_string(seed.size()) + " entries: expected 3");
+                                std::to_string(seed.size()) + " entries: expected " +
+                                std::to_string(size()));
   }
+  if (options.spread_starts < 0 || !(options.residual_tolerance_m > 0.0) ||
+      !std::isfinite(options.residual_tolerance_m)) {
+    std::ostringstream out;
+    out << "ArmKinematics::inverse_kinematics: options spread_starts = " << options.spread_starts
+        << ", residual_tolerance_m = " << options.residual_tolerance_m
+        << ": expected >= 0 and a finite value > 0 [m]";
+    throw std::invalid_argument(out.str());
+  }
+  if (closed_form_.valid && !options.force_numeric) return closed_form_ik(p_goal_B, seed);
+  return NumericIk(*this, p_goal_B, seed, options).solve();
+}
+
+IkResult ArmKinematics::closed_form_ik(const Eigen::Vector3d& p_goal_B,
+                                       const Eigen::VectorXd& seed) const {
+  const ClosedForm& cf = closed_form_;
   IkResult result;
   if (!p_goal_B.allFinite() || !seed.allFinite()) {
     result.status = IkStatus::not_finite;

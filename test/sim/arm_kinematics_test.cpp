@@ -86,6 +86,7 @@ TEST(ArmKinematics, InverseKinematicsRoundTripWithinLimits) {
     const Eigen::VectorXd seed = random_within_limits(arm, rng);
     const IkResult ik = arm.inverse_kinematics(p, seed);
     ASSERT_TRUE(ik.ok()) << ik.reason << " (q_true " << q_true.transpose() << ")";
+    EXPECT_EQ(ik.solver, IkSolver::closed_form);
     EXPECT_LT((arm.tool_position_B(ik.q) - p).norm(), 1e-6);
     EXPECT_LE(ik.residual_m, 1e-9);
     for (int i = 0; i < arm.size(); ++i) {
@@ -151,12 +152,25 @@ TEST(ArmKinematics, RejectsBadChains) {
   EXPECT_THROW(ArmKinematics(arm_model(), spec), ModelError);
   spec.joints = {"arm_joint_1", "no_such_joint"};
   EXPECT_THROW(ArmKinematics(arm_model(), spec), ModelError);
-  // A valid chain without the closed-form structure: FK works, IK refuses.
+  // A valid chain without the closed-form structure: the numeric solver serves it.
   spec.joints = {"arm_joint_1", "arm_joint_2"};
   const ArmKinematics two(arm_model(), spec);
   EXPECT_FALSE(two.has_closed_form_ik());
-  EXPECT_THROW(two.inverse_kinematics(Eigen::Vector3d(0, 0, -0.2), Eigen::Vector2d::Zero()),
-               std::logic_error);
+  const Eigen::Vector3d p_goal_B = two.tool_position_B(Eigen::Vector2d(0.4, -0.7));
+  const IkResult ik = two.inverse_kinematics(p_goal_B, Eigen::Vector2d::Zero());
+  ASSERT_TRUE(ik.ok()) << ik.reason;
+  EXPECT_EQ(ik.solver, IkSolver::numeric);
+  EXPECT_LE((two.tool_position_B(ik.q) - p_goal_B).norm(), 1e-6);
+  // Seeds and options are checked.
+  EXPECT_THROW(two.inverse_kinematics(p_goal_B, Eigen::Vector3d::Zero()), std::invalid_argument);
+  IkOptions bad;
+  bad.spread_starts = -1;
+  EXPECT_THROW(two.inverse_kinematics(p_goal_B, Eigen::Vector2d::Zero(), bad),
+               std::invalid_argument);
+  bad = IkOptions{};
+  bad.residual_tolerance_m = 0.0;
+  EXPECT_THROW(two.inverse_kinematics(p_goal_B, Eigen::Vector2d::Zero(), bad),
+               std::invalid_argument);
 }
 
 }  // namespace
