@@ -124,12 +124,6 @@ TaskSequencer::TaskSequencer(std::vector<TaskSpec> tasks, const sim::ArmKinemati
     if (task.name.empty()) task.name = std::string(to_string(task.kind));
     const std::string prefix = "tasks[" + std::to_string(i) + "] (" + task.name + ")";
     task.validate(prefix);
-    if (is_tool_task(task.kind) && !arm_.has_closed_form_ik()) {
-      throw std::invalid_argument(prefix +
-                                  ": a tool goal needs inverse kinematics, which this "
-                                  "arm lacks: " +
-                                  arm_.closed_form_problem());
-    }
     TaskRecord record;
     record.name = task.name;
     record.kind = task.kind;

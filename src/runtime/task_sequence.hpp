@@ -17,10 +17,11 @@
 //             grasp is lost.
 //   reach     tool goal `position` in `frame` (vehicle base B, or world W converted with the
 //             vehicle pose at the start); arm joint targets follow a quintic joint trajectory
-//             (joint_trajectory.hpp) to the inverse-kinematics solution; ok when the trajectory
-//             has ended and the tool point (X_WB · FK(q)) is within tolerance_m of the goal. A
-//             world goal missed at the trajectory's end (the vehicle drifted) is re-solved from
-//             the current pose. Fails at once when the goal is unreachable (reason from the IK).
+//             (joint_trajectory.hpp) to the inverse-kinematics solution (ArmKinematics, any
+//             serial chain, seeded with the current arm targets); ok when the trajectory has ended
+//             and the tool point (X_WB · FK(q)) is within tolerance_m of the goal. A world goal
+//             missed at the trajectory's end (the vehicle drifted) is re-solved from the current
+//             pose. Fails at once when the goal is unreachable (reason from the IK).
 //   place     as reach, but fails when the grasp is lost.
 //   grasp     gripper closes (finger target closed_m, force limit grip_force_N); ok when the
 //             grasp has been reported continuously for settle_s; then an attachment request.
@@ -134,8 +135,8 @@ struct TaskRecord {
 
 class TaskSequencer {
  public:
-  // Validates the tasks and config; `arm` must outlive the sequencer and have closed-form IK
-  // when a reach/place task is given.
+  // Validates the tasks and config; `arm` (any serial chain: ArmKinematics solves reach/place
+  // goals in closed form for the shipped arm, numerically otherwise) must outlive the sequencer.
   TaskSequencer(std::vector<TaskSpec> tasks, const sim::ArmKinematics& arm, SequencerConfig config);
 
   // One control period. The first call takes the vehicle position and arm joints as the hold

@@ -270,6 +270,36 @@ TEST(TaskSequencer, LosingTheBoxFailsTheCarry) {
   }
 }
 
+// Reach needs no closed-form arm: yaw + three pitch joints (test/sim/data/ik_yaw_3pitch.urdf)
+// reach a vehicle-frame goal through the numeric inverse kinematics, the servos following their
+// targets one period late.
+TEST(TaskSequencer, ReachWithAnArmWithoutClosedForm) {
+  const sim::UrdfModel model = sim::parse_urdf_file(std::filesystem::path(AEROWRENCH_SOURCE_DIR) /
+                                                    "test/sim/data/ik_yaw_3pitch.urdf");
+  sim::ArmChainSpec spec;
+  spec.joints = {"yaw", "pitch_1", "pitch_2", "pitch_3"};
+  spec.p_tool_L_m = Eigen::Vector3d(0.0, 0.0, -0.08);
+  const sim::ArmKinematics four(model, spec);
+  ASSERT_FALSE(four.has_closed_form_ik());
+  SequencerConfig c = config();
+  c.arm_limits.velocity_max = Eigen::Vector4d::Constant(2.0);
+  c.arm_limits.acceleration_max = Eigen::Vector4d::Constant(20.0);
+  TaskSpec reach =
+      task(TaskKind::reach, four.tool_position_B(Eigen::Vector4d(0.5, 0.6, -0.4, 0.3)));
+  reach.frame = GoalFrame::vehicle;
+  reach.tolerance_m = 1e-6;
+  TaskSequencer seq({reach}, four, c);
+  TaskObservation obs;
+  obs.X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 1.0);
+  obs.q_arm = Eigen::Vector4d::Zero();
+  while (obs.t_s < 10.0 && !seq.finished()) {
+    obs.q_arm = seq.step(obs).arm_targets_rad;
+    obs.t_s += kPeriod;
+  }
+  ASSERT_TRUE(seq.succeeded()) << seq.records()[0].message;
+  EXPECT_LT((four.tool_position_B(obs.q_arm) - reach.position_m).norm(), 1e-6);
+}
+
 TEST(TaskSequencer, RejectsBadInput) {
   EXPECT_EQ(task_kind_from_string("carry"), TaskKind::carry);
   EXPECT_THROW(task_kind_from_string("juggle"), std::invalid_argument);
