@@ -18,6 +18,30 @@
 
 #include "control/rotor_mixer.hpp"
 
+// Counting malloc for the no-allocation test: glibc's allocator behind a counter (Eigen's heap
+// and operator new both end in malloc). Not under the sanitizers, which own malloc.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+#define AEROWRENCH_SANITIZED_MALLOC 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define AEROWRENCH_SANITIZED_MALLOC 1
+#endif
+#if defined(__GLIBC__) && !defined(AEROWRENCH_SANITIZED_MALLOC)
+#define AEROWRENCH_COUNT_MALLOC 1
+namespace {
+bool g_count_mallocs = false;
+int g_mallocs = 0;
+}  // namespace
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* malloc(std::size_t size) noexcept {
+  if (g_count_mallocs) ++g_mallocs;
+  return __libc_malloc(size);
+}
+#endif
+
 namespace aerowrench::control {
 namespace {
 
@@ -571,6 +595,39 @@ TEST(RotorAllocation, ValidatesRotorsAndNormalisesAxes) {
             1e-20);
   EXPECT_THROW(allocation.wrench_from_speeds(RotorVector::Zero(5)), std::invalid_argument);
   EXPECT_THROW(check_rotor_layout(rotors, -1.0), ParameterError);
+}
+
+TEST(RotorAllocation, MixDoesNotAllocate) {
+#if defined(AEROWRENCH_COUNT_MALLOC)
+  const auto mallocs_during = [](const auto& call) {
+    g_mallocs = 0;
+    g_count_mallocs = true;
+    call();
+    g_count_mallocs = false;
+    return g_mallocs;
+  };
+  // The counter sees an allocation when there is one.
+  EXPECT_GT(mallocs_during([] { Eigen::VectorXd(32).setZero(); }), 0);
+  const std::vector<RotorGeometry> rotors = ring(8, 0.3, 22.5);
+  const double u = reference_thrust(rotors);
+  for (MixerPriority priority :
+       {MixerPriority::thrust_roll_pitch_yaw, MixerPriority::roll_pitch_thrust_yaw}) {
+    const RotorAllocation allocation(rotors, priority);
+    double sum = 0.0;
+    EXPECT_EQ(mallocs_during([&] {
+                for (const Vec3& tau : {Vec3(0.1, -0.2, 0.01), Vec3(5.0, 3.0, 2.0)}) {
+                  const AllocationOutput out = allocation.mix(u, tau);
+                  sum += out.rotor_speeds_radps.sum() +
+                         allocation.wrench_from_speeds(out.rotor_speeds_radps)(0);
+                }
+                sum += allocation.mix(std::nan(""), Vec3::Zero()).rotor_speeds_radps.sum();
+              }),
+              0);
+    EXPECT_GT(sum, 0.0);
+  }
+#else
+  GTEST_SKIP() << "malloc is not countable here (not glibc, or a sanitizer owns it)";
+#endif
 }
 
 }  // namespace
