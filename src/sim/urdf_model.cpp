@@ -83,14 +83,112 @@ urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml,
   return parsed;
 }
 
-// Names of the top-level <joint> elements in file order (urdfdom keeps them in a std::map).
-std::vector<std::string> joint_names_in_file_order(const std::string& xml) {
-  std::vector<std::string> names;
-  TiXmlDocument document;
+// ---- Before urdfdom: xacro source and XML syntax ------------------------------------------
+
+bool ends_with(const std::string& text, std::string_view suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// `text` with every XML comment blanked out (newlines kept, so that offsets keep their lines).
+std::string without_comments(const std::string& text) {
+  std::string out = text;
+  for (std::size_t start = out.find("<!--"); start != std::string::npos;
+       start = out.find("<!--", start)) {
+    const std::size_t close = out.find("-->", start + 4);
+    const std::size_t end = close == std::string::npos ? out.size() : close + 3;
+    for (std::size_t i = start; i < end; ++i) {
+      if (out[i] != '\n') out[i] = ' ';
+    }
+    start = end;
+  }
+  return out;
+}
+
+int line_of(const std::string& text, std::size_t offset) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
+}
+
+// Why the file is xacro source rather than URDF ("" when it is not): the first unexpanded
+// substitution ${...} or $(...) outside comments, otherwise the first xacro namespace declaration
+// or element, otherwise a name ending in .xacro.
+std::string xacro_evidence(const std::string& xml, const std::filesystem::path& file) {
+  const std::string text = without_comments(xml);
+  const std::size_t substitution = std::min(text.find("${"), text.find("$("));
+  if (substitution != std::string::npos) {
+    const char close = text[substitution + 1] == '{' ? '}' : ')';
+    const std::size_t stop = text.find_first_of(std::string(1, close) + "\n\"'<", substitution);
+    std::string shown =
+        text.substr(substitution, (stop == std::string::npos ? text.size() : stop) - substitution);
+    if (stop != std::string::npos && text[stop] == close) shown += close;
+    if (shown.size() > 60) shown = shown.substr(0, 57) + "...";
+    return "line " + std::to_string(line_of(text, substitution)) + ": unexpanded substitution '" +
+           shown + "'";
+  }
+  const std::size_t name_space = text.find("xmlns:xacro");
+  const std::size_t element = text.find("<xacro:");
+  if (name_space != std::string::npos || element != std::string::npos) {
+    if (element < name_space) {
+      const std::size_t end = text.find_first_of(" \t\r\n/>", element + 1);
+      return "line " + std::to_string(line_of(text, element)) + ": element <" +
+             text.substr(element + 1, end - element - 1) + ">";
+    }
+    return "line " + std::to_string(line_of(text, name_space)) +
+           ": it declares the xacro namespace (xmlns:xacro)";
+  }
+  if (ends_with(file.filename().string(), ".xacro")) return "its name ends in .xacro";
+  return "";
+}
+
+// "robot.urdf.xacro" -> "robot.urdf", "robot.xacro" -> "robot.urdf",
+// "robot.urdf" -> "robot_expanded.urdf": the output file of the suggested xacro command.
+std::string expanded_name(const std::filesystem::path& file) {
+  std::string name = file.filename().string();
+  if (ends_with(name, ".xacro")) {
+    name.resize(name.size() - std::string_view(".xacro").size());
+    return ends_with(name, ".urdf") ? name : name + ".urdf";
+  }
+  return file.stem().string() + "_expanded.urdf";
+}
+
+void reject_xacro(const std::string& xml, const std::filesystem::path& file) {
+  const std::string evidence = xacro_evidence(xml, file);
+  if (evidence.empty()) return;
+  fail(file, "is a xacro file: expand it first, e.g. `xacro " + file.filename().string() + " > " +
+                 expanded_name(file) + "` (" + evidence + ")");
+}
+
+// Parses the XML once for the checks below (urdfdom parses it again). A syntax error is reported
+// with its line and column: urdfdom's own message for a truncated file names neither, and the
+// partial tree TinyXML leaves behind looks like a robot with several roots.
+const TiXmlElement& parse_xml(const std::string& xml, const std::filesystem::path& file,
+                              TiXmlDocument& document) {
   document.Parse(xml.c_str());
-  const TiXmlElement* robot = document.FirstChildElement("robot");
-  if (robot == nullptr) return names;
-  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
+  if (document.Error() && document.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY) {
+    fail(file, "not a valid URDF: the file holds no XML element");
+  }
+  if (document.Error()) {
+    // TinyXML gives no location when the text ran out inside an element.
+    const int last_line = line_of(xml, xml.size());
+    const int row = document.ErrorRow() > 0 ? document.ErrorRow() : last_line;
+    std::string where = "line " + std::to_string(row);
+    if (document.ErrorRow() > 0) where += ", column " + std::to_string(document.ErrorCol());
+    if (row >= last_line) where += " (the end of the file: is it truncated?)";
+    fail(file, "not a valid URDF: XML parse error at " + where + ": " + document.ErrorDesc());
+  }
+  const TiXmlElement* robot = document.RootElement();
+  if (robot == nullptr) fail(file, "not a valid URDF: the file holds no XML element");
+  if (robot->ValueStr() != "robot") {
+    fail(file,
+         "not a valid URDF: the root element is <" + robot->ValueStr() + ">, expected <robot>");
+  }
+  return *robot;
+}
+
+// Names of the top-level <joint> elements in file order (urdfdom keeps them in a std::map).
+std::vector<std::string> joint_names_in_file_order(const TiXmlElement& robot) {
+  std::vector<std::string> names;
+  for (const TiXmlElement* joint = robot.FirstChildElement("joint"); joint != nullptr;
        joint = joint->NextSiblingElement("joint")) {
     if (const char* name = joint->Attribute("name")) names.emplace_back(name);
   }
@@ -174,12 +272,8 @@ void reject_non_finite_numbers(const TiXmlElement& element, const std::filesyste
   }
 }
 
-void check_numbers_are_finite(const std::string& xml, const std::filesystem::path& file) {
-  TiXmlDocument document;
-  document.Parse(xml.c_str());
-  const TiXmlElement* robot = document.FirstChildElement("robot");
-  if (robot == nullptr) return;  // urdfdom reports it
-  for (const TiXmlElement* child = robot->FirstChildElement(); child != nullptr;
+void check_numbers_are_finite(const TiXmlElement& robot, const std::filesystem::path& file) {
+  for (const TiXmlElement* child = robot.FirstChildElement(); child != nullptr;
        child = child->NextSiblingElement()) {
     reject_non_finite_numbers(*child, file, "", "");
   }
@@ -187,13 +281,9 @@ void check_numbers_are_finite(const std::string& xml, const std::filesystem::pat
 
 // The tree structure, checked on the XML before urdfdom builds its tree: urdfdom's own messages
 // for these cases name no file and sometimes not the joint, and it stops at the first two roots.
-void check_tree_structure(const std::string& xml, const std::filesystem::path& file) {
-  TiXmlDocument document;
-  document.Parse(xml.c_str());
-  const TiXmlElement* robot = document.FirstChildElement("robot");
-  if (robot == nullptr) return;  // urdfdom reports it
+void check_tree_structure(const TiXmlElement& robot, const std::filesystem::path& file) {
   std::vector<std::string> links;
-  for (const TiXmlElement* l = robot->FirstChildElement("link"); l != nullptr;
+  for (const TiXmlElement* l = robot.FirstChildElement("link"); l != nullptr;
        l = l->NextSiblingElement("link")) {
     if (const char* name = l->Attribute("name")) links.emplace_back(name);
   }
@@ -207,7 +297,7 @@ void check_tree_structure(const std::string& xml, const std::filesystem::path& f
   };
   std::map<std::string, std::string> parent_of;  // child link -> parent link
   std::map<std::string, std::string> joint_of;   // child link -> its joint
-  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j != nullptr;
+  for (const TiXmlElement* j = robot.FirstChildElement("joint"); j != nullptr;
        j = j->NextSiblingElement("joint")) {
     const char* joint_name = j->Attribute("name");
     const std::string owner = joint_ref(joint_name ? joint_name : "");
@@ -659,10 +749,13 @@ UrdfModel parse_urdf_file(const std::filesystem::path& urdf_path) {
 }
 
 UrdfModel parse_urdf_string(const std::string& urdf_xml, const std::filesystem::path& source_path) {
-  check_numbers_are_finite(urdf_xml, source_path);
-  check_tree_structure(urdf_xml, source_path);
+  reject_xacro(urdf_xml, source_path);
+  TiXmlDocument document;
+  const TiXmlElement& robot = parse_xml(urdf_xml, source_path, document);
+  check_numbers_are_finite(robot, source_path);
+  check_tree_structure(robot, source_path);
   const urdf::ModelInterfaceSharedPtr parsed = parse_with_urdfdom(urdf_xml, source_path);
-  return build_model(*parsed, joint_names_in_file_order(urdf_xml), source_path);
+  return build_model(*parsed, joint_names_in_file_order(robot), source_path);
 }
 
 std::optional<std::filesystem::path> resolve_mesh_path(std::string_view mesh_filename,

@@ -9,14 +9,16 @@
 // Frames and units follow URDF: link frame L, joint frame J (= child link frame at q = 0),
 // inertial frame I (origin at the centre of mass), lengths in m, angles in rad, masses in kg.
 //
-// Supported joints: revolute, continuous, prismatic, fixed. Rejected with ModelError: planar and
-// floating joints, several roots, cycles, missing parent/child links, a moving link (one whose
-// parent joint is not fixed) without <inertial>, an <inertial> with mass <= 0 or an inertia
-// tensor that is not positive definite or breaks the triangle inequality, a zero joint axis,
-// position limits with lower > upper, negative effort/velocity limits, damping or friction,
-// non-positive geometry sizes or mesh scales, a mesh file that does not exist, and NaN or
-// infinity in any number. A link without <inertial> is a massless frame (allowed only when it
-// is rigidly attached to its parent, or is the root of a fixed-base robot).
+// Supported joints: revolute, continuous, prismatic, fixed. Rejected with ModelError: xacro
+// source (a *.xacro file, the xacro namespace or elements, unexpanded ${...} or $(...)), XML that
+// does not parse (with the line), planar and floating joints, several roots, cycles, missing
+// parent/child links, a moving link (one whose parent joint is not fixed) without <inertial>, an
+// <inertial> with mass <= 0 or an inertia tensor that is not positive definite or breaks the
+// triangle inequality, a zero joint axis, position limits with lower > upper, negative
+// effort/velocity limits, damping or friction, non-positive geometry sizes or mesh scales, a mesh
+// file that does not exist, and NaN or infinity in any number. A link without <inertial> is a
+// massless frame (allowed only when it is rigidly attached to its parent, or is the root of a
+// fixed-base robot).
 //
 // Mesh file names are resolved to absolute paths at parse time (see resolve_mesh_path()).
 

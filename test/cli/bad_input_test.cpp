@@ -50,7 +50,7 @@ TEST_P(BadInput, ExitsWithTwoAndSaysWhatIsWrong) {
   const std::string stem = file.stem().string() + "_" + file.parent_path().filename().string();
   const auto err = scratch / (stem + ".err");
   std::string command = std::string("'") + AEROWRENCH_BINARY + "' ";
-  if (file.extension() == ".urdf") {
+  if (file.extension() == ".urdf" || file.extension() == ".xacro") {
     command += "inspect '" + file.string() + "'";
   } else if (file.parent_path().filename() == "sweep") {
     command += "batch '" + file.string() + "' --out '" + (scratch / stem).string() + "'";

@@ -292,6 +292,78 @@ TEST_F(BadUrdf, NotXml) {
   expect_rejected("garbage.urdf", "<link name=\"base\"", {"not a valid URDF"});
 }
 
+TEST_F(BadUrdf, MalformedXmlNamesTheLine) {
+  // Line 1 is the declaration, line 2 <robot>, lines 3 and 4 links, line 5 the misspelt end tag.
+  expect_rejected("malformed.urdf", link("base") + "<link name=\"arm\">\n</lnk>\n",
+                  {"not a valid URDF: XML parse error at line 5"});
+}
+
+TEST_F(BadUrdf, TruncatedFileIsAnXmlErrorNotSeveralRoots) {
+  const std::string whole = "<?xml version=\"1.0\"?>\n<robot name=\"cut\">\n" + link("base") +
+                            link("arm") + joint("elbow", "revolute", "base", "arm", kAxisAndLimit) +
+                            "</robot>\n";
+  const fs::path path = write("truncated.urdf", whole.substr(0, whole.find("<joint") + 30));
+  try {
+    parse_urdf_file(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const ModelError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind(path.string() + ": not a valid URDF: XML parse error at line 5", 0), 0u)
+        << message;
+    EXPECT_NE(message.find("(the end of the file: is it truncated?)"), std::string::npos)
+        << message;
+  }
+}
+
+// ---- xacro ----------------------------------------------------------------------------------
+
+// Parses `text` as file `name` and checks the xacro message, with `evidence` in it.
+void expect_xacro(const fs::path& path, const std::string& command, const std::string& evidence) {
+  try {
+    parse_urdf_file(path);
+    ADD_FAILURE() << path << ": accepted";
+  } catch (const ModelError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(
+        message.rfind(
+            path.string() + ": is a xacro file: expand it first, e.g. `" + command + "` (", 0),
+        0u)
+        << message;
+    EXPECT_NE(message.find(evidence), std::string::npos) << message;
+  }
+}
+
+TEST_F(BadUrdf, XacroFilesAreRefusedWithTheCommandThatExpandsThem) {
+  const std::string header = "<?xml version=\"1.0\"?>\n<!-- ${in a comment: not counted} -->\n";
+  const std::string xacro_namespace =
+      "<robot name=\"x\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n";
+  const std::string property = "<xacro:property name=\"r\" value=\"0.1\"/>\n";
+  const std::string sphere = "<link name=\"base\">" + inertial() +
+                             "<collision><geometry><sphere radius=\"${r * 2}\"/></geometry>"
+                             "</collision></link>\n</robot>\n";
+  // By content: the first substitution and its line come first.
+  expect_xacro(write("robot.urdf", header + xacro_namespace + property + sphere),
+               "xacro robot.urdf > robot_expanded.urdf",
+               "line 5: unexpanded substitution '${r * 2}'");
+  // $(find pkg) in a mesh file name, in a file without the xacro namespace.
+  expect_xacro(write("arm.urdf", header + "<robot name=\"x\">\n<link name=\"base\">" + inertial() +
+                                     "<collision><geometry><mesh filename=\"$(find arm)/m.stl\"/>"
+                                     "</geometry></collision></link>\n</robot>\n"),
+               "xacro arm.urdf > arm_expanded.urdf",
+               "line 4: unexpanded substitution '$(find arm)'");
+  // The namespace or an element alone.
+  expect_xacro(write("ns.urdf", header + xacro_namespace + link("base") + "</robot>\n"),
+               "xacro ns.urdf > ns_expanded.urdf",
+               "line 3: it declares the xacro namespace (xmlns:xacro)");
+  expect_xacro(write("element.urdf",
+                     header + "<robot name=\"x\">\n" + property + link("base") + "</robot>\n"),
+               "xacro element.urdf > element_expanded.urdf", "line 4: element <xacro:property>");
+  // By name, even when the content is plain URDF.
+  expect_xacro(
+      write("quad.urdf.xacro", header + "<robot name=\"x\">\n" + link("base") + "</robot>\n"),
+      "xacro quad.urdf.xacro > quad.urdf", "its name ends in .xacro");
+}
+
 TEST_F(BadUrdf, UnreadableFile) {
   const fs::path path = directory_ / "absent.urdf";
   try {

@@ -1,0 +1,6 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="base">
+    <inertial><mass value="1.0"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
+  </lnik>
+</robot>
