@@ -111,6 +111,23 @@ LinkMass body_mass(const UrdfModel& model, const BodyLayout& layout, int body) {
   return link_mass(&combined);
 }
 
+// Mass of the root link and the links fixed to it [kg]: the base body with merged fixed links,
+// and what a floating base carries directly without merging.
+double root_body_mass_kg(const UrdfModel& model) {
+  std::vector<bool> in_root_body(model.links.size(), false);
+  in_root_body[0] = true;
+  double mass = model.links[0].inertial ? model.links[0].inertial->mass_kg : 0.0;
+  for (const Joint& joint : model.joints) {
+    const auto child = static_cast<std::size_t>(joint.child_link);
+    in_root_body[child] =
+        !joint.moving() && in_root_body[static_cast<std::size_t>(joint.parent_link)];
+    if (in_root_body[child] && model.links[child].inertial) {
+      mass += model.links[child].inertial->mass_kg;
+    }
+  }
+  return mass;
+}
+
 // True for links welded to the world: the root of a fixed base and links joined to it only by
 // fixed joints.
 std::vector<bool> static_links(const UrdfModel& model, bool fixed_base) {
@@ -190,10 +207,12 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
              const RobotOptions& options)
     : world_(world), model_(std::move(model)), options_(options) {
   options_.validate();
-  if (!options_.fixed_base && !model_.links[0].inertial) {
+  if (!options_.fixed_base && root_body_mass_kg(model_) == 0.0) {
     throw ModelError(where(model_, "link '" + model_.links[0].name +
-                                       "': the root of a floating base needs an <inertial> "
-                                       "with mass > 0 (or load it with a fixed base)"));
+                                       "': massless floating base (neither the root link nor a "
+                                       "link fixed to it has mass): massless link would move "
+                                       "freely: give it an <inertial> or load the robot with "
+                                       "a fixed base"));
   }
   const BodyLayout layout = body_layout(model_, options_.merge_fixed_links);
   const int n_bodies = static_cast<int>(layout.root_link.size());

@@ -16,6 +16,9 @@
 // passes, collider transforms, broadphase proxies); a rigid chain of links is one rigid body, so
 // merging changes nothing physical. The four rotors and the arm mount of pelican_arm_pendulum are
 // 5 of its 13 Bullet links otherwise (bench/sim_step_bench.cpp has the numbers).
+// Massless links (urdf_model.hpp) on fixed joints add nothing to their body; without merging they
+// are Bullet links of mass 0 on fixed joints. A massless link on a moving joint is a Bullet link
+// of mass 0, moved through the mass below it (the parser has refused those Bullet would lock).
 // Joint positions/velocities: [rad], [rad/s] for revolute and continuous joints, [m], [m/s] for
 // prismatic ones; fixed joints always report 0 and ignore what is set. Vectors of joint values
 // have one entry per joint (UrdfModel::joints order), fixed joints included.
@@ -95,7 +98,8 @@ class Robot {
  public:
   // Builds the btMultiBody, its colliders and limit constraints and adds them to `world`.
   // Normally called through World::add_robot(). Throws ModelError (e.g. an unreadable mesh, a
-  // floating base whose root link has no mass) or std::invalid_argument (bad options).
+  // floating base whose root link and the links fixed to it have no mass) or
+  // std::invalid_argument (bad options).
   Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, UrdfModel model,
         const RobotOptions& options);
   ~Robot();  // removes everything from the world

@@ -390,10 +390,17 @@ void require_non_negative(double value, const std::filesystem::path& file, const
   }
 }
 
-Inertial convert_inertial(const urdf::Inertial& in, const std::filesystem::path& file,
-                          const std::string& owner) {
+// The link's mass properties; empty for mass 0 (a massless link, whatever its inertia: files
+// written for PyBullet give massless links mass 0 and a zero inertia tensor).
+std::optional<Inertial> convert_inertial(const urdf::Inertial& in,
+                                         const std::filesystem::path& file,
+                                         const std::string& owner) {
+  if (!std::isfinite(in.mass) || in.mass < 0.0) {
+    fail(file, owner + ": inertial mass = " + number(in.mass) +
+                   ": expected a finite value >= 0 (0 makes the link massless)");
+  }
+  if (in.mass == 0.0) return std::nullopt;
   Inertial out;
-  require_positive(in.mass, file, owner, "inertial mass");
   out.mass_kg = in.mass;
   out.X_LI = to_eigen(in.origin, file, owner, "inertial");
   const double entries[] = {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz};
@@ -542,7 +549,10 @@ Link convert_link(const urdf::Link& in, const std::filesystem::path& file) {
   Link out;
   const std::string owner = link_ref(in.name);
   out.name = in.name;
-  if (in.inertial) out.inertial = convert_inertial(*in.inertial, file, owner);
+  if (in.inertial) {
+    out.inertial_origin_L = to_eigen(in.inertial->origin, file, owner, "inertial");
+    out.inertial = convert_inertial(*in.inertial, file, owner);
+  }
   for (const urdf::CollisionSharedPtr& collision : in.collision_array) {
     if (!collision || !collision->geometry) {
       fail(file, owner + ": <collision> without geometry");
@@ -553,6 +563,125 @@ Link convert_link(const urdf::Link& in, const std::filesystem::path& file) {
     out.collisions.push_back(std::move(c));
   }
   return out;
+}
+
+// ---- Massless links --------------------------------------------------------------------------
+
+// "link 'tip' (mass 0) on revolute joint 'wrist'": how a massless link came to be massless.
+std::string massless_link_ref(const UrdfModel& model, const Joint& joint) {
+  const Link& child = model.links[static_cast<std::size_t>(joint.child_link)];
+  return link_ref(child.name) + (child.inertial_origin_L ? " (mass 0)" : " (no <inertial>)") +
+         " on " + std::string(to_string(joint.type)) + " " + joint_ref(joint.name);
+}
+
+const char* const kMovesFreely =
+    "massless link would move freely: give it an <inertial> or make the joint fixed";
+
+// The joint-space mass matrix at zero joint positions over the moving joints (joint order),
+//   M = Σ_links ( m vᵢ(c)·vⱼ(c) + ωᵢᵀ I_R ωⱼ ),
+// vᵢ(c), ωᵢ the velocity of the link's centre of mass c and the angular velocity that a unit rate
+// of moving joint i (an ancestor of the link) gives, in the root frame R; I_R the link's inertia
+// about c in R. Entries of fixed joints stay zero.
+Eigen::MatrixXd zero_position_mass_matrix(const UrdfModel& model) {
+  const std::size_t n = model.links.size();
+  std::vector<Eigen::Isometry3d> X_RL(n, Eigen::Isometry3d::Identity());
+  for (const Joint& joint : model.joints) {
+    X_RL[static_cast<std::size_t>(joint.child_link)] =
+        X_RL[static_cast<std::size_t>(joint.parent_link)] * joint.X_PJ;
+  }
+  const auto twist = [&](const Joint& joint, const Eigen::Vector3d& point_R) {
+    const Eigen::Isometry3d& X_RJ = X_RL[static_cast<std::size_t>(joint.child_link)];
+    const Eigen::Vector3d a = X_RJ.linear() * joint.axis_J;
+    if (joint.type == JointType::prismatic) {
+      return std::pair<Eigen::Vector3d, Eigen::Vector3d>{Eigen::Vector3d::Zero(), a};
+    }
+    return std::pair<Eigen::Vector3d, Eigen::Vector3d>{a, a.cross(point_R - X_RJ.translation())};
+  };
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(model.joint_count(), model.joint_count());
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::optional<Inertial>& inertial = model.links[k].inertial;
+    if (!inertial) continue;
+    const Eigen::Isometry3d X_RI = X_RL[k] * inertial->X_LI;
+    const Eigen::Matrix3d I_R = X_RI.linear() * inertial->I_I * X_RI.linear().transpose();
+    std::vector<int> movers;  // the moving joints between the root and link k
+    for (int j = model.links[k].parent_joint; j >= 0;
+         j = model
+                 .links[static_cast<std::size_t>(
+                     model.joints[static_cast<std::size_t>(j)].parent_link)]
+                 .parent_joint) {
+      if (model.joints[static_cast<std::size_t>(j)].moving()) movers.push_back(j);
+    }
+    for (const int i : movers) {
+      const auto [w_i, v_i] = twist(model.joints[static_cast<std::size_t>(i)], X_RI.translation());
+      for (const int j : movers) {
+        const auto [w_j, v_j] =
+            twist(model.joints[static_cast<std::size_t>(j)], X_RI.translation());
+        M(i, j) += inertial->mass_kg * v_i.dot(v_j) + w_i.dot(I_R * w_j);
+      }
+    }
+  }
+  return M;
+}
+
+// Massless links that Bullet cannot move (see the top of urdf_model.hpp). Bullet's articulated-
+// body pass divides by D = sᵀ Iᴬ s for each moving joint, Iᴬ the inertia of the joint's subtree
+// as its own joints below let it move; it sets 1/D = 0 when D < ε, which silently locks the
+// joint. D is the pivot of the joint's row when M is factorized from the last joint up
+// (M = Lᵀ D L; a descendant's joint always comes after its ancestors').
+void check_masses(const UrdfModel& model, const std::filesystem::path& file) {
+  const std::size_t n = model.links.size();
+  std::vector<double> subtree_mass(n, 0.0);  // a link and all its descendants [kg]
+  std::vector<double> body_mass(n, 0.0);     // a link and the links fixed to it below [kg]
+  for (std::size_t k = n; k-- > 0;) {
+    const Link& link = model.links[k];
+    const double own = link.inertial ? link.inertial->mass_kg : 0.0;
+    subtree_mass[k] += own;
+    body_mass[k] += own;
+    if (link.parent_joint >= 0) {
+      const Joint& joint = model.joints[static_cast<std::size_t>(link.parent_joint)];
+      const auto parent = static_cast<std::size_t>(joint.parent_link);
+      subtree_mass[parent] += subtree_mass[k];
+      if (!joint.moving()) body_mass[parent] += body_mass[k];
+    }
+  }
+  if (subtree_mass[0] == 0.0) {
+    fail(file,
+         "no link has mass (every <inertial> is missing or has mass 0): there is nothing to "
+         "simulate; give the links their <inertial> elements");
+  }
+  bool massless_bodies_move = false;
+  for (const Joint& joint : model.joints) {
+    const auto child = static_cast<std::size_t>(joint.child_link);
+    if (!joint.moving() || body_mass[child] > 0.0) continue;
+    if (subtree_mass[child] == 0.0) {
+      const bool leaf = model.links[child].child_joints.empty();
+      fail(file, massless_link_ref(model, joint) +
+                     (leaf ? "" : ", with no mass in the links below it") + ": " + kMovesFreely);
+    }
+    massless_bodies_move = true;
+  }
+  if (!massless_bodies_move) return;
+  // Relative size of a pivot that counts as zero: a massless link whose joint axis is offset
+  // by d from the parallel axis of the joint below gives D / M_jj ≈ m d² / I (I the inertia
+  // below about that axis), 1e-9 at d of a few µm for a 10 cm, 0.1 kg link; coincident axes
+  // leave rounding, ~1e-16.
+  constexpr double kZeroPivot = 1e-9;
+  Eigen::MatrixXd A = zero_position_mass_matrix(model);
+  const Eigen::VectorXd diagonal = A.diagonal();
+  for (int j = model.joint_count() - 1; j >= 0; --j) {
+    const Joint& joint = model.joints[static_cast<std::size_t>(j)];
+    if (!joint.moving()) continue;
+    const double pivot = A(j, j);
+    if (body_mass[static_cast<std::size_t>(joint.child_link)] == 0.0 &&
+        !(pivot > kZeroPivot * diagonal[j])) {
+      fail(file, massless_link_ref(model, joint) +
+                     ": the mass below it does not resist this joint's motion at zero joint "
+                     "positions (its axis is that of a joint below): " +
+                     kMovesFreely);
+    }
+    if (!(pivot > 0.0)) continue;
+    A.topLeftCorner(j, j) -= A.col(j).head(j) * A.row(j).head(j) / pivot;
+  }
 }
 
 // ---- Tree ------------------------------------------------------------------------------------
@@ -650,16 +779,7 @@ UrdfModel build_model(const urdf::ModelInterface& parsed, const std::vector<std:
     }
   }
 
-  // Mass: every moving link needs an inertial.
-  for (const Joint& joint : model.joints) {
-    const Link& child = model.links[static_cast<std::size_t>(joint.child_link)];
-    if (joint.moving() && !child.inertial) {
-      fail(file, link_ref(child.name) + ": moved by " + std::string(to_string(joint.type)) + " " +
-                     joint_ref(joint.name) +
-                     " but has no <inertial> (only links rigidly attached to their parent may "
-                     "be massless)");
-    }
-  }
+  check_masses(model, file);
   return model;
 }
 

@@ -12,13 +12,23 @@
 // Supported joints: revolute, continuous, prismatic, fixed. Rejected with ModelError: xacro
 // source (a *.xacro file, the xacro namespace or elements, unexpanded ${...} or $(...)), XML that
 // does not parse (with the line), planar and floating joints, several roots, cycles, missing
-// parent/child links, a moving link (one whose parent joint is not fixed) without <inertial>, an
-// <inertial> with mass <= 0 or an inertia tensor that is not positive definite or breaks the
-// triangle inequality, a zero joint axis, position limits with lower > upper, negative
-// effort/velocity limits, damping or friction, non-positive geometry sizes or mesh scales, a mesh
-// file that does not exist, and NaN or infinity in any number. A link without <inertial> is a
-// massless frame (allowed only when it is rigidly attached to its parent, or is the root of a
-// fixed-base robot).
+// parent/child links, an <inertial> with mass < 0, or with mass > 0 and an inertia tensor that is
+// not positive definite or breaks the triangle inequality, a zero joint axis, position limits
+// with lower > upper, negative effort/velocity limits, damping or friction, non-positive geometry
+// sizes or mesh scales, a mesh file that does not exist, and NaN or infinity in any number.
+//
+// Massless links. A link without <inertial>, or with <mass value="0"/> (whatever its inertia), is
+// massless: Link::inertial is empty. Massless links are allowed where they do not move freely:
+//   - on a fixed joint (the simulator folds them into their parent's body);
+//   - on a moving joint whose child subtree has mass that resists the joint's motion (e.g. the
+//     middle link of two revolute joints forming a universal joint). Refused: a moving joint
+//     whose whole child subtree is massless, and a moving joint with a massless child body (the
+//     link and the links fixed to it) whose subtree's mass does not resist the joint's motion
+//     at zero joint positions (its axis is that of a joint below it), which Bullet would lock;
+//   - the root, when some link has mass (a robot without any mass is refused). A floating base
+//     whose root body is massless is refused when the Robot is built (robot.hpp).
+// Checked at zero joint positions only: massless links that line up joint axes at other
+// positions (a gimbal lock) are not detected.
 //
 // Mesh file names are resolved to absolute paths at parse time (see resolve_mesh_path()).
 
@@ -33,7 +43,7 @@
 namespace aerowrench::sim {
 
 struct Inertial {
-  double mass_kg = 0.0;                                    // [kg], > 0
+  double mass_kg = 0.0;                                    // [kg], > 0 (mass 0: no Inertial)
   Eigen::Isometry3d X_LI = Eigen::Isometry3d::Identity();  // inertial frame in the link frame
   Eigen::Matrix3d I_I = Eigen::Matrix3d::Zero();           // [kg m²] about the COM, in frame I
 };
@@ -56,7 +66,12 @@ struct Collision {
 
 struct Link {
   std::string name;
-  std::optional<Inertial> inertial;  // empty: a massless frame
+  std::optional<Inertial> inertial;  // empty: massless (no <inertial>, or mass 0)
+  // The declared <inertial><origin> (frame I in the link frame L) whenever the link has an
+  // <inertial> element, including one with mass 0 (then `inertial` is empty and this is all that
+  // is kept of it); equal to inertial->X_LI when the link has mass, empty without <inertial>.
+  // PyBullet-style files put a propeller's hub in its massless prop link's inertial origin.
+  std::optional<Eigen::Isometry3d> inertial_origin_L;
   std::vector<Collision> collisions;
   int parent_joint = -1;  // index into UrdfModel::joints; -1 for the root
   std::vector<int> child_joints;

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <numbers>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -320,23 +321,196 @@ TEST(Robot, FixedBaseStaysPutUnderGravityAndLoads) {
   EXPECT_GT(std::abs(robot.joint_position(robot.joint_index("j5"))), 1e-3);  // the tree moves
 }
 
-TEST(Robot, FloatingBaseWithoutMassIsRejected) {
+// A massless root frame (ROS's base_footprint, say) with the vehicle's mass fixed to it is a
+// floating base like any other: merged or not, it falls freely at g.
+TEST(Robot, FloatingBaseWhoseMassIsInALinkFixedToTheRootLoads) {
   const std::string urdf =
       "<robot name=\"frame\"><link name=\"root\"/><link name=\"body\"><inertial>"
-      "<mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" "
-      "izz=\"0.01\"/></inertial></link><joint name=\"weld\" type=\"fixed\"><parent "
-      "link=\"root\"/><child link=\"body\"/></joint></robot>";
-  World world(no_ground());
-  try {
-    world.add_robot(parse_urdf_string(urdf, "frame.urdf"));
-    FAIL() << "accepted";
-  } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("frame.urdf: link 'root'"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("floating base"), std::string::npos) << e.what();
+      "<origin xyz=\"0.1 -0.05 0.02\"/><mass value=\"1.3\"/><inertia ixx=\"0.01\" ixy=\"0\" "
+      "ixz=\"0\" iyy=\"0.012\" iyz=\"0\" izz=\"0.015\"/></inertial></link><joint name=\"weld\" "
+      "type=\"fixed\"><parent link=\"root\"/><child link=\"body\"/><origin xyz=\"0 0 0.3\" "
+      "rpy=\"0.2 0 0.4\"/></joint></robot>";
+  for (const bool merged : {true, false}) {
+    SCOPED_TRACE(merged ? "merged" : "separate");
+    World world(no_ground());
+    Robot& robot = world.add_robot(parse_urdf_string(urdf, "frame.urdf"), fixed_links(merged));
+    EXPECT_NEAR(robot.total_mass_kg(), 1.3, 1e-15);
+    const double dt = 1e-3;
+    for (int k = 0; k < 200; ++k) world.step(dt);
+    EXPECT_NEAR(robot.base_linear_velocity_W().z(), -9.80665 * 0.2, 1e-9);
+    EXPECT_LT(robot.base_angular_velocity_W().norm(), 1e-12);
   }
+}
+
+TEST(Robot, MasslessFloatingBaseIsRejected) {
+  // The root and the link fixed to it are massless; the mass hangs from a revolute joint.
+  const std::string urdf =
+      "<robot name=\"frame\"><link name=\"root\"/><link name=\"mount\"><inertial><mass "
+      "value=\"0\"/><inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>"
+      "</inertial></link><link name=\"arm\"><inertial><mass value=\"1\"/><inertia "
+      "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>"
+      "<joint name=\"weld\" type=\"fixed\"><parent link=\"root\"/><child link=\"mount\"/>"
+      "</joint><joint name=\"hinge\" type=\"continuous\"><parent link=\"mount\"/><child "
+      "link=\"arm\"/><axis xyz=\"0 1 0\"/></joint></robot>";
+  for (const bool merged : {true, false}) {
+    World world(no_ground());
+    try {
+      world.add_robot(parse_urdf_string(urdf, "frame.urdf"), fixed_links(merged));
+      FAIL() << "accepted";
+    } catch (const ModelError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "frame.urdf: link 'root': massless floating base (neither the root link nor a "
+                "link fixed to it has mass): massless link would move freely: give it an "
+                "<inertial> or load the robot with a fixed base");
+    }
+  }
+  World world(no_ground());
   RobotOptions fixed;
   fixed.fixed_base = true;
   EXPECT_NO_THROW(world.add_robot(parse_urdf_string(urdf, "frame.urdf"), fixed));
+}
+
+// ---- Massless links ---------------------------------------------------------------------------
+
+// A PyBullet-style quadrotor (massless props on fixed joints, their hubs in the inertial origins):
+// the props join the base, the mass is the body's alone, the COM frame is the body's, and the
+// vehicle falls freely at g, merged or not.
+TEST(Robot, QuadrotorWithMasslessPropsHasTheBodyMassAndMergedProps) {
+  const fs::path path = kSource / "test/sim/data/quadrotor_massless_props.urdf";
+  for (const bool merged : {true, false}) {
+    SCOPED_TRACE(merged ? "merged" : "separate");
+    World world(no_ground());
+    Robot& robot = world.load_robot(path, fixed_links(merged));
+    EXPECT_EQ(robot.multibody().getNumLinks(), merged ? 0 : 5);
+    EXPECT_NEAR(robot.total_mass_kg(), 0.032, 1e-15);
+    const Eigen::Matrix3d I = robot.inertia_about_com_W();
+    EXPECT_TRUE(
+        I.isApprox(Eigen::Vector3d(1.6e-5, 1.7e-5, 2.9e-5).asDiagonal().toDenseMatrix(), 1e-12))
+        << I;
+    for (int p = 0; p < 4; ++p) {
+      const int prop = robot.link_index("prop" + std::to_string(p) + "_link");
+      if (merged) {
+        EXPECT_EQ(robot.bullet_link_index(prop), -1);
+        EXPECT_EQ(robot.bullet_joint_index(prop - 1), -1);
+      }
+      expect_pose_near(robot.link_pose_W(prop), robot.base_pose_W(), 1e-15, "prop link frame");
+    }
+    for (int k = 0; k < 100; ++k) world.step(1e-3);
+    EXPECT_NEAR(robot.base_linear_velocity_W().z(), -9.80665 * 0.1, 1e-9);
+    EXPECT_LT(robot.base_angular_velocity_W().norm(), 1e-12);
+  }
+}
+
+// A bolted-down arm with a mass-0 root and a massless flange between the forearm and the hand:
+// merged (flange and hand in the forearm's body) and separate (the flange a massless Bullet link)
+// swing the same under gravity, to rounding.
+TEST(Robot, MasslessFlangeMovesLikeAMergedOne) {
+  const fs::path path = kSource / "test/sim/data/arm_massless_flange.urdf";
+  std::vector<Eigen::VectorXd> q;
+  for (const bool merged : {true, false}) {
+    World world(no_ground());
+    RobotOptions options = fixed_links(merged);
+    options.fixed_base = true;
+    options.enforce_joint_limits = false;  // swing freely through the elbow's range
+    Robot& robot = world.load_robot(path, options);
+    EXPECT_EQ(robot.multibody().getNumLinks(), merged ? 2 : 4);
+    EXPECT_NEAR(robot.total_mass_kg(), 0.9 + 0.6 + 0.35, 1e-14);
+    robot.set_joint_positions(Eigen::Vector4d(0.3, 0.9, 0.0, 0.0));  // fixed joints: 0
+    for (int k = 0; k < 400; ++k) world.step(1e-3);
+    q.push_back(robot.joint_positions());
+  }
+  EXPECT_GT(std::abs(q[0][1] - 0.9), 0.1);  // guard: the elbow did swing
+  EXPECT_LT((q[0] - q[1]).norm(), 1e-12) << q[0].transpose() << " vs " << q[1].transpose();
+}
+
+// A universal joint (roll about x, then pitch about y, through one point) with a massless cross
+// link between the two revolute joints, and below it a bob: mass m, centre of mass at
+// r = (0, 0, −L) in its link frame, principal inertia Ic about it along the link axes. The bob's
+// inertia about the pivot is J = Ic + m L² diag(1, 1, 0), its orientation Rx(θ₁) Ry(θ₂), its
+// body angular velocity ω = (cos θ₂ θ̇₁, θ̇₂, sin θ₂ θ̇₁), so (Lagrange, with
+// M₁₁ = Jx cos²θ₂ + Jz sin²θ₂ and V = −m g L cos θ₁ cos θ₂)
+//   M₁₁ θ̈₁ + 2 (Jz − Jx) sin θ₂ cos θ₂ θ̇₁ θ̇₂ = −m g L sin θ₁ cos θ₂,
+//   Jy θ̈₂ −    (Jz − Jx) sin θ₂ cos θ₂ θ̇₁²   = −m g L cos θ₁ sin θ₂,
+// integrated with RK4 at a hundredth of Bullet's step as the reference. Bullet (semi-implicit
+// Euler, first order) must converge to it: halving dt halves the difference (ratio in
+// [1.7, 2.3]), and at dt = 0.1 ms it stays below 1e-3 rad (measured 2.5e-4) over 1 s of large,
+// coupled swinging.
+struct UniversalJointBob {
+  double m = 0.5, L = 0.2, g = 9.80665;
+  Eigen::Vector3d Ic{0.001, 0.002, 0.0015};
+  double Jx() const { return Ic.x() + m * L * L; }
+  double Jy() const { return Ic.y() + m * L * L; }
+  double Jz() const { return Ic.z(); }
+
+  std::string urdf() const {
+    std::ostringstream out;
+    out.precision(17);
+    out << "<robot name=\"universal\"><link name=\"base\"><inertial><mass value=\"1\"/>"
+        << "<inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/>"
+        << "</inertial></link><link name=\"cross\"><inertial><mass value=\"0\"/><inertia "
+        << "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial></link>"
+        << "<link name=\"bob\"><inertial><origin xyz=\"0 0 " << -L << "\"/><mass value=\"" << m
+        << "\"/><inertia ixx=\"" << Ic.x() << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << Ic.y()
+        << "\" iyz=\"0\" izz=\"" << Ic.z() << "\"/></inertial></link>"
+        << "<joint name=\"roll\" type=\"continuous\"><parent link=\"base\"/><child "
+        << "link=\"cross\"/><axis xyz=\"1 0 0\"/></joint><joint name=\"pitch\" "
+        << "type=\"continuous\"><parent link=\"cross\"/><child link=\"bob\"/><axis xyz=\"0 1 "
+        << "0\"/></joint></robot>";
+    return out.str();
+  }
+
+  // d/dt (θ₁, θ₂, θ̇₁, θ̇₂).
+  Eigen::Vector4d derivative(const Eigen::Vector4d& x) const {
+    const double s1 = std::sin(x[0]), c1 = std::cos(x[0]);
+    const double s2 = std::sin(x[1]), c2 = std::cos(x[1]);
+    const double M11 = Jx() * c2 * c2 + Jz() * s2 * s2;
+    const double k = (Jz() - Jx()) * s2 * c2;
+    return {x[2], x[3], (-m * g * L * s1 * c2 - 2.0 * k * x[2] * x[3]) / M11,
+            (-m * g * L * c1 * s2 + k * x[2] * x[2]) / Jy()};
+  }
+
+  Eigen::Vector4d rk4_step(const Eigen::Vector4d& x, double h) const {
+    const Eigen::Vector4d k1 = derivative(x);
+    const Eigen::Vector4d k2 = derivative(x + 0.5 * h * k1);
+    const Eigen::Vector4d k3 = derivative(x + 0.5 * h * k2);
+    const Eigen::Vector4d k4 = derivative(x + h * k3);
+    return x + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+};
+
+TEST(Robot, UniversalJointWithAMasslessCrossLinkFollowsTheAnalyticDynamics) {
+  const UniversalJointBob bob;
+  const Eigen::Vector4d x0(0.6, -0.4, 1.5, 0.8);
+  const double duration_s = 1.0;
+  // max over the run of |(θ₁, θ₂)_Bullet − (θ₁, θ₂)_reference|, and the range of θ₂ covered.
+  const auto run = [&](double dt, double* theta2_range) {
+    World world(no_ground());
+    RobotOptions options;
+    options.fixed_base = true;
+    Robot& robot = world.add_robot(parse_urdf_string(bob.urdf(), "universal.urdf"), options);
+    EXPECT_EQ(robot.multibody().getNumLinks(), 2);
+    robot.set_joint_positions(x0.head<2>());
+    robot.set_joint_velocities(x0.tail<2>());
+    Eigen::Vector4d x = x0;
+    double worst = 0.0, lo = x0[1], hi = x0[1];
+    const int steps = static_cast<int>(std::lround(duration_s / dt));
+    for (int k = 0; k < steps; ++k) {
+      world.step(dt);
+      for (int i = 0; i < 100; ++i) x = bob.rk4_step(x, dt / 100.0);
+      worst = std::max(worst, (robot.joint_positions() - x.head<2>()).cwiseAbs().maxCoeff());
+      lo = std::min(lo, x[1]);
+      hi = std::max(hi, x[1]);
+    }
+    if (theta2_range != nullptr) *theta2_range = hi - lo;
+    return worst;
+  };
+  double theta2_range = 0.0;
+  const double coarse = run(2e-4, nullptr);
+  const double fine = run(1e-4, &theta2_range);
+  EXPECT_GT(theta2_range, 0.5);  // guard: both joints swing far, so the coupling matters
+  EXPECT_LT(fine, 1e-3);
+  EXPECT_GT(coarse / fine, 1.7) << coarse << " " << fine;
+  EXPECT_LT(coarse / fine, 2.3) << coarse << " " << fine;
 }
 
 // ---- Collision shapes -----------------------------------------------------------------------

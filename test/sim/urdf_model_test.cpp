@@ -126,6 +126,72 @@ TEST(UrdfModel, ReadsLimitsDynamicsAndNonDiagonalInertia) {
   EXPECT_EQ(base.I_I(1, 2), -0.00551811763);
 }
 
+// ---- Massless links ---------------------------------------------------------------------------
+
+// A PyBullet-style quadrotor (cf2x conventions): the massless prop links load, keep their
+// inertial origins (the propeller hubs), and add nothing to the mass.
+TEST(UrdfModel, MasslessPropLinksKeepTheirInertialOrigins) {
+  const UrdfModel model = parse_urdf_file(fs::path(AEROWRENCH_SOURCE_DIR) /
+                                          "test/sim/data/quadrotor_massless_props.urdf");
+  ASSERT_EQ(model.link_count(), 6);
+  const Link& base = model.links[0];
+  ASSERT_TRUE(base.inertial);
+  EXPECT_EQ(base.inertial->mass_kg, 0.032);
+  ASSERT_TRUE(base.inertial_origin_L);
+  EXPECT_TRUE(base.inertial_origin_L->isApprox(base.inertial->X_LI, 0.0));
+  const Eigen::Vector3d hubs[] = {{0.031, -0.031, 0.005},
+                                  {-0.031, -0.031, 0.005},
+                                  {-0.031, 0.031, 0.005},
+                                  {0.031, 0.031, 0.005}};
+  for (int p = 0; p < 4; ++p) {
+    const Link& prop = model.links[model.link_index("prop" + std::to_string(p) + "_link")];
+    EXPECT_FALSE(prop.inertial) << prop.name;
+    ASSERT_TRUE(prop.inertial_origin_L) << prop.name;
+    EXPECT_EQ(prop.inertial_origin_L->translation(), hubs[p]) << prop.name;
+    EXPECT_TRUE(prop.inertial_origin_L->linear().isIdentity(0.0)) << prop.name;
+    EXPECT_FALSE(model.joints[prop.parent_joint].moving()) << prop.name;
+  }
+  const Link& marker = model.links[model.link_index("center_of_mass_link")];
+  EXPECT_FALSE(marker.inertial);
+  EXPECT_TRUE(marker.inertial_origin_L);
+}
+
+TEST(UrdfModel, ShippedModelsKeepTheInertialOriginOfEveryInertial) {
+  for (const char* name : {"pelican", "pelican_pendulum", "pelican_arm", "pelican_arm_pendulum"}) {
+    SCOPED_TRACE(name);
+    const UrdfModel model = parse_urdf_file(kUrdfDir / (std::string(name) + ".urdf"));
+    for (const Link& l : model.links) {
+      ASSERT_EQ(l.inertial.has_value(), l.inertial_origin_L.has_value()) << l.name;
+      if (l.inertial) {
+        EXPECT_TRUE(l.inertial_origin_L->isApprox(l.inertial->X_LI, 0.0)) << l.name;
+      }
+    }
+  }
+}
+
+// A mass-0 root (bolted-down arms), a massless flange on a fixed joint with a hand below it.
+TEST(UrdfModel, MasslessRootAndFlangeLoad) {
+  const UrdfModel model =
+      parse_urdf_file(fs::path(AEROWRENCH_SOURCE_DIR) / "test/sim/data/arm_massless_flange.urdf");
+  EXPECT_FALSE(model.links[0].inertial);
+  EXPECT_TRUE(model.links[0].inertial_origin_L);
+  EXPECT_FALSE(model.links[model.link_index("flange")].inertial);
+  EXPECT_TRUE(model.links[model.link_index("hand")].inertial);
+}
+
+// The middle link of a universal joint (two revolute joints with crossed axes) may be massless:
+// the link below resists both joints.
+TEST_F(BadUrdf, MasslessMiddleLinkOfAUniversalJointLoads) {
+  const fs::path path =
+      write("universal.urdf",
+            "<robot name=\"u\">" + link("base") + link("cross", inertial("0", "0", "0", "0")) +
+                link("bob", inertial("0.5", "0.001", "0.002", "0.0015", "0 0 -0.2")) +
+                joint("roll", "continuous", "base", "cross", "<axis xyz=\"1 0 0\"/>") +
+                joint("pitch", "continuous", "cross", "bob", "<axis xyz=\"0 1 0\"/>") + "</robot>");
+  const UrdfModel model = parse_urdf_file(path);
+  EXPECT_FALSE(model.links[model.link_index("cross")].inertial);
+}
+
 // ---- Bad URDFs: one test per case ------------------------------------------------------------
 
 TEST_F(BadUrdf, PlanarJoint) {
@@ -183,16 +249,59 @@ TEST_F(BadUrdf, MovingLinkWithoutInertial) {
       {"link 'arm'", "joint 'elbow'", "no <inertial>"});
 }
 
-TEST_F(BadUrdf, ZeroMass) {
+TEST_F(BadUrdf, MovingLinkWithZeroMass) {
   expect_rejected("zero_mass.urdf",
                   link("base") + link("arm", inertial("0")) +
                       joint("elbow", "revolute", "base", "arm", kAxisAndLimit),
-                  {"link 'arm'", "inertial mass = 0", "> 0"});
+                  {"link 'arm' (mass 0) on revolute joint 'elbow'",
+                   "massless link would move freely: give it an <inertial> or make the joint "
+                   "fixed"});
 }
 
 TEST_F(BadUrdf, NegativeMass) {
   expect_rejected("negative_mass.urdf", link("base", inertial("-0.2")),
-                  {"link 'base'", "inertial mass = -0.2", "> 0"});
+                  {"link 'base'", "inertial mass = -0.2", "expected a finite value >= 0"});
+}
+
+TEST_F(BadUrdf, NoMassAtAll) {
+  expect_rejected("no_mass.urdf",
+                  link("base", inertial("0", "0", "0", "0")) + link("frame", "") +
+                      joint("weld", "fixed", "base", "frame"),
+                  {"no link has mass"});
+}
+
+// A Franka-style tool link: mass 0 on a revolute joint, nothing below it.
+TEST_F(BadUrdf, MasslessToolOnARevoluteJoint) {
+  expect_rejected("massless_tool.urdf",
+                  link("base") + link("wrist") + link("tool", inertial("0", "0", "0", "0")) +
+                      joint("base_wrist", "revolute", "base", "wrist", kAxisAndLimit) +
+                      joint("tool_roll", "revolute", "wrist", "tool", kAxisAndLimit),
+                  {"link 'tool' (mass 0) on revolute joint 'tool_roll'",
+                   "massless link would move freely: give it an <inertial> or make the joint "
+                   "fixed"});
+}
+
+// The moving link has massless links fixed below it: the whole subtree is massless.
+TEST_F(BadUrdf, MasslessSubtreeOnAPrismaticJoint) {
+  expect_rejected("massless_subtree.urdf",
+                  link("base") + link("slider", "") + link("marker", inertial("0")) +
+                      joint("slide", "prismatic", "base", "slider", kAxisAndLimit) +
+                      joint("mark", "fixed", "slider", "marker"),
+                  {"link 'slider' (no <inertial>) on prismatic joint 'slide'",
+                   "with no mass in the links below it", "massless link would move freely"});
+}
+
+// Two revolute joints about the same axis with a massless link between them: the mass below
+// does not resist the first joint's motion (Bullet would lock it).
+TEST_F(BadUrdf, MasslessLinkBetweenCoaxialJoints) {
+  expect_rejected("coaxial.urdf",
+                  link("base") + link("middle", inertial("0")) +
+                      link("arm", inertial("0.5", "0.001", "0.001", "0.001", "0.1 0 0")) +
+                      joint("first", "continuous", "base", "middle",
+                            "<origin xyz=\"0 0 0.1\"/><axis xyz=\"0 0 1\"/>") +
+                      joint("second", "continuous", "middle", "arm", "<axis xyz=\"0 0 2\"/>"),
+                  {"link 'middle' (mass 0) on continuous joint 'first'",
+                   "does not resist this joint's motion", "massless link would move freely"});
 }
 
 TEST_F(BadUrdf, InertiaBreaksTheTriangleInequality) {

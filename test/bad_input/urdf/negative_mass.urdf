@@ -1,0 +1,4 @@
+<?xml version="1.0"?>
+<robot name="bad">
+<link name="base"><inertial><mass value="-0.5"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+</robot>
