@@ -460,11 +460,12 @@ Geometry convert_geometry(const urdf::Geometry& in, const std::filesystem::path&
       require_positive(mesh.scale.y, file, owner, "collision mesh scale y");
       require_positive(mesh.scale.z, file, owner, "collision mesh scale z");
       out.mesh_scale = to_eigen(mesh.scale);
-      const auto resolved = resolve_mesh_path(mesh.filename, file);
-      if (!resolved) {
-        fail(file, owner + ": collision mesh '" + mesh.filename + "' not found");
+      const MeshLookup lookup = look_up_mesh(mesh.filename, file);
+      if (!lookup.path) {
+        fail(file, owner + ": collision mesh '" + mesh.filename + "' not found; looked " +
+                       lookup.searched);
       }
-      out.mesh_path = *resolved;
+      out.mesh_path = *lookup.path;
       break;
     }
   }
@@ -822,6 +823,129 @@ std::vector<std::filesystem::path> ancestors(const std::filesystem::path& direct
   return result;
 }
 
+// Colon-separated folders of an environment variable; empty when it is not set.
+std::vector<std::filesystem::path> path_list(const char* variable) {
+  std::vector<std::filesystem::path> result;
+  const char* value = std::getenv(variable);
+  if (value == nullptr) return result;
+  std::istringstream folders(value);
+  for (std::string folder; std::getline(folders, folder, ':');) {
+    if (!folder.empty()) result.emplace_back(folder);
+  }
+  return result;
+}
+
+bool is_existing_directory(const std::filesystem::path& path) {
+  std::error_code error;
+  return std::filesystem::is_directory(path, error);
+}
+
+bool is_package(const std::filesystem::path& directory, const std::string& package) {
+  return directory.filename() == package || package_xml_declares(directory, package);
+}
+
+// The folder of package `package` under one ROS_PACKAGE_PATH entry, found as rospack crawls:
+// the entry itself, else breadth-first below it (the shallowest match wins), not entering
+// hidden folders, folders with a CATKIN_IGNORE file or other packages (folders with a
+// package.xml), at most kDepth levels and kFolders folders deep into the tree.
+std::optional<std::filesystem::path> find_ros_package(const std::filesystem::path& entry,
+                                                      const std::string& package) {
+  namespace fs = std::filesystem;
+  constexpr int kDepth = 6;
+  constexpr std::size_t kFolders = 20000;
+  if (!is_existing_directory(entry)) return std::nullopt;
+  if (is_package(entry, package)) return entry;
+  std::vector<fs::path> level{entry};
+  std::size_t visited = 0;
+  for (int depth = 1; depth <= kDepth && !level.empty(); ++depth) {
+    std::vector<fs::path> next;
+    for (const fs::path& folder : level) {
+      std::error_code error;
+      std::vector<fs::path> children;
+      for (fs::directory_iterator it(folder, fs::directory_options::skip_permission_denied, error),
+           end;
+           !error && it != end; it.increment(error)) {
+        std::error_code type_error;
+        if (it->is_directory(type_error)) children.push_back(it->path());
+      }
+      std::sort(children.begin(), children.end());  // a deterministic choice among equals
+      for (const fs::path& child : children) {
+        if (++visited > kFolders) return std::nullopt;
+        const std::string name = child.filename().string();
+        if (name.empty() || name[0] == '.') continue;
+        if (is_package(child, package)) return child;
+        if (is_existing_file(child / "package.xml") || is_existing_file(child / "CATKIN_IGNORE")) {
+          continue;
+        }
+        next.push_back(child);
+      }
+    }
+    level = std::move(next);
+  }
+  return std::nullopt;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+MeshLookup look_up_package_file(const std::string& package, const std::filesystem::path& rest,
+                                const std::filesystem::path& urdf_directory) {
+  namespace fs = std::filesystem;
+  MeshLookup out;
+  const auto found = [&out](const fs::path& p) {
+    if (!is_existing_file(p)) return false;
+    out.path = p.lexically_normal();
+    return true;
+  };
+  const std::vector<fs::path> dirs = ancestors(urdf_directory);
+  for (const fs::path& d : dirs) {
+    if (is_package(d, package) && found(d / rest)) return out;
+    if (found(d / package / rest)) return out;
+  }
+  for (const fs::path& d : dirs) {
+    if (found(d / rest)) return out;
+  }
+
+  std::vector<std::string> above;
+  for (const fs::path& d : dirs) {
+    above.push_back((d / package).lexically_normal().string());
+    above.push_back(d.string());
+  }
+  std::string searched =
+      "for '" + rest.string() + "' in the folders above the URDF: " + joined(above);
+
+  const std::vector<fs::path> ros = path_list("ROS_PACKAGE_PATH");
+  std::vector<std::string> ros_searched;
+  for (const fs::path& entry : ros) {
+    const std::optional<fs::path> folder = find_ros_package(entry, package);
+    if (!folder) {
+      ros_searched.push_back(entry.string() + (is_existing_directory(entry)
+                                                   ? " (no package '" + package + "' in it)"
+                                                   : std::string(" (not a folder)")));
+      continue;
+    }
+    if (found(*folder / rest)) return out;
+    ros_searched.push_back(folder->string());
+  }
+  searched += ros.empty() ? "; ROS_PACKAGE_PATH is not set"
+                          : "; in ROS_PACKAGE_PATH: " + joined(ros_searched);
+
+  const std::vector<fs::path> ament = path_list("AMENT_PREFIX_PATH");
+  std::vector<std::string> ament_searched;
+  for (const fs::path& prefix : ament) {
+    if (found(prefix / "share" / package / rest)) return out;
+    ament_searched.push_back((prefix / "share" / package).string());
+  }
+  searched += ament.empty() ? "; AMENT_PREFIX_PATH is not set"
+                            : "; in AMENT_PREFIX_PATH: " + joined(ament_searched);
+  out.searched = searched + "; to find it, set ROS_PACKAGE_PATH to a folder that holds package '" +
+                 package + "'";
+  return out;
+}
+
 }  // namespace
 
 std::string_view to_string(JointType type) {
@@ -878,15 +1002,19 @@ UrdfModel parse_urdf_string(const std::string& urdf_xml, const std::filesystem::
   return build_model(*parsed, joint_names_in_file_order(robot), source_path);
 }
 
-std::optional<std::filesystem::path> resolve_mesh_path(std::string_view mesh_filename,
-                                                       const std::filesystem::path& urdf_path) {
+MeshLookup look_up_mesh(std::string_view mesh_filename, const std::filesystem::path& urdf_path) {
   namespace fs = std::filesystem;
   const std::string name(mesh_filename);
   std::error_code error;
   const fs::path urdf_directory = fs::absolute(urdf_path, error).parent_path();
-  const auto existing = [](const fs::path& p) -> std::optional<fs::path> {
-    if (is_existing_file(p)) return p.lexically_normal();
-    return std::nullopt;
+  const auto at = [](const fs::path& p) {
+    MeshLookup out;
+    if (is_existing_file(p)) {
+      out.path = p.lexically_normal();
+    } else {
+      out.searched = "for " + p.lexically_normal().string();
+    }
+    return out;
   };
 
   constexpr std::string_view package_scheme = "package://";
@@ -894,25 +1022,23 @@ std::optional<std::filesystem::path> resolve_mesh_path(std::string_view mesh_fil
   if (name.rfind(package_scheme, 0) == 0) {
     const std::string rest_of_uri = name.substr(package_scheme.size());
     const std::size_t slash = rest_of_uri.find('/');
-    if (slash == std::string::npos || slash == 0) return std::nullopt;
-    const std::string package = rest_of_uri.substr(0, slash);
-    const fs::path rest = rest_of_uri.substr(slash + 1);
-    const std::vector<fs::path> dirs = ancestors(urdf_directory);
-    for (const fs::path& d : dirs) {
-      if (d.filename() == package || package_xml_declares(d, package)) {
-        if (auto found = existing(d / rest)) return found;
-      }
-      if (auto found = existing(d / package / rest)) return found;
+    if (slash == std::string::npos || slash == 0 || slash + 1 == rest_of_uri.size()) {
+      MeshLookup out;
+      out.searched = "nowhere: expected package://<package>/<path in the package>";
+      return out;
     }
-    for (const fs::path& d : dirs) {
-      if (auto found = existing(d / rest)) return found;
-    }
-    return std::nullopt;
+    return look_up_package_file(rest_of_uri.substr(0, slash), rest_of_uri.substr(slash + 1),
+                                urdf_directory);
   }
-  if (name.rfind(file_scheme, 0) == 0) return existing(fs::path(name.substr(file_scheme.size())));
+  if (name.rfind(file_scheme, 0) == 0) return at(fs::path(name.substr(file_scheme.size())));
   const fs::path path(name);
-  if (path.is_absolute()) return existing(path);
-  return existing(urdf_directory / path);
+  if (path.is_absolute()) return at(path);
+  return at(urdf_directory / path);
+}
+
+std::optional<std::filesystem::path> resolve_mesh_path(std::string_view mesh_filename,
+                                                       const std::filesystem::path& urdf_path) {
+  return look_up_mesh(mesh_filename, urdf_path).path;
 }
 
 }  // namespace aerowrench::sim

@@ -15,7 +15,7 @@
 // parent/child links, an <inertial> with mass < 0, or with mass > 0 and an inertia tensor that is
 // not positive definite or breaks the triangle inequality, a zero joint axis, position limits
 // with lower > upper, negative effort/velocity limits, damping or friction, non-positive geometry
-// sizes or mesh scales, a mesh file that does not exist, and NaN or infinity in any number.
+// sizes or mesh scales, a mesh file that cannot be found, and NaN or infinity in any number.
 //
 // Massless links. A link without <inertial>, or with <mass value="0"/> (whatever its inertia), is
 // massless: Link::inertial is empty. Massless links are allowed where they do not move freely:
@@ -130,15 +130,30 @@ UrdfModel parse_urdf_file(const std::filesystem::path& urdf_path);
 UrdfModel parse_urdf_string(const std::string& urdf_xml, const std::filesystem::path& source_path);
 
 // Resolves a URDF mesh file name against the URDF file `urdf_path`:
-//   - "package://pkg/rest": for each directory D from the URDF's own directory up to the
-//     filesystem root (nearest first), the first existing file among
-//       (a) D/rest       when D's name is pkg or D/package.xml declares <name>pkg</name>,
-//       (b) D/pkg/rest;
-//     if none exists, the first existing D/rest over the same ancestors (so a repository checked
-//     out under any directory name still finds package://<repo>/meshes/x.stl);
+//   - "package://pkg/rest", looked for in order
+//     1. for each directory D from the URDF's own directory up to the filesystem root (nearest
+//        first), the first existing file among
+//          (a) D/rest       when D's name is pkg or D/package.xml declares <name>pkg</name>,
+//          (b) D/pkg/rest;
+//        then the first existing D/rest over the same ancestors (so a repository checked out
+//        under any directory name still finds package://<repo>/meshes/x.stl);
+//     2. each folder E of ROS_PACKAGE_PATH (colon-separated), as ROS 1's rospack crawls it: E
+//        itself when its name is pkg or its package.xml declares pkg, otherwise the shallowest
+//        folder below E (breadth-first, at most 6 levels; hidden folders, folders with a
+//        CATKIN_IGNORE file and other packages — folders with a package.xml — are not entered)
+//        whose name is pkg or whose package.xml declares pkg: P/rest in that package folder P;
+//     3. each prefix P of AMENT_PREFIX_PATH (colon-separated): P/share/pkg/rest;
 //   - "file:///abs/path" and absolute paths: used as they are;
 //   - relative paths: relative to the URDF's directory.
-// Returns the absolute, lexically normalized path, or std::nullopt when no existing file matches.
+struct MeshLookup {
+  // The absolute, lexically normalized path of the existing file, or empty when none matched.
+  std::optional<std::filesystem::path> path;
+  // Where the file was looked for, for a message, e.g. "in the folders above the URDF: /a/pkg,
+  // /a, /pkg, /; ROS_PACKAGE_PATH is not set; AMENT_PREFIX_PATH is not set".
+  std::string searched;
+};
+MeshLookup look_up_mesh(std::string_view mesh_filename, const std::filesystem::path& urdf_path);
+// look_up_mesh(...).path.
 std::optional<std::filesystem::path> resolve_mesh_path(std::string_view mesh_filename,
                                                        const std::filesystem::path& urdf_path);
 

@@ -8,9 +8,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <optional>
 #include <string>
 
 #include "sim/model_error.hpp"
@@ -503,6 +505,148 @@ TEST_F(BadUrdf, MeshPathsResolvePackageRelativeAndAbsolute) {
   EXPECT_EQ(resolve_mesh_path("package://my_robot/meshes/part.stl",
                               directory_ / "checkout" / "urdf" / "robot.urdf"),
             directory_ / "checkout" / "meshes" / "part.stl");
+}
+
+// Sets (or, with nullptr, unsets) an environment variable for the life of the object.
+class ScopedEnvironment {
+ public:
+  ScopedEnvironment(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    if (value != nullptr) {
+      ::setenv(name, value, 1);
+    } else {
+      ::unsetenv(name);
+    }
+  }
+  ~ScopedEnvironment() {
+    if (old_) {
+      ::setenv(name_, old_->c_str(), 1);
+    } else {
+      ::unsetenv(name_);
+    }
+  }
+  ScopedEnvironment(const ScopedEnvironment&) = delete;
+  ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+class PackagePaths : public BadUrdf {
+ protected:
+  // An empty file at directory_/relative, its folders created.
+  fs::path touch(const fs::path& relative) const {
+    const fs::path path = directory_ / relative;
+    fs::create_directories(path.parent_path());
+    std::ofstream(path) << "solid x\nendsolid x\n";
+    return path;
+  }
+  void package_xml(const fs::path& folder, const std::string& name) const {
+    fs::create_directories(directory_ / folder);
+    std::ofstream(directory_ / folder / "package.xml")
+        << "<package format=\"3\"><name>" << name << "</name></package>\n";
+  }
+  // A URDF in a folder that has no package above it.
+  fs::path urdf() const {
+    fs::create_directories(directory_ / "robots");
+    return directory_ / "robots" / "arm.urdf";
+  }
+};
+
+TEST_F(PackagePaths, RosPackagePathFindsThePackageAsRospackDoes) {
+  const ScopedEnvironment no_ament("AMENT_PREFIX_PATH", nullptr);
+  // Nested two levels below an entry (a catkin workspace's src/<repository>/<package>).
+  const fs::path nested = touch("ws/src/repo/ur_description/meshes/base.stl");
+  // An entry that is itself the package, by its package.xml, in a folder named otherwise.
+  const fs::path declared = touch("checkout_v2/meshes/hand.stl");
+  package_xml("checkout_v2", "hand_description");
+  // Not found: inside another package, or inside a hidden folder.
+  touch("ws/src/other_pkg/inner_description/meshes/x.stl");
+  package_xml("ws/src/other_pkg", "other_pkg");
+  touch("ws/src/.hidden/hidden_description/meshes/x.stl");
+  const std::string entries = (directory_ / "nowhere").string() +
+                              "::" + (directory_ / "ws/src").string() + ":" +
+                              (directory_ / "checkout_v2").string();
+  const ScopedEnvironment ros("ROS_PACKAGE_PATH", entries.c_str());
+  EXPECT_EQ(resolve_mesh_path("package://ur_description/meshes/base.stl", urdf()), nested);
+  EXPECT_EQ(resolve_mesh_path("package://hand_description/meshes/hand.stl", urdf()), declared);
+  EXPECT_FALSE(resolve_mesh_path("package://inner_description/meshes/x.stl", urdf()));
+  EXPECT_FALSE(resolve_mesh_path("package://hidden_description/meshes/x.stl", urdf()));
+  EXPECT_FALSE(resolve_mesh_path("package://ur_description/meshes/absent.stl", urdf()));
+}
+
+TEST_F(PackagePaths, AmentPrefixPathLooksInShare) {
+  const ScopedEnvironment no_ros("ROS_PACKAGE_PATH", nullptr);
+  const fs::path installed = touch("install/share/arm_description/meshes/link.stl");
+  const std::string prefixes =
+      (directory_ / "opt").string() + ":" + (directory_ / "install").string();
+  const ScopedEnvironment ament("AMENT_PREFIX_PATH", prefixes.c_str());
+  EXPECT_EQ(resolve_mesh_path("package://arm_description/meshes/link.stl", urdf()), installed);
+}
+
+// The folders above the URDF come first, then ROS_PACKAGE_PATH, then AMENT_PREFIX_PATH.
+TEST_F(PackagePaths, FoldersAboveTheUrdfComeFirst) {
+  const fs::path beside = touch("repo/arm_description/meshes/link.stl");
+  const fs::path in_ros = touch("ws/arm_description/meshes/link.stl");
+  const fs::path in_ament = touch("install/share/arm_description/meshes/link.stl");
+  const std::string ros_entries = (directory_ / "ws").string();
+  const std::string ament_prefixes = (directory_ / "install").string();
+  const ScopedEnvironment ros("ROS_PACKAGE_PATH", ros_entries.c_str());
+  const ScopedEnvironment ament("AMENT_PREFIX_PATH", ament_prefixes.c_str());
+  fs::create_directories(directory_ / "repo/arm_description/urdf");
+  const fs::path beside_urdf = directory_ / "repo/arm_description/urdf/arm.urdf";
+  const std::string uri = "package://arm_description/meshes/link.stl";
+  EXPECT_EQ(resolve_mesh_path(uri, beside_urdf), beside);
+  EXPECT_EQ(resolve_mesh_path(uri, urdf()), in_ros);
+  fs::remove(in_ros);
+  EXPECT_EQ(resolve_mesh_path(uri, urdf()), in_ament);
+}
+
+TEST_F(PackagePaths, UnresolvedPackageUriNamesTheLinkAndEveryFolderSearched) {
+  touch("ws/src/some_other_description/meshes/link.stl");
+  const std::string ros_entries =
+      (directory_ / "ws/src").string() + ":" + (directory_ / "absent").string();
+  const std::string ament_prefixes = (directory_ / "install").string();
+  const ScopedEnvironment ros("ROS_PACKAGE_PATH", ros_entries.c_str());
+  const ScopedEnvironment ament("AMENT_PREFIX_PATH", ament_prefixes.c_str());
+  const fs::path path = urdf();
+  std::ofstream(path) << "<robot name=\"arm\">"
+                      << link("base", inertial() +
+                                          "<collision><geometry><mesh filename=\"package://"
+                                          "arm_description/meshes/link.stl\"/></geometry>"
+                                          "</collision>")
+                      << "</robot>\n";
+  try {
+    parse_urdf_file(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const ModelError& error) {
+    const std::string message = error.what();
+    for (const std::string& fragment :
+         {path.string() +
+              ": link 'base': collision mesh "
+              "'package://arm_description/meshes/link.stl' not found; looked for "
+              "'meshes/link.stl' in the folders above the URDF: " +
+              (directory_ / "robots" / "arm_description").string() + ", " +
+              (directory_ / "robots").string() + ", " + (directory_ / "arm_description").string() +
+              ", " + directory_.string() + ", ",
+          "/arm_description, /; in ROS_PACKAGE_PATH: " + (directory_ / "ws/src").string() +
+              " (no package 'arm_description' in it), " + (directory_ / "absent").string() +
+              " (not a folder); in AMENT_PREFIX_PATH: " +
+              (directory_ / "install" / "share" / "arm_description").string(),
+          std::string("; to find it, set ROS_PACKAGE_PATH to a folder that holds package "
+                      "'arm_description'")}) {
+      EXPECT_NE(message.find(fragment), std::string::npos)
+          << "\"" << message << "\" does not contain \"" << fragment << "\"";
+    }
+  }
+  const ScopedEnvironment no_ros("ROS_PACKAGE_PATH", nullptr);
+  const ScopedEnvironment no_ament("AMENT_PREFIX_PATH", nullptr);
+  const MeshLookup lookup = look_up_mesh("package://arm_description/meshes/link.stl", path);
+  EXPECT_FALSE(lookup.path);
+  EXPECT_NE(lookup.searched.find("; ROS_PACKAGE_PATH is not set; AMENT_PREFIX_PATH is not set"),
+            std::string::npos)
+      << lookup.searched;
 }
 
 }  // namespace
