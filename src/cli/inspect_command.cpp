@@ -1,13 +1,15 @@
 // `aerowrench inspect FILE.urdf [--json]`: what the simulator makes of a robot description.
 //
-// Prints the links (mass, centre of mass), the joints (type, parent, child, axis, limits,
-// damping, friction), the total mass, the whole-body centre of mass and the inertia about it in
-// the root link frame R at zero joint positions, and the rotor frames. Rotors come from the
-// vehicle YAML beside the URDF (same stem, e.g. urdf/pelican.yaml for urdf/pelican.urdf) when
-// there is one — it is then checked against the URDF — otherwise from the links named rotor_<n>.
+// Reads and checks every collision mesh as the simulation would, then prints the links (mass,
+// centre of mass, and the inertial origin of massless links that declare one), the joints (type,
+// parent, child, axis, limits, damping, friction), the total mass, the whole-body centre of mass
+// and the inertia about it in the root link frame R at zero joint positions, and the rotor
+// frames. Rotors come from the vehicle YAML beside the URDF (same stem, e.g. urdf/pelican.yaml
+// for urdf/pelican.urdf) when there is one — it is then checked against the URDF — otherwise
+// from the links named rotor_<n>.
 // --json prints one JSON object instead (keys total_mass_kg, com_m, inertia_about_com_kgm2,
 // links, joints, rotors, rotor_source).
-// A URDF or vehicle file that cannot be simulated: its message on stderr, exit code 2.
+// A URDF, mesh or vehicle file that cannot be simulated: its message on stderr, exit code 2.
 
 #include <Eigen/Core>
 #include <filesystem>
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "sim/collision_shapes.hpp"
 #include "sim/model_error.hpp"
 #include "sim/model_kinematics.hpp"
 #include "sim/urdf_model.hpp"
@@ -53,6 +56,7 @@ struct Report {
 Report build_report(const std::filesystem::path& urdf_path) {
   Report report;
   report.model = sim::parse_urdf_file(urdf_path);
+  sim::check_collision_meshes(report.model);  // as the simulation will read them
   report.mass = sim::compute_mass_properties(report.model);
   const std::vector<Eigen::Isometry3d> X_RL = sim::link_poses_in_root(report.model);
   std::filesystem::path yaml_path = urdf_path;
@@ -100,6 +104,8 @@ json report_json(const Report& r) {
       entry["mass_kg"] = 0.0;
       entry["com_in_link_m"] = nullptr;
     }
+    entry["inertial_origin_in_link_m"] =
+        link.inertial_origin_L ? vector_json(link.inertial_origin_L->translation()) : json(nullptr);
     links.push_back(entry);
   }
   json joints = json::array();
@@ -160,6 +166,9 @@ void print_text(const Report& r, std::ostream& out) {
     if (link.inertial) {
       out << " mass " << link.inertial->mass_kg << " kg, COM in link "
           << vector_text(link.inertial->X_LI.translation()) << " m";
+    } else if (link.inertial_origin_L) {
+      out << " massless (mass 0), inertial origin in link "
+          << vector_text(link.inertial_origin_L->translation()) << " m";
     } else {
       out << " massless frame";
     }

@@ -42,4 +42,24 @@ std::shared_ptr<btCollisionShape> make_collision_shape(const Geometry& geometry,
   return nullptr;
 }
 
+ModelError collision_mesh_error(const UrdfModel& model, const Link& link,
+                                const ModelError& mesh_error) {
+  return ModelError(model.source_path.string() + ": link '" + link.name + "': collision mesh " +
+                    mesh_error.what());
+}
+
+void check_collision_meshes(const UrdfModel& model) {
+  MeshCache& cache = MeshCache::instance();
+  for (const Link& link : model.links) {
+    for (const Collision& collision : link.collisions) {
+      if (collision.geometry.type != GeometryType::mesh) continue;
+      try {
+        cache.mesh(collision.geometry.mesh_path, collision.geometry.mesh_scale);
+      } catch (const ModelError& e) {
+        throw collision_mesh_error(model, link, e);
+      }
+    }
+  }
+}
+
 }  // namespace aerowrench::sim

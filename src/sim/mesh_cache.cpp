@@ -24,6 +24,22 @@ bool is_collada(const std::filesystem::path& path) {
   return extension == ".dae";
 }
 
+std::size_t triangle_count(const aiScene& scene) {
+  std::size_t count = 0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    for (unsigned f = 0; f < scene.mMeshes[m]->mNumFaces; ++f) {
+      if (scene.mMeshes[m]->mFaces[f].mNumIndices >= 3) ++count;
+    }
+  }
+  return count;
+}
+
+std::size_t vertex_count(const aiScene& scene) {
+  std::size_t count = 0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) count += scene.mMeshes[m]->mNumVertices;
+  return count;
+}
+
 // The triangle mesh and its BVH shape, which points into it: kept alive together.
 struct StaticTriangleShape {
   btTriangleMesh triangles{true, false};  // 32-bit indices, 3-component vertices
@@ -47,8 +63,17 @@ TriangleMesh read_triangle_mesh(const std::filesystem::path& path, const Eigen::
                                            aiProcess_JoinIdenticalVertices |
                                            aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (scene == nullptr) {
-    throw ModelError(path.string() + ": cannot read mesh (assimp: " + importer.GetErrorString() +
-                     ")");
+    const std::string reason = importer.GetErrorString();
+    // Removing points and lines leaves nothing of a file without faces, which assimp reports as
+    // a failure; read it again without post-processing to say so plainly.
+    Assimp::Importer plain;
+    const aiScene* unprocessed = plain.ReadFile(path.string(), 0);
+    if (unprocessed != nullptr && triangle_count(*unprocessed) == 0) {
+      throw ModelError(path.string() + ": mesh has no triangles (" +
+                       std::to_string(vertex_count(*unprocessed)) +
+                       " vertices; only points or lines, or nothing)");
+    }
+    throw ModelError(path.string() + ": cannot read mesh (assimp: " + reason + ")");
   }
   // assimp turns a Collada file into y up (rotating a <up_axis>Z_UP</up_axis> file by −90°
   // about x); rotate by +90° about x to get the file's geometry back in a z-up frame.
@@ -72,10 +97,19 @@ TriangleMesh read_triangle_mesh(const std::filesystem::path& path, const Eigen::
     }
   }
   if (mesh.triangles.empty()) {
-    throw ModelError(path.string() + ": mesh has no triangles");
+    throw ModelError(path.string() + ": mesh has no triangles (" +
+                     std::to_string(mesh.vertices_m.size()) +
+                     " vertices; only points or lines, or nothing)");
   }
-  for (const Eigen::Vector3d& v : mesh.vertices_m) {
-    if (!v.allFinite()) throw ModelError(path.string() + ": mesh has a non-finite vertex");
+  for (std::size_t i = 0; i < mesh.vertices_m.size(); ++i) {
+    const Eigen::Vector3d& v = mesh.vertices_m[i];
+    if (!v.allFinite()) {
+      std::ostringstream out;
+      out << path.string() << ": mesh has a non-finite vertex (vertex " << i << " of "
+          << mesh.vertices_m.size() << ": " << v.x() << " " << v.y() << " " << v.z()
+          << " after scaling)";
+      throw ModelError(out.str());
+    }
   }
   return mesh;
 }

@@ -310,7 +310,7 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
           shape = make_collision_shape(collision.geometry, is_static[static_cast<std::size_t>(k)],
                                        settings.collision_margin_m);
         } catch (const ModelError& e) {
-          throw ModelError(where(model_, "link '" + link.name + "': " + e.what()));
+          throw collision_mesh_error(model_, link, e);
         }
         compound->addChildShape(
             to_bullet(X_LC_[static_cast<std::size_t>(k)].inverse() * collision.X_LG), shape.get());

@@ -1,6 +1,7 @@
 // The bad-input corpus (test/bad_input/expected_messages.tsv) through the real CLI: every
 // malformed URDF, scenario or sweep gives exit code 2 and a message naming the file and what is
-// wrong — never a crash, a hang or a silently wrong run.
+// wrong — never a crash, a hang or a silently wrong run. Files in a meshes/ folder are not cases:
+// they are the bad meshes that URDF cases refer to.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -81,7 +82,10 @@ TEST(BadInputCorpus, HasAtLeastThirtyCasesAndEveryFileIsListed) {
   EXPECT_GE(cases.size(), 30u);
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kCorpus)) {
-    if (entry.is_regular_file() && entry.path().filename() != "expected_messages.tsv") ++files;
+    if (entry.is_regular_file() && entry.path().filename() != "expected_messages.tsv" &&
+        entry.path().parent_path().filename() != "meshes") {
+      ++files;
+    }
   }
   EXPECT_EQ(files, cases.size());
 }

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "sim/bullet_conversions.hpp"
+#include "sim/collision_shapes.hpp"
 #include "sim/model_error.hpp"
 #include "sim/model_kinematics.hpp"
 #include "sim/urdf_model.hpp"
@@ -565,6 +566,44 @@ TEST_F(MeshFiles, UnreadableMeshNamesTheUrdfTheLinkAndTheMesh) {
     EXPECT_EQ(message.rfind(urdf.string() + ": link 'base': ", 0), 0u) << message;
     EXPECT_NE(message.find(mesh.string()), std::string::npos) << message;
     EXPECT_NE(message.find("cannot read mesh"), std::string::npos) << message;
+  }
+}
+
+// A mesh that cannot be used is the same error whether `aerowrench inspect` finds it
+// (check_collision_meshes) or the simulation does when it builds the colliders: the URDF, the
+// link, the mesh file and what is wrong with it.
+TEST_F(MeshFiles, BadMeshesGiveTheSameErrorAtInspectAndWhenBuilt) {
+  const std::string no_faces = "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n";
+  const std::string non_finite =
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1e999\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n";
+  const struct {
+    const char* mesh;
+    std::string text;
+    const char* reason;
+  } cases[] = {{"garbage.stl", "solid x\nfacet normal 0 0 1 junk\n", "cannot read mesh (assimp: "},
+               {"empty.obj", "", "cannot read mesh (assimp: "},
+               {"lines.obj", no_faces, "mesh has no triangles ("},
+               {"infinite.obj", non_finite, "mesh has a non-finite vertex (vertex "}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.mesh);
+    const fs::path mesh = write(c.mesh, c.text);
+    const fs::path urdf = write("robot.urdf", mesh_link_urdf(c.mesh, "1 1 1"));
+    const std::string expected_start =
+        urdf.string() + ": link 'base': collision mesh " + mesh.string() + ": " + c.reason;
+    std::string at_inspect, when_built;
+    try {
+      check_collision_meshes(parse_urdf_file(urdf));
+    } catch (const ModelError& e) {
+      at_inspect = e.what();
+    }
+    try {
+      World world(no_ground());
+      world.load_robot(urdf);
+    } catch (const ModelError& e) {
+      when_built = e.what();
+    }
+    EXPECT_EQ(at_inspect.rfind(expected_start, 0), 0u) << at_inspect;
+    EXPECT_EQ(at_inspect, when_built);
   }
 }
 
