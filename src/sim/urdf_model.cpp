@@ -83,14 +83,112 @@ urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml,
   return parsed;
 }
 
-// Names of the top-level <joint> elements in file order (urdfdom keeps them in a std::map).
-std::vector<std::string> joint_names_in_file_order(const std::string& xml) {
-  std::vector<std::string> names;
-  TiXmlDocument document;
+// ---- Before urdfdom: xacro source and XML syntax ------------------------------------------
+
+bool ends_with(const std::string& text, std::string_view suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// `text` with every XML comment blanked out (newlines kept, so that offsets keep their lines).
+std::string without_comments(const std::string& text) {
+  std::string out = text;
+  for (std::size_t start = out.find("<!--"); start != std::string::npos;
+       start = out.find("<!--", start)) {
+    const std::size_t close = out.find("-->", start + 4);
+    const std::size_t end = close == std::string::npos ? out.size() : close + 3;
+    for (std::size_t i = start; i < end; ++i) {
+      if (out[i] != '\n') out[i] = ' ';
+    }
+    start = end;
+  }
+  return out;
+}
+
+int line_of(const std::string& text, std::size_t offset) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
+}
+
+// Why the file is xacro source rather than URDF ("" when it is not): the first unexpanded
+// substitution ${...} or $(...) outside comments, otherwise the first xacro namespace declaration
+// or element, otherwise a name ending in .xacro.
+std::string xacro_evidence(const std::string& xml, const std::filesystem::path& file) {
+  const std::string text = without_comments(xml);
+  const std::size_t substitution = std::min(text.find("${"), text.find("$("));
+  if (substitution != std::string::npos) {
+    const char close = text[substitution + 1] == '{' ? '}' : ')';
+    const std::size_t stop = text.find_first_of(std::string(1, close) + "\n\"'<", substitution);
+    std::string shown =
+        text.substr(substitution, (stop == std::string::npos ? text.size() : stop) - substitution);
+    if (stop != std::string::npos && text[stop] == close) shown += close;
+    if (shown.size() > 60) shown = shown.substr(0, 57) + "...";
+    return "line " + std::to_string(line_of(text, substitution)) + ": unexpanded substitution '" +
+           shown + "'";
+  }
+  const std::size_t name_space = text.find("xmlns:xacro");
+  const std::size_t element = text.find("<xacro:");
+  if (name_space != std::string::npos || element != std::string::npos) {
+    if (element < name_space) {
+      const std::size_t end = text.find_first_of(" \t\r\n/>", element + 1);
+      return "line " + std::to_string(line_of(text, element)) + ": element <" +
+             text.substr(element + 1, end - element - 1) + ">";
+    }
+    return "line " + std::to_string(line_of(text, name_space)) +
+           ": it declares the xacro namespace (xmlns:xacro)";
+  }
+  if (ends_with(file.filename().string(), ".xacro")) return "its name ends in .xacro";
+  return "";
+}
+
+// "robot.urdf.xacro" -> "robot.urdf", "robot.xacro" -> "robot.urdf",
+// "robot.urdf" -> "robot_expanded.urdf": the output file of the suggested xacro command.
+std::string expanded_name(const std::filesystem::path& file) {
+  std::string name = file.filename().string();
+  if (ends_with(name, ".xacro")) {
+    name.resize(name.size() - std::string_view(".xacro").size());
+    return ends_with(name, ".urdf") ? name : name + ".urdf";
+  }
+  return file.stem().string() + "_expanded.urdf";
+}
+
+void reject_xacro(const std::string& xml, const std::filesystem::path& file) {
+  const std::string evidence = xacro_evidence(xml, file);
+  if (evidence.empty()) return;
+  fail(file, "is a xacro file: expand it first, e.g. `xacro " + file.filename().string() + " > " +
+                 expanded_name(file) + "` (" + evidence + ")");
+}
+
+// Parses the XML once for the checks below (urdfdom parses it again). A syntax error is reported
+// with its line and column: urdfdom's own message for a truncated file names neither, and the
+// partial tree TinyXML leaves behind looks like a robot with several roots.
+const TiXmlElement& parse_xml(const std::string& xml, const std::filesystem::path& file,
+                              TiXmlDocument& document) {
   document.Parse(xml.c_str());
-  const TiXmlElement* robot = document.FirstChildElement("robot");
-  if (robot == nullptr) return names;
-  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
+  if (document.Error() && document.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY) {
+    fail(file, "not a valid URDF: the file holds no XML element");
+  }
+  if (document.Error()) {
+    // TinyXML gives no location when the text ran out inside an element.
+    const int last_line = line_of(xml, xml.size());
+    const int row = document.ErrorRow() > 0 ? document.ErrorRow() : last_line;
+    std::string where = "line " + std::to_string(row);
+    if (document.ErrorRow() > 0) where += ", column " + std::to_string(document.ErrorCol());
+    if (row >= last_line) where += " (the end of the file: is it truncated?)";
+    fail(file, "not a valid URDF: XML parse error at " + where + ": " + document.ErrorDesc());
+  }
+  const TiXmlElement* robot = document.RootElement();
+  if (robot == nullptr) fail(file, "not a valid URDF: the file holds no XML element");
+  if (robot->ValueStr() != "robot") {
+    fail(file,
+         "not a valid URDF: the root element is <" + robot->ValueStr() + ">, expected <robot>");
+  }
+  return *robot;
+}
+
+// Names of the top-level <joint> elements in file order (urdfdom keeps them in a std::map).
+std::vector<std::string> joint_names_in_file_order(const TiXmlElement& robot) {
+  std::vector<std::string> names;
+  for (const TiXmlElement* joint = robot.FirstChildElement("joint"); joint != nullptr;
        joint = joint->NextSiblingElement("joint")) {
     if (const char* name = joint->Attribute("name")) names.emplace_back(name);
   }
@@ -174,12 +272,8 @@ void reject_non_finite_numbers(const TiXmlElement& element, const std::filesyste
   }
 }
 
-void check_numbers_are_finite(const std::string& xml, const std::filesystem::path& file) {
-  TiXmlDocument document;
-  document.Parse(xml.c_str());
-  const TiXmlElement* robot = document.FirstChildElement("robot");
-  if (robot == nullptr) return;  // urdfdom reports it
-  for (const TiXmlElement* child = robot->FirstChildElement(); child != nullptr;
+void check_numbers_are_finite(const TiXmlElement& robot, const std::filesystem::path& file) {
+  for (const TiXmlElement* child = robot.FirstChildElement(); child != nullptr;
        child = child->NextSiblingElement()) {
     reject_non_finite_numbers(*child, file, "", "");
   }
@@ -187,13 +281,9 @@ void check_numbers_are_finite(const std::string& xml, const std::filesystem::pat
 
 // The tree structure, checked on the XML before urdfdom builds its tree: urdfdom's own messages
 // for these cases name no file and sometimes not the joint, and it stops at the first two roots.
-void check_tree_structure(const std::string& xml, const std::filesystem::path& file) {
-  TiXmlDocument document;
-  document.Parse(xml.c_str());
-  const TiXmlElement* robot = document.FirstChildElement("robot");
-  if (robot == nullptr) return;  // urdfdom reports it
+void check_tree_structure(const TiXmlElement& robot, const std::filesystem::path& file) {
   std::vector<std::string> links;
-  for (const TiXmlElement* l = robot->FirstChildElement("link"); l != nullptr;
+  for (const TiXmlElement* l = robot.FirstChildElement("link"); l != nullptr;
        l = l->NextSiblingElement("link")) {
     if (const char* name = l->Attribute("name")) links.emplace_back(name);
   }
@@ -207,7 +297,7 @@ void check_tree_structure(const std::string& xml, const std::filesystem::path& f
   };
   std::map<std::string, std::string> parent_of;  // child link -> parent link
   std::map<std::string, std::string> joint_of;   // child link -> its joint
-  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j != nullptr;
+  for (const TiXmlElement* j = robot.FirstChildElement("joint"); j != nullptr;
        j = j->NextSiblingElement("joint")) {
     const char* joint_name = j->Attribute("name");
     const std::string owner = joint_ref(joint_name ? joint_name : "");
@@ -300,10 +390,17 @@ void require_non_negative(double value, const std::filesystem::path& file, const
   }
 }
 
-Inertial convert_inertial(const urdf::Inertial& in, const std::filesystem::path& file,
-                          const std::string& owner) {
+// The link's mass properties; empty for mass 0 (a massless link, whatever its inertia: files
+// written for PyBullet give massless links mass 0 and a zero inertia tensor).
+std::optional<Inertial> convert_inertial(const urdf::Inertial& in,
+                                         const std::filesystem::path& file,
+                                         const std::string& owner) {
+  if (!std::isfinite(in.mass) || in.mass < 0.0) {
+    fail(file, owner + ": inertial mass = " + number(in.mass) +
+                   ": expected a finite value >= 0 (0 makes the link massless)");
+  }
+  if (in.mass == 0.0) return std::nullopt;
   Inertial out;
-  require_positive(in.mass, file, owner, "inertial mass");
   out.mass_kg = in.mass;
   out.X_LI = to_eigen(in.origin, file, owner, "inertial");
   const double entries[] = {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz};
@@ -363,11 +460,12 @@ Geometry convert_geometry(const urdf::Geometry& in, const std::filesystem::path&
       require_positive(mesh.scale.y, file, owner, "collision mesh scale y");
       require_positive(mesh.scale.z, file, owner, "collision mesh scale z");
       out.mesh_scale = to_eigen(mesh.scale);
-      const auto resolved = resolve_mesh_path(mesh.filename, file);
-      if (!resolved) {
-        fail(file, owner + ": collision mesh '" + mesh.filename + "' not found");
+      const MeshLookup lookup = look_up_mesh(mesh.filename, file);
+      if (!lookup.path) {
+        fail(file, owner + ": collision mesh '" + mesh.filename + "' not found; looked " +
+                       lookup.searched);
       }
-      out.mesh_path = *resolved;
+      out.mesh_path = *lookup.path;
       break;
     }
   }
@@ -452,7 +550,10 @@ Link convert_link(const urdf::Link& in, const std::filesystem::path& file) {
   Link out;
   const std::string owner = link_ref(in.name);
   out.name = in.name;
-  if (in.inertial) out.inertial = convert_inertial(*in.inertial, file, owner);
+  if (in.inertial) {
+    out.inertial_origin_L = to_eigen(in.inertial->origin, file, owner, "inertial");
+    out.inertial = convert_inertial(*in.inertial, file, owner);
+  }
   for (const urdf::CollisionSharedPtr& collision : in.collision_array) {
     if (!collision || !collision->geometry) {
       fail(file, owner + ": <collision> without geometry");
@@ -463,6 +564,125 @@ Link convert_link(const urdf::Link& in, const std::filesystem::path& file) {
     out.collisions.push_back(std::move(c));
   }
   return out;
+}
+
+// ---- Massless links --------------------------------------------------------------------------
+
+// "link 'tip' (mass 0) on revolute joint 'wrist'": how a massless link came to be massless.
+std::string massless_link_ref(const UrdfModel& model, const Joint& joint) {
+  const Link& child = model.links[static_cast<std::size_t>(joint.child_link)];
+  return link_ref(child.name) + (child.inertial_origin_L ? " (mass 0)" : " (no <inertial>)") +
+         " on " + std::string(to_string(joint.type)) + " " + joint_ref(joint.name);
+}
+
+const char* const kMovesFreely =
+    "massless link would move freely: give it an <inertial> or make the joint fixed";
+
+// The joint-space mass matrix at zero joint positions over the moving joints (joint order),
+//   M = Σ_links ( m vᵢ(c)·vⱼ(c) + ωᵢᵀ I_R ωⱼ ),
+// vᵢ(c), ωᵢ the velocity of the link's centre of mass c and the angular velocity that a unit rate
+// of moving joint i (an ancestor of the link) gives, in the root frame R; I_R the link's inertia
+// about c in R. Entries of fixed joints stay zero.
+Eigen::MatrixXd zero_position_mass_matrix(const UrdfModel& model) {
+  const std::size_t n = model.links.size();
+  std::vector<Eigen::Isometry3d> X_RL(n, Eigen::Isometry3d::Identity());
+  for (const Joint& joint : model.joints) {
+    X_RL[static_cast<std::size_t>(joint.child_link)] =
+        X_RL[static_cast<std::size_t>(joint.parent_link)] * joint.X_PJ;
+  }
+  const auto twist = [&](const Joint& joint, const Eigen::Vector3d& point_R) {
+    const Eigen::Isometry3d& X_RJ = X_RL[static_cast<std::size_t>(joint.child_link)];
+    const Eigen::Vector3d a = X_RJ.linear() * joint.axis_J;
+    if (joint.type == JointType::prismatic) {
+      return std::pair<Eigen::Vector3d, Eigen::Vector3d>{Eigen::Vector3d::Zero(), a};
+    }
+    return std::pair<Eigen::Vector3d, Eigen::Vector3d>{a, a.cross(point_R - X_RJ.translation())};
+  };
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(model.joint_count(), model.joint_count());
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::optional<Inertial>& inertial = model.links[k].inertial;
+    if (!inertial) continue;
+    const Eigen::Isometry3d X_RI = X_RL[k] * inertial->X_LI;
+    const Eigen::Matrix3d I_R = X_RI.linear() * inertial->I_I * X_RI.linear().transpose();
+    std::vector<int> movers;  // the moving joints between the root and link k
+    for (int j = model.links[k].parent_joint; j >= 0;
+         j = model
+                 .links[static_cast<std::size_t>(
+                     model.joints[static_cast<std::size_t>(j)].parent_link)]
+                 .parent_joint) {
+      if (model.joints[static_cast<std::size_t>(j)].moving()) movers.push_back(j);
+    }
+    for (const int i : movers) {
+      const auto [w_i, v_i] = twist(model.joints[static_cast<std::size_t>(i)], X_RI.translation());
+      for (const int j : movers) {
+        const auto [w_j, v_j] =
+            twist(model.joints[static_cast<std::size_t>(j)], X_RI.translation());
+        M(i, j) += inertial->mass_kg * v_i.dot(v_j) + w_i.dot(I_R * w_j);
+      }
+    }
+  }
+  return M;
+}
+
+// Massless links that Bullet cannot move (see the top of urdf_model.hpp). Bullet's articulated-
+// body pass divides by D = sᵀ Iᴬ s for each moving joint, Iᴬ the inertia of the joint's subtree
+// as its own joints below let it move; it sets 1/D = 0 when D < ε, which silently locks the
+// joint. D is the pivot of the joint's row when M is factorized from the last joint up
+// (M = Lᵀ D L; a descendant's joint always comes after its ancestors').
+void check_masses(const UrdfModel& model, const std::filesystem::path& file) {
+  const std::size_t n = model.links.size();
+  std::vector<double> subtree_mass(n, 0.0);  // a link and all its descendants [kg]
+  std::vector<double> body_mass(n, 0.0);     // a link and the links fixed to it below [kg]
+  for (std::size_t k = n; k-- > 0;) {
+    const Link& link = model.links[k];
+    const double own = link.inertial ? link.inertial->mass_kg : 0.0;
+    subtree_mass[k] += own;
+    body_mass[k] += own;
+    if (link.parent_joint >= 0) {
+      const Joint& joint = model.joints[static_cast<std::size_t>(link.parent_joint)];
+      const auto parent = static_cast<std::size_t>(joint.parent_link);
+      subtree_mass[parent] += subtree_mass[k];
+      if (!joint.moving()) body_mass[parent] += body_mass[k];
+    }
+  }
+  if (subtree_mass[0] == 0.0) {
+    fail(file,
+         "no link has mass (every <inertial> is missing or has mass 0): there is nothing to "
+         "simulate; give the links their <inertial> elements");
+  }
+  bool massless_bodies_move = false;
+  for (const Joint& joint : model.joints) {
+    const auto child = static_cast<std::size_t>(joint.child_link);
+    if (!joint.moving() || body_mass[child] > 0.0) continue;
+    if (subtree_mass[child] == 0.0) {
+      const bool leaf = model.links[child].child_joints.empty();
+      fail(file, massless_link_ref(model, joint) +
+                     (leaf ? "" : ", with no mass in the links below it") + ": " + kMovesFreely);
+    }
+    massless_bodies_move = true;
+  }
+  if (!massless_bodies_move) return;
+  // Relative size of a pivot that counts as zero: a massless link whose joint axis is offset
+  // by d from the parallel axis of the joint below gives D / M_jj ≈ m d² / I (I the inertia
+  // below about that axis), 1e-9 at d of a few µm for a 10 cm, 0.1 kg link; coincident axes
+  // leave rounding, ~1e-16.
+  constexpr double kZeroPivot = 1e-9;
+  Eigen::MatrixXd A = zero_position_mass_matrix(model);
+  const Eigen::VectorXd diagonal = A.diagonal();
+  for (int j = model.joint_count() - 1; j >= 0; --j) {
+    const Joint& joint = model.joints[static_cast<std::size_t>(j)];
+    if (!joint.moving()) continue;
+    const double pivot = A(j, j);
+    if (body_mass[static_cast<std::size_t>(joint.child_link)] == 0.0 &&
+        !(pivot > kZeroPivot * diagonal[j])) {
+      fail(file, massless_link_ref(model, joint) +
+                     ": the mass below it does not resist this joint's motion at zero joint "
+                     "positions (its axis is that of a joint below): " +
+                     kMovesFreely);
+    }
+    if (!(pivot > 0.0)) continue;
+    A.topLeftCorner(j, j) -= A.col(j).head(j) * A.row(j).head(j) / pivot;
+  }
 }
 
 // ---- Tree ------------------------------------------------------------------------------------
@@ -560,16 +780,7 @@ UrdfModel build_model(const urdf::ModelInterface& parsed, const std::vector<std:
     }
   }
 
-  // Mass: every moving link needs an inertial.
-  for (const Joint& joint : model.joints) {
-    const Link& child = model.links[static_cast<std::size_t>(joint.child_link)];
-    if (joint.moving() && !child.inertial) {
-      fail(file, link_ref(child.name) + ": moved by " + std::string(to_string(joint.type)) + " " +
-                     joint_ref(joint.name) +
-                     " but has no <inertial> (only links rigidly attached to their parent may "
-                     "be massless)");
-    }
-  }
+  check_masses(model, file);
   return model;
 }
 
@@ -610,6 +821,129 @@ std::vector<std::filesystem::path> ancestors(const std::filesystem::path& direct
     d = d.parent_path();
   }
   return result;
+}
+
+// Colon-separated folders of an environment variable; empty when it is not set.
+std::vector<std::filesystem::path> path_list(const char* variable) {
+  std::vector<std::filesystem::path> result;
+  const char* value = std::getenv(variable);
+  if (value == nullptr) return result;
+  std::istringstream folders(value);
+  for (std::string folder; std::getline(folders, folder, ':');) {
+    if (!folder.empty()) result.emplace_back(folder);
+  }
+  return result;
+}
+
+bool is_existing_directory(const std::filesystem::path& path) {
+  std::error_code error;
+  return std::filesystem::is_directory(path, error);
+}
+
+bool is_package(const std::filesystem::path& directory, const std::string& package) {
+  return directory.filename() == package || package_xml_declares(directory, package);
+}
+
+// The folder of package `package` under one ROS_PACKAGE_PATH entry, found as rospack crawls:
+// the entry itself, else breadth-first below it (the shallowest match wins), not entering
+// hidden folders, folders with a CATKIN_IGNORE file or other packages (folders with a
+// package.xml), at most kDepth levels and kFolders folders deep into the tree.
+std::optional<std::filesystem::path> find_ros_package(const std::filesystem::path& entry,
+                                                      const std::string& package) {
+  namespace fs = std::filesystem;
+  constexpr int kDepth = 6;
+  constexpr std::size_t kFolders = 20000;
+  if (!is_existing_directory(entry)) return std::nullopt;
+  if (is_package(entry, package)) return entry;
+  std::vector<fs::path> level{entry};
+  std::size_t visited = 0;
+  for (int depth = 1; depth <= kDepth && !level.empty(); ++depth) {
+    std::vector<fs::path> next;
+    for (const fs::path& folder : level) {
+      std::error_code error;
+      std::vector<fs::path> children;
+      for (fs::directory_iterator it(folder, fs::directory_options::skip_permission_denied, error),
+           end;
+           !error && it != end; it.increment(error)) {
+        std::error_code type_error;
+        if (it->is_directory(type_error)) children.push_back(it->path());
+      }
+      std::sort(children.begin(), children.end());  // a deterministic choice among equals
+      for (const fs::path& child : children) {
+        if (++visited > kFolders) return std::nullopt;
+        const std::string name = child.filename().string();
+        if (name.empty() || name[0] == '.') continue;
+        if (is_package(child, package)) return child;
+        if (is_existing_file(child / "package.xml") || is_existing_file(child / "CATKIN_IGNORE")) {
+          continue;
+        }
+        next.push_back(child);
+      }
+    }
+    level = std::move(next);
+  }
+  return std::nullopt;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+MeshLookup look_up_package_file(const std::string& package, const std::filesystem::path& rest,
+                                const std::filesystem::path& urdf_directory) {
+  namespace fs = std::filesystem;
+  MeshLookup out;
+  const auto found = [&out](const fs::path& p) {
+    if (!is_existing_file(p)) return false;
+    out.path = p.lexically_normal();
+    return true;
+  };
+  const std::vector<fs::path> dirs = ancestors(urdf_directory);
+  for (const fs::path& d : dirs) {
+    if (is_package(d, package) && found(d / rest)) return out;
+    if (found(d / package / rest)) return out;
+  }
+  for (const fs::path& d : dirs) {
+    if (found(d / rest)) return out;
+  }
+
+  std::vector<std::string> above;
+  for (const fs::path& d : dirs) {
+    above.push_back((d / package).lexically_normal().string());
+    above.push_back(d.string());
+  }
+  std::string searched =
+      "for '" + rest.string() + "' in the folders above the URDF: " + joined(above);
+
+  const std::vector<fs::path> ros = path_list("ROS_PACKAGE_PATH");
+  std::vector<std::string> ros_searched;
+  for (const fs::path& entry : ros) {
+    const std::optional<fs::path> folder = find_ros_package(entry, package);
+    if (!folder) {
+      ros_searched.push_back(entry.string() + (is_existing_directory(entry)
+                                                   ? " (no package '" + package + "' in it)"
+                                                   : std::string(" (not a folder)")));
+      continue;
+    }
+    if (found(*folder / rest)) return out;
+    ros_searched.push_back(folder->string());
+  }
+  searched += ros.empty() ? "; ROS_PACKAGE_PATH is not set"
+                          : "; in ROS_PACKAGE_PATH: " + joined(ros_searched);
+
+  const std::vector<fs::path> ament = path_list("AMENT_PREFIX_PATH");
+  std::vector<std::string> ament_searched;
+  for (const fs::path& prefix : ament) {
+    if (found(prefix / "share" / package / rest)) return out;
+    ament_searched.push_back((prefix / "share" / package).string());
+  }
+  searched += ament.empty() ? "; AMENT_PREFIX_PATH is not set"
+                            : "; in AMENT_PREFIX_PATH: " + joined(ament_searched);
+  out.searched = searched + "; to find it, set ROS_PACKAGE_PATH to a folder that holds package '" +
+                 package + "'";
+  return out;
 }
 
 }  // namespace
@@ -659,21 +993,28 @@ UrdfModel parse_urdf_file(const std::filesystem::path& urdf_path) {
 }
 
 UrdfModel parse_urdf_string(const std::string& urdf_xml, const std::filesystem::path& source_path) {
-  check_numbers_are_finite(urdf_xml, source_path);
-  check_tree_structure(urdf_xml, source_path);
+  reject_xacro(urdf_xml, source_path);
+  TiXmlDocument document;
+  const TiXmlElement& robot = parse_xml(urdf_xml, source_path, document);
+  check_numbers_are_finite(robot, source_path);
+  check_tree_structure(robot, source_path);
   const urdf::ModelInterfaceSharedPtr parsed = parse_with_urdfdom(urdf_xml, source_path);
-  return build_model(*parsed, joint_names_in_file_order(urdf_xml), source_path);
+  return build_model(*parsed, joint_names_in_file_order(robot), source_path);
 }
 
-std::optional<std::filesystem::path> resolve_mesh_path(std::string_view mesh_filename,
-                                                       const std::filesystem::path& urdf_path) {
+MeshLookup look_up_mesh(std::string_view mesh_filename, const std::filesystem::path& urdf_path) {
   namespace fs = std::filesystem;
   const std::string name(mesh_filename);
   std::error_code error;
   const fs::path urdf_directory = fs::absolute(urdf_path, error).parent_path();
-  const auto existing = [](const fs::path& p) -> std::optional<fs::path> {
-    if (is_existing_file(p)) return p.lexically_normal();
-    return std::nullopt;
+  const auto at = [](const fs::path& p) {
+    MeshLookup out;
+    if (is_existing_file(p)) {
+      out.path = p.lexically_normal();
+    } else {
+      out.searched = "for " + p.lexically_normal().string();
+    }
+    return out;
   };
 
   constexpr std::string_view package_scheme = "package://";
@@ -681,25 +1022,23 @@ std::optional<std::filesystem::path> resolve_mesh_path(std::string_view mesh_fil
   if (name.rfind(package_scheme, 0) == 0) {
     const std::string rest_of_uri = name.substr(package_scheme.size());
     const std::size_t slash = rest_of_uri.find('/');
-    if (slash == std::string::npos || slash == 0) return std::nullopt;
-    const std::string package = rest_of_uri.substr(0, slash);
-    const fs::path rest = rest_of_uri.substr(slash + 1);
-    const std::vector<fs::path> dirs = ancestors(urdf_directory);
-    for (const fs::path& d : dirs) {
-      if (d.filename() == package || package_xml_declares(d, package)) {
-        if (auto found = existing(d / rest)) return found;
-      }
-      if (auto found = existing(d / package / rest)) return found;
+    if (slash == std::string::npos || slash == 0 || slash + 1 == rest_of_uri.size()) {
+      MeshLookup out;
+      out.searched = "nowhere: expected package://<package>/<path in the package>";
+      return out;
     }
-    for (const fs::path& d : dirs) {
-      if (auto found = existing(d / rest)) return found;
-    }
-    return std::nullopt;
+    return look_up_package_file(rest_of_uri.substr(0, slash), rest_of_uri.substr(slash + 1),
+                                urdf_directory);
   }
-  if (name.rfind(file_scheme, 0) == 0) return existing(fs::path(name.substr(file_scheme.size())));
+  if (name.rfind(file_scheme, 0) == 0) return at(fs::path(name.substr(file_scheme.size())));
   const fs::path path(name);
-  if (path.is_absolute()) return existing(path);
-  return existing(urdf_directory / path);
+  if (path.is_absolute()) return at(path);
+  return at(urdf_directory / path);
+}
+
+std::optional<std::filesystem::path> resolve_mesh_path(std::string_view mesh_filename,
+                                                       const std::filesystem::path& urdf_path) {
+  return look_up_mesh(mesh_filename, urdf_path).path;
 }
 
 }  // namespace aerowrench::sim
