@@ -5,7 +5,6 @@
 
 #include "sim/arm_setup.hpp"
 #include "sim/ground_contact.hpp"
-#include "sim/model_error.hpp"
 #include "sim/vehicle_config.hpp"
 
 namespace aerowrench::runtime {
@@ -40,17 +39,11 @@ void check_fault_targets(const CoSimulationConfig& config, int rotor_count,
 }
 
 // The chain ArmKinematics resolves for an arm of the vehicle file.
-sim::ArmChainSpec chain_spec(const sim::ArmConfig& arm, const sim::UrdfModel& model) {
+sim::ArmChainSpec chain_spec(const sim::ArmConfig& arm) {
   sim::ArmChainSpec spec;
   spec.joints = arm.joints;
+  spec.tool_link = arm.tool_link;
   spec.p_tool_L_m = arm.tool_point_m;
-  const int last_child =
-      model.joints[static_cast<std::size_t>(model.joint_index(arm.joints.back()))].child_link;
-  if (!arm.tool_link.empty() && model.link_index(arm.tool_link) != last_child) {
-    throw sim::ModelError(model.source_path.string() + ": arm '" + arm.name + "': tool_link '" +
-                          arm.tool_link + "' is not the child link of its last joint '" +
-                          arm.joints.back() + "'");
-  }
   return spec;
 }
 
@@ -162,8 +155,7 @@ void Plant::add_manipulation(const CoSimulationConfig& config, const sim::Vehicl
   const sim::ArmConfig& arm_config = vehicle.arms.front();
   objects_ = std::make_unique<sim::SceneObjects>(*world_);
   for (const sim::SceneObjectSpec& o : config.objects) objects_->add(o);
-  arm_ = std::make_unique<sim::ArmKinematics>(robot_->model(),
-                                              chain_spec(arm_config, robot_->model()));
+  arm_ = std::make_unique<sim::ArmKinematics>(robot_->model(), chain_spec(arm_config));
   std::vector<sim::ServoParams> arm_servos;
   for (int i = 0; i < arm_->size(); ++i) {
     const auto it = std::find(servo_joints_.begin(), servo_joints_.end(),

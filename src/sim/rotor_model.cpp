@@ -100,12 +100,12 @@ void Rotor::set_efficiency(double efficiency) {
 Eigen::Vector3d rotor_hub_in_link(const UrdfModel& model, const RotorParams& rotor) {
   const Link& link = model.links[static_cast<std::size_t>(model.link_index(rotor.link))];
   if (rotor.hub == RotorHub::link_origin) return Eigen::Vector3d::Zero();
-  if (!link.inertial) {
+  if (!link.inertial_origin_L) {
     throw ModelError(model.source_path.string() + ": rotor link '" + rotor.link +
                      "' has no <inertial>, so hub: inertial_origin has no point to take; give the "
                      "link an <inertial> origin or use hub: link_origin");
   }
-  return link.inertial->X_LI.translation();
+  return link.inertial_origin_L->translation();
 }
 
 RotorSet::RotorSet(std::vector<RotorParams> params, const UrdfModel& model) {

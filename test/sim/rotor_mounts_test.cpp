@@ -25,8 +25,8 @@ UrdfModel props_in_inertial_origins() {
   for (int i = 0; i < 4; ++i) {
     const std::string n = std::to_string(i);
     xml += "<link name=\"prop" + n + "\"><inertial><origin xyz=\"" + xy[i] +
-           " 0.01\"/><mass value=\"1e-6\"/><inertia ixx=\"1e-12\" ixy=\"0\" ixz=\"0\" "
-           "iyy=\"1e-12\" iyz=\"0\" izz=\"1e-12\"/></inertial></link><joint name=\"prop" +
+           " 0.01\"/><mass value=\"0\"/><inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" "
+           "iyz=\"0\" izz=\"0\"/></inertial></link><joint name=\"prop" +
            n + "_joint\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"prop" + n +
            "\"/></joint>";
   }
