@@ -8,6 +8,7 @@
 #include "runtime/failure_check.hpp"
 #include "runtime/fault_injection.hpp"
 #include "runtime/ground_truth_wrench.hpp"
+#include "runtime/nominal_vehicle.hpp"
 #include "runtime/period_log.hpp"
 #include "runtime/plant.hpp"
 #include "runtime/task_driver.hpp"
@@ -117,7 +118,19 @@ CoSimulation::CoSimulation(const CoSimulationConfig& config,
   s.disturbances = std::move(disturbances);
   s.sensor = std::move(sensor);
   s.plant = std::make_unique<Plant>(s.config);
-  s.rotor_speeds.resize(static_cast<std::size_t>(s.plant->rotors().size()));
+  const int rotor_count = s.plant->rotors().size();
+  std::vector<control::RotorGeometry>& nominal_rotors = s.config.controller.rotors;
+  if (nominal_rotors.empty()) {
+    nominal_rotors = runtime::nominal_rotors(s.plant->vehicle(), s.plant->robot().model());
+  }
+  if (static_cast<int>(nominal_rotors.size()) != rotor_count) {
+    throw std::invalid_argument("controller.rotors: " + std::to_string(nominal_rotors.size()) +
+                                " nominal rotors for the " + std::to_string(rotor_count) +
+                                " rotors of " + config.vehicle_path.string());
+  }
+  const control::VehicleParams& nominal = s.config.controller.nominal;
+  control::check_rotor_layout(nominal_rotors, nominal.mass_kg * nominal.gravity_mps2);
+  s.rotor_speeds.resize(static_cast<std::size_t>(rotor_count));
 }
 
 CoSimulation::~CoSimulation() = default;
@@ -145,32 +158,36 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
   const int delay = cfg.controller.delay_periods;
   const control::VehicleParams& nominal = cfg.controller.nominal;
 
-  // Rotors start at the speed that holds the true vehicle in hover; the controller assumes the
-  // nominal hover command until its first one arrives.
-  const double true_mass_kg = robot.total_mass_kg();
-  const double gravity = -cfg.world.gravity_W.z();
-  const double rho = rotors.rotor(0).params().thrust_coeff_Ns2;
-  const double hover_speed = std::sqrt(true_mass_kg * gravity / (rotors.size() * rho));
-  rotors.reset(Eigen::VectorXd::Constant(rotors.size(), hover_speed));
+  // Rotors start at the speeds that hold the true vehicle (its mass, its rotors' constants) in
+  // hover; the controller assumes the nominal hover command until its first one arrives.
+  std::vector<control::RotorGeometry> true_rotors = cfg.controller.rotors;
+  for (int i = 0; i < rotors.size(); ++i) {
+    true_rotors[i].thrust_coeff_Ns2 = rotors.rotor(i).params().thrust_coeff_Ns2;
+    true_rotors[i].drag_coeff_Nms2 = rotors.rotor(i).params().drag_coeff_Nms2;
+  }
+  const double true_weight_N = robot.total_mass_kg() * -cfg.world.gravity_W.z();
+  rotors.reset(
+      control::RotorAllocation(true_rotors).mix(true_weight_N, Vec3::Zero()).rotor_speeds_radps);
   const double initial_thrust_N = nominal.mass_kg * nominal.gravity_mps2;
-
-  BodyStateWorld truth = base_state(robot);
-  ControllerStackConfig stack_config = cfg.controller;
-  stack_config.rotor_limits.min_speed_radps = rotors.rotor(0).params().min_speed_radps;
-  stack_config.rotor_limits.max_speed_radps = rotors.rotor(0).params().max_speed_radps;
-  auto stack =
-      std::make_unique<ControllerStack>(stack_config, runtime::to_paper(truth), initial_thrust_N);
-  const Eigen::VectorXd initial_speeds = control::RotorMixer(nominal, stack_config.rotor_limits)
+  const Eigen::VectorXd initial_speeds = control::RotorAllocation(cfg.controller.rotors)
                                              .mix(initial_thrust_N, Vec3::Zero())
                                              .rotor_speeds_radps;
+
+  BodyStateWorld truth = base_state(robot);
+  auto stack =
+      std::make_unique<ControllerStack>(cfg.controller, runtime::to_paper(truth), initial_thrust_N);
   ControllerChannel channel(std::move(stack), cfg.controller_thread, cfg.handoff, delay, cfg.cpus,
                             s.hook);
 
   GroundTruthWrench ground_truth(nominal);
   SensorFaults sensor_faults(cfg.faults, cfg.fault_sensors, cfg.fault_seed);
   ActuatorFaults actuator_faults(cfg.faults, plant.servo_joints());
+  std::vector<Eigen::Vector2d> rotor_hubs_B_m;
+  for (const control::RotorGeometry& r : cfg.controller.rotors) {
+    rotor_hubs_B_m.push_back(r.position_B_m.head<2>());
+  }
   FaultDetector detector(cfg.fault_detection, T, nominal_sensor_noise(cfg.fault_sensors),
-                         nominal.arm_length_m, plant.servo_joints());
+                         rotor_hubs_B_m, plant.servo_joints());
   std::optional<TaskDriver> tasks;
   if (plant.sequencer()) tasks.emplace(plant, cfg, reference);
   PeriodLog log;
@@ -231,7 +248,7 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
       rotor_command = response.rotor_speed_cmd_radps;
       acting_thrust = response.thrust_cmd_N;
       acting_torque = response.torque_cmd_B_Nm;
-      if (response.mixer.saturated) {
+      if (response.allocation.saturated) {
         if (saturated_since_s < 0) saturated_since_s = t_k;
         ++status.saturated_periods;
       } else {

@@ -16,6 +16,10 @@ control::EstimatorInput estimator_input(const BodyStatePaper& measured, double t
   return in;
 }
 
+std::vector<control::RotorGeometry> ControllerStackConfig::allocation_rotors() const {
+  return rotors.empty() ? control::plus_quad_rotors(nominal, rotor_limits) : rotors;
+}
+
 namespace {
 
 control::MeasuredState measured_state(const BodyStatePaper& s) {
@@ -42,7 +46,7 @@ ControllerStack::ControllerStack(const ControllerStackConfig& config, const Body
     : config_(config),
       estimator_(config.nominal, config.estimator, config.period_s),
       controller_(config.nominal, config.controller, config.period_s),
-      mixer_(config.nominal, config.rotor_limits, config.mixer_priority),
+      allocation_(config.allocation_rotors(), config.mixer_priority),
       history_(static_cast<std::size_t>(checked_delay(config.delay_periods) + 1),
                Command{initial_thrust_N, control::Vec3::Zero()}) {
   estimator_.reset(estimator_input(initial, initial_thrust_N, control::Vec3::Zero()));
@@ -67,10 +71,10 @@ ControlResponse ControllerStack::step(const ControlRequest& request) {
   response.thrust_cmd_N = response.controller.thrust_N;
   response.torque_cmd_B_Nm = response.controller.torque_B_Nm;
 
-  const control::MixerOutput mixed =
-      mixer_.mix(response.thrust_cmd_N, response.torque_cmd_B_Nm);  // inverse of (3)
+  const control::AllocationOutput mixed =
+      allocation_.mix(response.thrust_cmd_N, response.torque_cmd_B_Nm);  // inverse of (3)
   response.rotor_speed_cmd_radps = mixed.rotor_speeds_radps;
-  response.mixer = mixed.report;
+  response.allocation = mixed.report;
 
   // This command replaces the oldest one; it will act d periods from now.
   history_[static_cast<std::size_t>(steps_) % depth] =

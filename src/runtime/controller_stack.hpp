@@ -1,7 +1,8 @@
 #pragma once
 // What runs on the controller thread every control period: the estimator (12), the
-// passivity-based controller (14)–(21) and the rotor mixer (3), exactly as they would run on the
-// vehicle. It owns all controller and estimator state; the sim thread never touches it.
+// passivity-based controller (14)–(21) and the rotor allocation ((3) generalised to the
+// vehicle's rotors, control/rotor_allocation.hpp), exactly as they would run on the vehicle. It
+// owns all controller and estimator state; the sim thread never touches it.
 //
 // Compute delay. With a delay of d control periods the command computed from sample k is
 // applied from t_{k+d} to t_{k+d+1}. The estimator's known-input term must use the command that
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "control/passivity_controller.hpp"
+#include "control/rotor_allocation.hpp"
 #include "control/rotor_mixer.hpp"
 #include "control/wrench_estimator.hpp"
 #include "runtime/frame_adapter.hpp"
@@ -26,22 +28,29 @@ struct ControlRequest {
 
 struct ControlResponse {
   int period_index = 0;
-  control::Vec4 rotor_speed_cmd_radps = control::Vec4::Zero();
-  double thrust_cmd_N = 0.0;                              // u asked of the mixer
-  control::Vec3 torque_cmd_B_Nm = control::Vec3::Zero();  // τ_b asked of the mixer
+  control::RotorVector rotor_speed_cmd_radps;             // one per rotor [rad/s]
+  double thrust_cmd_N = 0.0;                              // u asked of the allocation
+  control::Vec3 torque_cmd_B_Nm = control::Vec3::Zero();  // τ_b asked of the allocation
   control::Vec6 wrench_estimate = control::Vec6::Zero();  // r = [f̂_u Σi; τ̂_u]
   control::ControllerOutput controller;
-  control::MixerReport mixer;
+  control::AllocationReport allocation;
 };
 
 struct ControllerStackConfig {
-  control::VehicleParams nominal;
+  control::VehicleParams nominal;  // mass, inertia, gravity (and l, ρ_u, c of a "+" layout)
+  // The rotors as the controller knows them (runtime/nominal_vehicle.hpp). Empty: the paper's
+  // "+" Pelican (3) of nominal.arm_length_m, thrust_coeff_Ns2, drag_coeff_Nms2 within
+  // rotor_limits (control::plus_quad_rotors), for vehicles without a URDF (the ideal plant).
+  std::vector<control::RotorGeometry> rotors;
   control::ControllerParams controller;
   control::EstimatorParams estimator;
-  control::RotorLimits rotor_limits;
+  control::RotorLimits rotor_limits;  // only used with empty rotors
   control::MixerPriority mixer_priority = control::MixerPriority::thrust_roll_pitch_yaw;
   double period_s = 0.01;  // control period T [s]
   int delay_periods = 0;   // compute delay d, >= 0
+
+  // `rotors`, or the "+" Pelican of `nominal` and `rotor_limits` when it is empty.
+  std::vector<control::RotorGeometry> allocation_rotors() const;
 };
 
 class ControllerStack {
@@ -64,7 +73,7 @@ class ControllerStack {
   ControllerStackConfig config_;
   control::WrenchEstimator estimator_;
   control::PassivityController controller_;
-  control::RotorMixer mixer_;
+  control::RotorAllocation allocation_;
   std::vector<Command> history_;  // ring of the last d + 1 commands
   int steps_ = 0;
 };

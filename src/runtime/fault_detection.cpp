@@ -65,12 +65,13 @@ void FaultDetectionParams::validate(std::string_view prefix) const {
 }
 
 FaultDetector::FaultDetector(const FaultDetectionParams& params, double period_s,
-                             const SensorSuiteParams& noise, double arm_length_m,
+                             const SensorSuiteParams& noise,
+                             std::vector<Eigen::Vector2d> rotor_hubs_B_m,
                              std::vector<std::string> servo_joints)
     : params_(params),
       period_s_(period_s),
       noise_(noise),
-      arm_length_m_(arm_length_m),
+      rotor_hubs_B_m_(std::move(rotor_hubs_B_m)),
       servo_joints_(std::move(servo_joints)),
       servo_counts_(servo_joints_.size(), 0),
       servo_fired_(servo_joints_.size(), false) {
@@ -165,13 +166,11 @@ void FaultDetector::observe_estimate(double t_s, const control::Vec6& wrench_est
   const double a = period_s_ / (params_.rotor_baseline_time_constant_s + period_s_);
   *baseline_tau_ += a * jump;
 
-  const double l = arm_length_m_;
-  // Rotor arms in the paper body frame (x forward, y right): 1 back, 2 left, 3 front, 4 right.
-  const double r[4][2] = {{-l, 0.0}, {0.0, -l}, {l, 0.0}, {0.0, l}};
   int best = -1;
   double best_lost = params_.rotor_lost_thrust_N;
-  for (int i = 0; i < 4; ++i) {
-    const double lost = (r[i][1] * jump[0] - r[i][0] * jump[1]) / (l * l);
+  for (int i = 0; i < static_cast<int>(rotor_hubs_B_m_.size()); ++i) {
+    const Eigen::Vector2d& r = rotor_hubs_B_m_[static_cast<std::size_t>(i)];
+    const double lost = (r.y() * jump[0] - r.x() * jump[1]) / r.squaredNorm();
     if (lost > best_lost) {
       best_lost = lost;
       best = i;

@@ -20,8 +20,8 @@
 //  - rotor thrust loss: the estimated moment τ̂ (the estimator's Euler-coordinate moment, the
 //    body moment near hover) minus its slow baseline (first-order low-pass, time constant
 //    rotor_baseline_time_constant_s) is read as the moment of a lost thrust ΔT_i at each rotor
-//    of the nominal layout (rotor 1 back, 2 left, 3 front, 4 right at l, paper body frame):
-//    ΔT̂_i = (r_y·Δτ_x − r_x·Δτ_y)/l²; the rotor with the largest ΔT̂_i beyond
+//    of the controller's rotors (hub r_i in the paper body frame, thrust along −z):
+//    ΔT̂_i = (r_y·Δτ_x − r_x·Δτ_y)/(r_x² + r_y²); the rotor with the largest ΔT̂_i beyond
 //    rotor_lost_thrust_N for rotor_periods consecutive periods has lost thrust. Not armed over
 //    the first rotor_baseline_time_constant_s of the run (the estimator's start-up). An arm
 //    swinging through its range changes τ̂ too and can trip it (a false alarm, FaultEvent).
@@ -76,9 +76,10 @@ struct FaultRecord {
 class FaultDetector {
  public:
   // period_s: the control period T [s]; noise: nominal_sensor_noise() of the sensors;
-  // arm_length_m: the nominal l; servo_joints: the servos, in the order observe_servos() uses.
+  // rotor_hubs_B_m: each rotor's hub (x, y) in the paper body frame [m], the controller's
+  // rotors; servo_joints: the servos, in the order observe_servos() uses.
   FaultDetector(const FaultDetectionParams& params, double period_s, const SensorSuiteParams& noise,
-                double arm_length_m, std::vector<std::string> servo_joints);
+                std::vector<Eigen::Vector2d> rotor_hubs_B_m, std::vector<std::string> servo_joints);
 
   // The sample the controller got at t_s, once per period.
   void observe_sample(double t_s, const BodyStateWorld& sample, const SampleFreshness& fresh);
@@ -103,7 +104,7 @@ class FaultDetector {
   FaultDetectionParams params_;
   double period_s_;
   SensorSuiteParams noise_;
-  double arm_length_m_;
+  std::vector<Eigen::Vector2d> rotor_hubs_B_m_;
   std::vector<std::string> servo_joints_;
   std::vector<FaultEvent> events_;
   int period_ = 0;

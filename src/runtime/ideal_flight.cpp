@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "control/rotor_mixer.hpp"
+#include "control/rotor_allocation.hpp"
 
 namespace aerowrench::runtime {
 
@@ -16,7 +16,7 @@ void IdealFlightConfig::validate(std::string_view prefix) const {
   stack.nominal.validate(p + ".stack.nominal");
   stack.controller.validate(p + ".stack.controller");
   stack.estimator.validate(p + ".stack.estimator");
-  stack.rotor_limits.validate(p + ".stack.rotor_limits");
+  if (stack.rotors.empty()) stack.rotor_limits.validate(p + ".stack.rotor_limits");
   plant.validate(p + ".plant");
   const auto reject = [&](std::string_view field, double value, std::string_view expected) {
     std::ostringstream message;
@@ -42,6 +42,7 @@ IdealFlightResult fly_ideal(const IdealFlightConfig& config, const IdealPlantSta
   const double hover_thrust_N = config.stack.nominal.mass_kg * config.stack.nominal.gravity_mps2;
   IdealPlant plant(config.plant, initial);
   ControllerStack stack(config.stack, plant.state(), hover_thrust_N);
+  const control::RotorAllocation rotors(config.stack.allocation_rotors());
 
   // Commands waiting to act: the front one acts over the current period (delay line of d).
   std::deque<control::Vec4> pending(static_cast<std::size_t>(config.stack.delay_periods),
@@ -60,9 +61,8 @@ IdealFlightResult fly_ideal(const IdealFlightConfig& config, const IdealPlantSta
     if (measurement) measurement(k, request.measured, request.reference);
     sample.response = stack.step(request);
 
-    // Ideal rotors: (3) of the commanded speeds, with the nominal constants.
-    pending.push_back(control::wrench_from_rotor_speeds(sample.response.rotor_speed_cmd_radps,
-                                                        config.stack.nominal));
+    // Ideal rotors: (3) of the commanded speeds, with the nominal rotors.
+    pending.push_back(rotors.wrench_from_speeds(sample.response.rotor_speed_cmd_radps));
     sample.applied = pending.front();
     pending.pop_front();
     plant.advance(sample.applied(0), sample.applied.tail<3>(), T, external);

@@ -1,10 +1,10 @@
 #pragma once
 // Closed-loop flight of the controller stack on the ideal rigid body (ideal_plant.hpp): the
-// estimator (12), the passivity-based controller (14)–(21) and the rotor mixer (3) run every
+// estimator (12), the passivity-based controller (14)–(21) and the rotor allocation (3) run every
 // control period T exactly as on the vehicle (runtime/controller_stack.hpp), and the plant is
 // integrated over the period with the command held (zero-order hold), d periods late with a
-// compute delay d. The rotor speeds become (u, τ_b) through (3) with the nominal rotor
-// constants (ideal rotors: no lag, no mismatch), so mixer saturation reaches the body.
+// compute delay d. The rotor speeds become (u, τ_b) through (3) with the nominal rotors
+// (ideal rotors: no lag, no mismatch), so allocation saturation reaches the body.
 //
 // At t_k = kT: the true state is sampled (optionally corrupted by a MeasurementFn, for fault
 // tests), the reference is evaluated, the stack computes a command; the plant then advances

@@ -60,7 +60,7 @@ LogRow PeriodLog::complete(const ControlResponse& response) {
   row.e_eta_norm_rad = e_eta.norm();
   row.rotor_cmd_radps = response.rotor_speed_cmd_radps;
   row.thrust_cmd_N = response.thrust_cmd_N;
-  row.mixer_saturated = response.mixer.saturated;
+  row.mixer_saturated = response.allocation.saturated;
   return row;
 }
 

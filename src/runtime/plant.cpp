@@ -71,9 +71,10 @@ void apply_mismatch(sim::UrdfModel& model, const ModelMismatch& mismatch) {
   inertial.I_I = I_L;
 }
 
-Plant::Plant(const CoSimulationConfig& config) {
+Plant::Plant(const CoSimulationConfig& config)
+    : vehicle_(sim::load_vehicle_config(config.vehicle_path)) {
+  const sim::VehicleConfig& vehicle = vehicle_;
   sim::UrdfModel model = sim::parse_urdf_file(config.urdf_path);
-  const sim::VehicleConfig vehicle = sim::load_vehicle_config(config.vehicle_path);
   sim::check_vehicle_config(vehicle, model);
   apply_mismatch(model, config.mismatch);
 

@@ -43,6 +43,8 @@ class Plant {
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
 
+  // The vehicle file as loaded (rotor constants before the mismatch).
+  const sim::VehicleConfig& vehicle() const { return vehicle_; }
   sim::World& world() { return *world_; }
   sim::Robot& robot() { return *robot_; }
   const sim::Robot& robot() const { return *robot_; }
@@ -66,6 +68,7 @@ class Plant {
   void add_servos(const CoSimulationConfig& config, std::vector<sim::ServoParams> params);
   void add_manipulation(const CoSimulationConfig& config, const sim::VehicleConfig& vehicle);
 
+  sim::VehicleConfig vehicle_;
   std::unique_ptr<sim::World> world_;
   sim::Robot* robot_ = nullptr;
   std::unique_ptr<sim::RotorSet> rotors_;

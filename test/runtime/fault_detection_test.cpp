@@ -22,7 +22,9 @@ BodyStateWorld moving_state(double t_s) {
 }
 
 FaultDetector detector(const FaultDetectionParams& p = {}) {
-  return FaultDetector(p, kT, nominal_sensor_noise(SensorSuiteParams{}), kL, {"arm_joint_2"});
+  // The Pelican's "+" (paper body frame): rotor 1 back, 2 left, 3 front, 4 right at kL.
+  const std::vector<Eigen::Vector2d> hubs = {{-kL, 0.0}, {0.0, -kL}, {kL, 0.0}, {0.0, kL}};
+  return FaultDetector(p, kT, nominal_sensor_noise(SensorSuiteParams{}), hubs, {"arm_joint_2"});
 }
 
 FaultSpec fault(FaultKind kind, std::string target_joint, double start_s, double end_s) {

@@ -71,7 +71,7 @@ TEST(IdealFlight, HoverConvergesFromAnOffset) {
     double max_tilt = 0.0;
     for (const IdealFlightSample& s : result.samples) {
       max_tilt = std::max(max_tilt, s.state.eta_rad.head<2>().cwiseAbs().maxCoeff());
-      EXPECT_FALSE(s.response.mixer.saturated) << s.t_s;
+      EXPECT_FALSE(s.response.allocation.saturated) << s.t_s;
     }
     EXPECT_LT(max_tilt, 0.6);
     EXPECT_GT(max_tilt, 0.01);  // the offset did make it tilt
