@@ -9,6 +9,13 @@ seed: 1
 robot:
   urdf: ../../urdf/pelican.urdf
   initial_position_m: [0.0, 0.0, 1.0]
+# The nominal vehicle is the paper's Pelican (Section 7.1), stated: without this block the
+# controller would know the URDF's robot (the same numbers, to rounding).
+nominal:
+  mass_kg: 1.2
+  inertia_diagonal_kgm2: [3.4e-3, 3.4e-3, 4.7e-3]
+  thrust_coeff_Ns2: 1.8e-5
+  drag_coeff_Nms2: 8.0e-7
 faults:
   - {kind: rotor_thrust_loss, rotor: 1, remaining_fraction: 0.7, start_s: 5.0}
 trajectory:

@@ -11,6 +11,9 @@ robot:
   initial_position_m: [0.0, 0.0, 1.0]
 nominal:
   inertia_diagonal_kgm2: [0.015, 0.015, 0.006]
+  mass_kg: 1.2                 # the bare vehicle (paper, Section 7.1): arm and payload unknown
+  thrust_coeff_Ns2: 1.8e-5
+  drag_coeff_Nms2: 8.0e-7
 sequencer:
   arm_kp_scale: 10.0
   arm_kd_scale: 3.0

@@ -17,6 +17,9 @@ nominal:
   # attitude loop is too fast for the true inertia and a held box shakes the vehicle into a
   # growing pitch oscillation. Mass: the bare vehicle's, the arm and payload are unknown.
   inertia_diagonal_kgm2: [0.015, 0.015, 0.006]
+  mass_kg: 1.2                 # the bare vehicle (paper, Section 7.1): arm and payload unknown
+  thrust_coeff_Ns2: 1.8e-5
+  drag_coeff_Nms2: 8.0e-7
 
 world:
   # 20 contact-solver iterations instead of 50: the friction grasp still holds (box drift in

@@ -41,4 +41,42 @@ AttitudeGains damped_attitude_gains(const Mat3& inertia_body_kgm2) {
   return attitude_gains_from_normalized(damped_normalized_attitude_gains(), inertia_body_kgm2);
 }
 
+PositionGains paper_position_gains(double mass_kg) {
+  require_positive("mass_kg", mass_kg);
+  const double per_paper_mass = mass_kg / 1.2;  // Section 7.1: m = 1.2 kg
+  PositionGains gains;
+  gains.stiffness_N_per_m = Vec3(25.0, 25.0, 100.0) * per_paper_mass;  // K_p, Section 7.1
+  gains.damping_Ns_per_m = Vec3(10.0, 10.0, 20.0) * per_paper_mass;    // D_p, Section 7.1
+  return gains;
+}
+
+ControllerParams slowed_gains(const ControllerParams& params, double kappa) {
+  require_in_open_range("time_scale", kappa, 0.0, 1.0 + 1e-12);
+  ControllerParams slowed = params;
+  const double kappa2 = kappa * kappa;
+  slowed.position.stiffness_N_per_m *= kappa2;
+  slowed.position.damping_Ns_per_m *= kappa;
+  slowed.attitude.stiffness_Nm_per_rad *= kappa2;
+  slowed.attitude.damping_Nms_per_rad *= kappa;
+  slowed.attitude.coupling_per_s *= kappa;
+  slowed.reference_filter.natural_frequency_radps *= kappa;
+  return slowed;
+}
+
+GainFit fit_gains_to_loop(const GainCheckInput& input, double min_margin, double min_time_scale) {
+  GainFit fit;
+  GainCheckInput slowed = input;
+  for (double kappa = 1.0; kappa >= min_time_scale; kappa *= 0.9) {
+    slowed.controller = kappa == 1.0 ? input.controller : slowed_gains(input.controller, kappa);
+    fit.time_scale = kappa;
+    fit.controller = slowed.controller;
+    fit.report = check_gain_stability(slowed);
+    if (fit.report.stable && fit.report.margin >= min_margin) {
+      fit.found = true;
+      break;
+    }
+  }
+  return fit;
+}
+
 }  // namespace aerowrench::control

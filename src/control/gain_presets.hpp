@@ -25,6 +25,7 @@
 // The split (small ν, D_o ≫ ν) is what keeps K_o > 0 for real poles.
 
 #include "control/controller_params.hpp"
+#include "control/gain_stability.hpp"
 #include "control/types.hpp"
 
 namespace aerowrench::control {
@@ -56,5 +57,27 @@ AttitudeGains realizable_attitude_gains(const Mat3& inertia_body_kgm2);
 
 // attitude_gains_from_normalized(damped_normalized_attitude_gains(), I_b).
 AttitudeGains damped_attitude_gains(const Mat3& inertia_body_kgm2);
+
+// The paper's position gains (Section 7.1: K_p = diag(25, 25, 100) N/m, D_p = diag(10, 10, 20)
+// N s/m for its m = 1.2 kg) per unit mass, for a vehicle of mass_kg: K_p·m/1.2, D_p·m/1.2, so
+// that every vehicle gets the paper's closed-loop position dynamics (19). Exact for 1.2 kg.
+PositionGains paper_position_gains(double mass_kg);
+
+// The gain set with every rate slowed by κ ∈ (0, 1]: stiffnesses K_p, K_o ×κ², dampings D_p, D_o
+// ×κ, ν ×κ and the reference filter's ω_n ×κ. Each continuous-time closed-loop pole moves to κ
+// times itself (the loops' shape, ζ, is kept), trading bandwidth for what the control rate and
+// the motors can realise.
+ControllerParams slowed_gains(const ControllerParams& params, double kappa);
+
+// The fastest of κ = 1, 0.9, 0.9², … down to min_time_scale for which the gain check of `input`
+// with slowed_gains(input.controller, κ) is stable with a margin 1 − ρ >= min_margin.
+struct GainFit {
+  bool found = false;           // some κ >= min_time_scale passed
+  double time_scale = 1.0;      // κ (the last one tried when !found)
+  ControllerParams controller;  // slowed_gains(input.controller, κ)
+  GainCheckReport report;       // its check
+};
+GainFit fit_gains_to_loop(const GainCheckInput& input, double min_margin = 0.02,
+                          double min_time_scale = 0.2);
 
 }  // namespace aerowrench::control

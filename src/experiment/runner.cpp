@@ -215,6 +215,7 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   j["scenario_file"] = scenario.file.string();
   j["scenario_sha256"] = scenario.sha256;
   j["compensation"] = scenario.sim.controller.controller.compensate_estimated_wrench;
+  j["gain_time_scale"] = scenario.gain_time_scale;
   j["version"] = kVersion;
   if (!options.out_dir.empty()) {
     write_file_atomically(options.out_dir / "summary.json", j.dump(2) + "\n");

@@ -9,11 +9,17 @@
 #include "experiment/sha256.hpp"
 #include "experiment/trajectory_spec.hpp"
 #include "experiment/yaml_reader.hpp"
+#include "runtime/nominal_vehicle.hpp"
 
 namespace aerowrench::experiment {
 namespace {
 
 using Eigen::Vector3d;
+
+// The thrust floor of the inversion of (16) when the scenario gives none (Remark 3).
+constexpr double kMinThrustFractionOfWeight = 0.05;
+// The default gains are slowed until the gain check passes with at least this margin 1 − ρ.
+constexpr double kFittedGainMargin = 0.02;
 
 std::filesystem::path resolve(const std::filesystem::path& scenario_file, const std::string& p) {
   const std::filesystem::path path(p);
@@ -55,14 +61,36 @@ void read_robot(YamlReader r, const std::filesystem::path& file, Scenario& s) {
   r.finish();
 }
 
-void read_nominal(YamlReader r, control::VehicleParams& v) {
+// The nominal vehicle: the robot itself (runtime/nominal_vehicle.hpp), then each key of the
+// `nominal` block in its place.
+void read_nominal(YamlReader r, Scenario& s) {
+  const runtime::NominalVehicle robot = runtime::load_nominal_vehicle(
+      s.sim.urdf_path, s.sim.vehicle_path, s.sim.servo_joint_targets_names,
+      s.sim.servo_joint_targets, control::VehicleParams{}.gravity_mps2);
+  control::VehicleParams& v = s.sim.controller.nominal;
+  v = robot.params;
+  s.sim.controller.rotors = robot.rotors;
+  s.motor_time_constant_s = robot.motor_time_constant_s;
+  if (r.has("arm_length_m")) {
+    r.fail("arm_length_m",
+           "is not a key: the controller takes its rotors' positions from the "
+           "URDF (" +
+               s.sim.urdf_path.string() + ")");
+  }
   r.read("mass_kg", v.mass_kg);
-  Vector3d inertia = v.inertia_body_kgm2.diagonal();
-  r.read("inertia_diagonal_kgm2", inertia);
-  v.inertia_body_kgm2 = inertia.asDiagonal();
-  r.read("arm_length_m", v.arm_length_m);
-  r.read("thrust_coeff_Ns2", v.thrust_coeff_Ns2);
-  r.read("drag_coeff_Nms2", v.drag_coeff_Nms2);
+  if (r.has("inertia_diagonal_kgm2")) {
+    Vector3d inertia = v.inertia_body_kgm2.diagonal();
+    r.read("inertia_diagonal_kgm2", inertia);
+    v.inertia_body_kgm2 = inertia.asDiagonal();
+  }
+  if (r.has("thrust_coeff_Ns2")) {
+    r.read("thrust_coeff_Ns2", v.thrust_coeff_Ns2);
+    for (auto& rotor : s.sim.controller.rotors) rotor.thrust_coeff_Ns2 = v.thrust_coeff_Ns2;
+  }
+  if (r.has("drag_coeff_Nms2")) {
+    r.read("drag_coeff_Nms2", v.drag_coeff_Nms2);
+    for (auto& rotor : s.sim.controller.rotors) rotor.drag_coeff_Nms2 = v.drag_coeff_Nms2;
+  }
   r.read("gravity_mps2", v.gravity_mps2);
   r.finish();
   r.located([&] { v.validate("nominal"); });
@@ -94,6 +122,8 @@ void read_controller(YamlReader r, Scenario& s) {
   }
   r.read("compensation", p.compensate_estimated_wrench);
   r.read("allow_unstable_gains", s.allow_unstable_gains);
+  p.position = control::paper_position_gains(c.nominal.mass_kg);
+  s.fit_gains_to_vehicle = preset == "realizable" && !r.has("position") && !r.has("attitude");
   YamlReader position = r.child("position");
   position.read("stiffness_N_per_m", p.position.stiffness_N_per_m);
   position.read("damping_Ns_per_m", p.position.damping_Ns_per_m);
@@ -109,6 +139,14 @@ void read_controller(YamlReader r, Scenario& s) {
   filter.read("yaw_from_planner", p.reference_filter.yaw_from_planner);
   filter.finish();
   YamlReader inversion = r.child("inversion");
+  // Defaults that scale with the vehicle: 5 % of its weight, and all its rotors at full speed.
+  const double weight_N = c.nominal.mass_kg * c.nominal.gravity_mps2;
+  p.inversion.min_thrust_N = kMinThrustFractionOfWeight * weight_N;
+  p.inversion.max_thrust_N = 0.0;
+  for (const control::RotorGeometry& rotor : c.rotors) {
+    p.inversion.max_thrust_N += rotor.thrust_coeff_Ns2 * rotor.max_speed_radps *
+                                rotor.max_speed_radps * -rotor.thrust_axis_B.normalized().z();
+  }
   inversion.read("min_thrust_N", p.inversion.min_thrust_N);
   inversion.read("max_tilt_rad", p.inversion.max_tilt_rad);
   inversion.read("max_thrust_N", p.inversion.max_thrust_N);
@@ -126,6 +164,22 @@ void read_controller(YamlReader r, Scenario& s) {
   }
   r.finish();
   r.located([&] { p.validate("controller"); });
+}
+
+// The default gains slowed (control::fit_gains_to_loop) until this vehicle's loop — its
+// inertia, motor lag, control rate and delay — passes the gain check with margin.
+void fit_default_gains(const YamlReader& r, Scenario& s) {
+  const control::GainFit fit = control::fit_gains_to_loop(gain_check_input(s), kFittedGainMargin);
+  if (!fit.found) {
+    r.fail("controller",
+           "the default gains, slowed down to " + std::to_string(fit.time_scale) +
+               " of their speed, still do not pass the gain check (spectral radius " +
+               std::to_string(fit.report.spectral_radius) + " in the " +
+               std::string(control::gain_loop_name(fit.report.worst_loop)) +
+               " loop): give gains under controller.position and controller.attitude");
+  }
+  s.sim.controller.controller = fit.controller;
+  s.gain_time_scale = fit.time_scale;
 }
 
 void read_estimator(YamlReader r, control::EstimatorParams& e) {
@@ -237,7 +291,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   if (s.duration_s < 0) r.fail("duration_s", "expected a value >= 0 (0: the trajectory's)");
 
   read_robot(r.child("robot"), file, s);
-  read_nominal(r.child("nominal"), s.sim.controller.nominal);
+  read_nominal(r.child("nominal"), s);
   read_mismatch(r.child("mismatch"), s.sim.mismatch);
   read_controller(r.child("controller"), s);
   read_estimator(r.child("estimator"), s.sim.controller.estimator);
@@ -259,6 +313,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   log.finish();
   r.finish();
   r.located([&] { s.sim.validate(); });
+  if (s.fit_gains_to_vehicle) fit_default_gains(r, s);
   return s;
 }
 

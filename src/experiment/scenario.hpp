@@ -40,6 +40,10 @@ struct Scenario {
   runtime::CoSimulationConfig sim;
   double motor_time_constant_s = 0.025;  // τ_m for the gain check [s] (the vehicle's slowest)
   bool allow_unstable_gains = false;     // fly a gain set that the check flags
+  // The default gains (realizable preset, no gains given) are fitted to the vehicle: every rate
+  // slowed by gain_time_scale κ <= 1 until the gain check passes (control::fit_gains_to_loop).
+  bool fit_gains_to_vehicle = false;
+  double gain_time_scale = 1.0;
   DisturbanceSpec disturbances;
   SensorSpec sensors;
   // The parser replaces this placeholder (a hover at the origin) with the file's trajectory.

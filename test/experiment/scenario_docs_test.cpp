@@ -134,12 +134,15 @@ TEST_F(ScenarioDocs, ExampleUsesEveryDisturbanceAndSegmentType) {
 }
 
 // The example says its values are the defaults unless a comment says otherwise: the sections
-// without such comments must equal those of a scenario that leaves them out.
+// without such comments must equal those of a scenario that leaves them out. The nominal
+// vehicle (the robot's own by default) is the example's in both, so that what derives from it
+// (gains, thrust limits) compares.
 TEST_F(ScenarioDocs, ExampleValuesCalledDefaultsAreTheParsersDefaults) {
   const Scenario documented = parse_scenario(example_, kExampleFile);
   const Scenario defaults = parse_scenario(R"(name: defaults
 robot:
   urdf: ../../urdf/pelican_arm.urdf
+nominal: {mass_kg: 1.2, inertia_diagonal_kgm2: [3.4e-3, 3.4e-3, 4.7e-3]}
 trajectory:
   segments:
     - {type: hover, duration_s: 1.0}
@@ -155,7 +158,6 @@ trajectory:
   expect_near(vn.mass_kg, dn.mass_kg, "nominal.mass_kg");
   expect_near(vn.inertia_body_kgm2.diagonal(), dn.inertia_body_kgm2.diagonal(),
               "nominal.inertia_diagonal_kgm2");
-  expect_near(vn.arm_length_m, dn.arm_length_m, "nominal.arm_length_m");
   expect_near(vn.thrust_coeff_Ns2, dn.thrust_coeff_Ns2, "nominal.thrust_coeff_Ns2");
   expect_near(vn.drag_coeff_Nms2, dn.drag_coeff_Nms2, "nominal.drag_coeff_Nms2");
   expect_near(vn.gravity_mps2, dn.gravity_mps2, "nominal.gravity_mps2");
@@ -364,6 +366,8 @@ TEST_F(ScenarioDocs, LogFormatListsEveryColumnAndSummaryKeyOfARun) {
       column = "q_<joint>";
     } else if (column.rfind("tau_arm_", 0) == 0 || column.rfind("tau_finger_", 0) == 0) {
       column = "tau_<joint>";
+    } else if (column.rfind("rotor_", 0) == 0 && column.find("_1_") == std::string::npos) {
+      continue;  // rotor_cmd_2_radps ...: documented as rotor_cmd_1_radps, …, rotor_cmd_N_radps
     }
     EXPECT_NE(log_doc.find("`" + column + "`"), std::string::npos)
         << "log.csv has a column " << column << " that docs/log-format.md does not list";
