@@ -303,12 +303,13 @@ void run_inspect(const InspectOptions& options) {
   } catch (const sim::ModelError& e) {
     std::cerr << "aerowrench inspect: " << e.what() << "\n";
     throw CLI::RuntimeError(kExitBadInput);
-  } catch (const sim::VehicleConfigError& e) {
-    std::cerr << "aerowrench inspect: " << e.what() << "\n";
+  } catch (const std::invalid_argument& e) {  // the vehicle file, the rotor layout
+    std::cerr << "aerowrench inspect: " << options.urdf_path.string()
+              << " with its vehicle file: " << e.what() << "\n";
     throw CLI::RuntimeError(kExitBadInput);
-  } catch (const std::invalid_argument& e) {  // the rotor layout (control::RotorLayoutError)
-    std::cerr << "aerowrench inspect: " << report.model.source_path.string() << ": " << e.what()
-              << "\n";
+  } catch (const sim::VehicleConfigError& e) {
+    std::cerr << "aerowrench inspect: " << options.urdf_path.string()
+              << " with its vehicle file: " << e.what() << "\n";
     throw CLI::RuntimeError(kExitBadInput);
   }
   if (options.nominal_only) {

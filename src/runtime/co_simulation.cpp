@@ -129,7 +129,12 @@ CoSimulation::CoSimulation(const CoSimulationConfig& config,
                                 " rotors of " + config.vehicle_path.string());
   }
   const control::VehicleParams& nominal = s.config.controller.nominal;
-  control::check_rotor_layout(nominal_rotors, nominal.mass_kg * nominal.gravity_mps2);
+  try {
+    control::check_rotor_layout(nominal_rotors, nominal.mass_kg * nominal.gravity_mps2);
+  } catch (const control::RotorLayoutError& e) {
+    throw std::invalid_argument(config.vehicle_path.string() + " (" + config.urdf_path.string() +
+                                "): " + e.what());
+  }
   s.rotor_speeds.resize(static_cast<std::size_t>(rotor_count));
 }
 

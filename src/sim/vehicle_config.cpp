@@ -229,7 +229,7 @@ double fit_quadratic_curve(const Reader& r, const YAML::Node& curve, const std::
   if (rms > kMaxCurveFitError * y_max) {
     std::ostringstream out;
     out << where << ": not quadratic in the speed: the best fit " << value_key << " = " << k
-        << " w² leaves an rms residual of " << rms << " (" << 100.0 * rms / y_max
+        << "·w² (w in rad/s) leaves an rms residual of " << rms << " (" << 100.0 * rms / y_max
         << " % of the largest value): expected <= " << 100.0 * kMaxCurveFitError << " %";
     r.fail(location_of(curve), out.str());
   }

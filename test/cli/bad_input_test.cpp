@@ -1,7 +1,8 @@
 // The bad-input corpus (test/bad_input/expected_messages.tsv) through the real CLI: every
 // malformed URDF, scenario or sweep gives exit code 2 and a message naming the file and what is
 // wrong — never a crash, a hang or a silently wrong run. Files in a meshes/ folder are not cases:
-// they are the bad meshes that URDF cases refer to.
+// they are the bad meshes that URDF cases refer to; nor are the vehicle files of vehicle/ (each
+// case there is a URDF that `inspect` reads with the vehicle file beside it).
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -82,8 +83,10 @@ TEST(BadInputCorpus, HasAtLeastThirtyCasesAndEveryFileIsListed) {
   EXPECT_GE(cases.size(), 30u);
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kCorpus)) {
+    const bool vehicle_file_of_a_case =
+        entry.path().parent_path().filename() == "vehicle" && entry.path().extension() == ".yaml";
     if (entry.is_regular_file() && entry.path().filename() != "expected_messages.tsv" &&
-        entry.path().parent_path().filename() != "meshes") {
+        entry.path().parent_path().filename() != "meshes" && !vehicle_file_of_a_case) {
       ++files;
     }
   }

@@ -1,0 +1,8 @@
+# Bad-input case beside rotor_on_revolute_joint.urdf.
+rotor_defaults: {thrust_coeff_Ns2: 1.0e-5, drag_coeff_Nms2: 2.0e-7, max_speed_radps: 1000.0}
+rotors:
+  - {link: rotor_1, spin: ccw}
+  - {link: rotor_2, spin: cw}
+  - {link: rotor_3, spin: ccw}
+  - {link: rotor_4, spin: cw}
+  - {link: rotor_5, spin: cw}

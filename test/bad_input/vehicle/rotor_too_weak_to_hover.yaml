@@ -1,0 +1,7 @@
+# Bad-input case beside rotor_too_weak_to_hover.urdf.
+rotor_defaults: {thrust_coeff_Ns2: 1.0e-5, drag_coeff_Nms2: 2.0e-7, max_speed_radps: 400.0}
+rotors:
+  - {link: rotor_1, spin: ccw}
+  - {link: rotor_2, spin: cw}
+  - {link: rotor_3, spin: ccw}
+  - {link: rotor_4, spin: cw}
