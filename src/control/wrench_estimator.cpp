@@ -23,6 +23,20 @@ std::string indexed_field(std::string_view prefix, std::string_view name, int i)
   return field;
 }
 
+// Validates what the estimator is built from (ParameterError) and returns params.
+const EstimatorParams& validated(const VehicleParams& nominal, const EstimatorParams& params,
+                                 double period_s) {
+  nominal.validate();
+  params.validate();
+  require_positive("estimator.period_s", period_s);
+  for (int i = 0; i < 6; ++i) {
+    // Above the Nyquist frequency the sampled estimator cannot have the bandwidth asked of it.
+    require_in_open_range(indexed_field("estimator", ".natural_frequency_radps", i),
+                          params.natural_frequency_radps[i], 0.0, std::numbers::pi / period_s);
+  }
+  return params;
+}
+
 }  // namespace
 
 void EstimatorParams::validate(std::string_view prefix) const {
@@ -61,14 +75,11 @@ WrenchEstimator::WrenchEstimator(const VehicleParams& nominal, const EstimatorPa
     : nominal_(nominal),
       params_(params),
       period_s_(period_s),
-      coriolis_(coriolis != nullptr ? coriolis : CoriolisMatrixFn{&euler_coriolis_matrix}) {
-  nominal.validate();
-  params.validate();
-  require_positive("estimator.period_s", period_s);
+      coriolis_(coriolis != nullptr ? coriolis : CoriolisMatrixFn{&euler_coriolis_matrix}),
+      filter_(validated(nominal, params, period_s), period_s) {}
+
+EstimatorFilter::EstimatorFilter(const EstimatorParams& params, double period_s) {
   for (int i = 0; i < 6; ++i) {
-    // Above the Nyquist frequency the sampled estimator cannot have the bandwidth asked of it.
-    require_in_open_range(indexed_field("estimator", ".natural_frequency_radps", i),
-                          params.natural_frequency_radps[i], 0.0, std::numbers::pi / period_s);
     const EstimatorComponentDiscretization d = discretize_estimator_component(
         params.natural_frequency_radps[i], params.damping_ratio[i], period_s);
     phi11_[i] = d.transition(0, 0);
@@ -78,6 +89,19 @@ WrenchEstimator::WrenchEstimator(const VehicleParams& nominal, const EstimatorPa
     gamma1_[i] = d.input_gain(0);
     gamma2_[i] = d.input_gain(1);
   }
+}
+
+void EstimatorFilter::reset() {
+  e_.setZero();
+  r_.setZero();
+}
+
+const Vec6& EstimatorFilter::step(const Vec6& w_mean) {
+  const Vec6 e_next =
+      phi11_.cwiseProduct(e_) + phi12_.cwiseProduct(r_) + gamma1_.cwiseProduct(w_mean);
+  r_ = phi21_.cwiseProduct(e_) + phi22_.cwiseProduct(r_) + gamma2_.cwiseProduct(w_mean);  // (12)
+  e_ = e_next;
+  return r_;
 }
 
 WrenchEstimator::SampleTerms WrenchEstimator::terms_of(const EstimatorInput& in) const {
@@ -98,8 +122,7 @@ WrenchEstimator::SampleTerms WrenchEstimator::terms_of(const EstimatorInput& in)
 
 void WrenchEstimator::reset(const EstimatorInput& at_rest) {
   last_input_valid_ = all_finite(at_rest);
-  e_.setZero();
-  r_.setZero();
+  filter_.reset();
   missed_periods_ = 0;
   initialized_ = last_input_valid_;
   if (initialized_) previous_ = terms_of(at_rest);  // x(0) = q(0): e(0) = 0
@@ -109,11 +132,11 @@ const Vec6& WrenchEstimator::update(const EstimatorInput& sample) {
   if (!all_finite(sample)) {
     last_input_valid_ = false;
     if (initialized_) ++missed_periods_;
-    return r_;
+    return filter_.output();
   }
   if (!initialized_) {
     reset(sample);
-    return r_;
+    return filter_.output();
   }
   last_input_valid_ = true;
   const SampleTerms now = terms_of(sample);
@@ -132,15 +155,10 @@ const Vec6& WrenchEstimator::update(const EstimatorInput& sample) {
                       half_h * (previous_.coriolis_term + now.coriolis_term);  // ∫(Qᵀτ + Cᵀη̇)
 
   const Vec6 w_mean = (now.momentum - previous_.momentum - impulse) / h;  // mean of w, (9)
-  for (int i = 0; i < steps; ++i) {
-    const Vec6 e_next =
-        phi11_.cwiseProduct(e_) + phi12_.cwiseProduct(r_) + gamma1_.cwiseProduct(w_mean);
-    r_ = phi21_.cwiseProduct(e_) + phi22_.cwiseProduct(r_) + gamma2_.cwiseProduct(w_mean);  // (12)
-    e_ = e_next;
-  }
+  for (int i = 0; i < steps; ++i) filter_.step(w_mean);                   // (12)
   previous_ = now;
   missed_periods_ = 0;
-  return r_;
+  return filter_.output();
 }
 
 }  // namespace aerowrench::control

@@ -85,6 +85,26 @@ EstimatorComponentDiscretization discretize_estimator_component(double natural_f
                                                                 double damping_ratio,
                                                                 double period_s);
 
+// The filter G(s) of (11) as (12) discretizes it, all six components: z = [e; r] advances as
+// z_k = Φ z_{k−1} + Γ w̄_k for a mean w̄ held over the period. The estimator feeds it the mean of
+// w over each period; the metrics feed it the true unknown wrench (what an exact implementation
+// of (12) would estimate, experiment/metrics.hpp).
+class EstimatorFilter {
+ public:
+  // Discretizes each component for period_s [s] (parameters validated by the caller).
+  EstimatorFilter(const EstimatorParams& params, double period_s);
+
+  void reset();                              // z = 0
+  const Vec6& step(const Vec6& w_mean);      // one period; returns r
+  const Vec6& output() const { return r_; }  // r
+
+ private:
+  // Φ = [phi11 phi12; phi21 phi22], Γ = [gamma1; gamma2] per component.
+  Vec6 phi11_, phi12_, phi21_, phi22_, gamma1_, gamma2_;
+  Vec6 e_ = Vec6::Zero();  // q − x
+  Vec6 r_ = Vec6::Zero();  // the estimate
+};
+
 class WrenchEstimator {
  public:
   // The factorization of C(η, η̇) used in the Cᵀη̇ term of (9). The default satisfies (8);
@@ -104,9 +124,9 @@ class WrenchEstimator {
   // = [f̂_u Σi [N]; τ̂_u Euler coordinates [N m]], (12).
   const Vec6& update(const EstimatorInput& sample);
 
-  const Vec6& estimate() const { return r_; }
-  Vec3 force_I_N() const { return r_.head<3>(); }   // f̂_u in Σi [N]
-  Vec3 moment_N_m() const { return r_.tail<3>(); }  // τ̂_u in Euler coordinates [N m]
+  const Vec6& estimate() const { return filter_.output(); }
+  Vec3 force_I_N() const { return estimate().head<3>(); }   // f̂_u in Σi [N]
+  Vec3 moment_N_m() const { return estimate().tail<3>(); }  // τ̂_u in Euler coordinates [N m]
   bool last_input_valid() const { return last_input_valid_; }
   bool initialized() const { return initialized_; }
 
@@ -130,12 +150,8 @@ class WrenchEstimator {
   EstimatorParams params_;
   double period_s_;
   CoriolisMatrixFn coriolis_;
-  // Φ = [phi11 phi12; phi21 phi22], Γ = [gamma1; gamma2] per component.
-  Vec6 phi11_, phi12_, phi21_, phi22_, gamma1_, gamma2_;
-
+  EstimatorFilter filter_;
   SampleTerms previous_;
-  Vec6 e_ = Vec6::Zero();  // q − x
-  Vec6 r_ = Vec6::Zero();  // the estimate
   int missed_periods_ = 0;
   bool initialized_ = false;
   bool last_input_valid_ = true;

@@ -31,22 +31,9 @@ std::vector<control::Vec6> filter_truth_like_estimator(const std::vector<runtime
     out << "metrics: control_period_s = " << control_period_s << ": expected a finite value > 0";
     throw std::invalid_argument(out.str());
   }
-  control::Vec6 phi11, phi12, phi21, phi22, gamma1, gamma2;
-  for (int i = 0; i < 6; ++i) {
-    const control::EstimatorComponentDiscretization d = control::discretize_estimator_component(
-        estimator.natural_frequency_radps[i], estimator.damping_ratio[i], control_period_s);
-    phi11[i] = d.transition(0, 0);
-    phi12[i] = d.transition(0, 1);
-    phi21[i] = d.transition(1, 0);
-    phi22[i] = d.transition(1, 1);
-    gamma1[i] = d.input_gain(0);
-    gamma2[i] = d.input_gain(1);
-  }
-
+  control::EstimatorFilter filter(estimator, control_period_s);
   std::vector<control::Vec6> filtered;
   filtered.reserve(rows.size());
-  control::Vec6 e = control::Vec6::Zero();  // q − x of (12)
-  control::Vec6 r = control::Vec6::Zero();  // G·w
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (k > 0) {
       const double step_s = rows[k].t_s - rows[k - 1].t_s;
@@ -59,12 +46,7 @@ std::vector<control::Vec6> filter_truth_like_estimator(const std::vector<runtime
         throw std::invalid_argument(out.str());
       }
     }
-    const control::Vec6& w = rows[k].truth_paper;
-    const control::Vec6 e_next =
-        phi11.cwiseProduct(e) + phi12.cwiseProduct(r) + gamma1.cwiseProduct(w);
-    r = phi21.cwiseProduct(e) + phi22.cwiseProduct(r) + gamma2.cwiseProduct(w);  // (10)–(12)
-    e = e_next;
-    filtered.push_back(r);
+    filtered.push_back(filter.step(rows[k].truth_paper));  // (10)–(12)
   }
   return filtered;
 }
