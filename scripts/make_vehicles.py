@@ -618,8 +618,9 @@ servos:
   - {{joint: arm_joint_3, kp: 5.0, kd: 0.2, effort_limit: {fmt(xm[0])}, velocity_limit: {fmt(xm[1])}}}  # XM430-W350
   - {{joint: arm_joint_4, kp: 1.5, kd: 0.04, effort_limit: {fmt(xl[0])}, velocity_limit: {fmt(xl[1])}}}  # XL430-W250
   # Fingers: one XL430-W250 and a 20 mm pinion give {fmt(mp.FINGER_STALL_N)} N per finger at stall; the
-  # current limit is 10 N per finger: a 0.2 kg box needs 2 mu F >= m (g + a), F >= 2.5 N at
-  # mu = 0.8 (the world's contact friction) and a = 10 m/s^2.
+  # current limit is 10 N per finger: a 0.2 kg box held by friction needs 2 mu F >= m (g + a):
+  # F >= 3.1 N at mu = 0.8 x 0.8 (the world's contact friction, multiplied by Bullet for the two
+  # sides) and a = 10 m/s^2.
   - {{joint: finger_left_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: {fmt(fv)}}}
   - {{joint: finger_right_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: {fmt(fv)}}}
 # The arm: yaw, then shoulder, elbow and wrist pitch. Tool point: between the finger pads'
