@@ -35,6 +35,7 @@
 #include "sim/collision_shapes.hpp"
 #include "sim/model_error.hpp"
 #include "sim/model_kinematics.hpp"
+#include "sim/rotor_mounts.hpp"
 #include "sim/urdf_model.hpp"
 #include "sim/vehicle_config.hpp"
 
@@ -61,7 +62,7 @@ struct VehicleReport {
 struct RotorReport {
   std::string link;
   std::string spin;                                   // "ccw", "cw", or "" when unknown
-  Eigen::Vector3d p_R = Eigen::Vector3d::Zero();      // link origin in the root frame [m]
+  Eigen::Vector3d p_R = Eigen::Vector3d::Zero();      // hub in the root frame [m]
   Eigen::Vector3d axis_R = Eigen::Vector3d::UnitZ();  // thrust direction (+z of the link)
 };
 
@@ -93,7 +94,6 @@ Report build_report(const InspectOptions& options) {
   report.model = sim::parse_urdf_file(options.urdf_path);
   sim::check_collision_meshes(report.model);  // as the simulation will read them
   report.mass = sim::compute_mass_properties(report.model);
-  const std::vector<Eigen::Isometry3d> X_RL = sim::link_poses_in_root(report.model);
   std::filesystem::path yaml_path = options.vehicle_path;
   if (yaml_path.empty()) {
     yaml_path = options.urdf_path;
@@ -104,10 +104,10 @@ Report build_report(const InspectOptions& options) {
     sim::check_vehicle_config(config, report.model);
     report.vehicle = vehicle_report(report.model, config);
     report.rotor_source = yaml_path;
-    for (const sim::RotorParams& rotor : config.rotors) {
-      const auto link = static_cast<std::size_t>(report.model.link_index(rotor.link));
-      report.rotors.push_back({rotor.link, std::string(sim::to_string(rotor.spin)),
-                               X_RL[link].translation(), X_RL[link].linear().col(2)});
+    const std::vector<sim::RotorMount> mounts = sim::rotor_mounts(config, report.model);
+    for (std::size_t i = 0; i < mounts.size(); ++i) {
+      report.rotors.push_back({mounts[i].link, std::string(sim::to_string(config.rotors[i].spin)),
+                               mounts[i].hub_R_m, mounts[i].thrust_axis_R});
     }
   } else {
     for (const sim::RotorFrame& frame : sim::find_rotor_frames(report.model)) {
@@ -209,7 +209,7 @@ void print_nominal_block(const Report& r, std::ostream& out) {
       << "]  # about the COM, paper body frame (x forward, y right, z down)\n";
   const double largest_product =
       std::max({std::abs(I(0, 1)), std::abs(I(0, 2)), std::abs(I(1, 2))});
-  if (largest_product > 0.0) {
+  if (largest_product > 1e-9 * I.diagonal().maxCoeff()) {  // beyond rounding
     out << "  # products of inertia (no key; the robot's own nominal keeps them): Ixy = " << I(0, 1)
         << ", Ixz = " << I(0, 2) << ", Iyz = " << I(1, 2) << " kg m^2\n";
   }

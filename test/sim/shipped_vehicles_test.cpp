@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -509,6 +510,40 @@ TEST(ShippedVehicles, PelicanArmReachesBelowTheBase) {
     expect_reaches({name,
                     {{0.0, 0.0, -0.25}, {0.1, 0.05, -0.28}, {-0.08, 0.1, -0.2}},
                     z(-0.12 - 0.203 - 0.03)});  // joint 2 at −0.12, 0.1 + 0.103 m to the tool
+  }
+}
+
+// Every shipped arm, random reachable goals: q drawn within the joint limits, the goal its tool
+// point, the IK started from the home pose must land on it (1e-6 m) within the limits.
+TEST(ShippedVehicles, EveryArmRoundTripsRandomReachableGoals) {
+  std::mt19937 rng(7);
+  for (const char* name : {"pelican_arm", "pelican_arm_pendulum", "x_quad_arm", "hexa_arm"}) {
+    SCOPED_TRACE(name);
+    const Loaded v = load(name);
+    const ArmConfig& arm = v.config.arms.front();
+    const ArmKinematics kinematics(v.model, {arm.joints, arm.tool_link, arm.tool_point_m});
+    Eigen::VectorXd home = Eigen::VectorXd::Zero(kinematics.size());
+    for (std::size_t k = 0; k < arm.home.size(); ++k)
+      home[static_cast<Eigen::Index>(k)] = arm.home[k];
+    int solved = 0;
+    for (int trial = 0; trial < 100; ++trial) {
+      Eigen::VectorXd q(kinematics.size());
+      for (int i = 0; i < kinematics.size(); ++i) {
+        const double lo = std::max(kinematics.lower_limit(i), -3.0);
+        const double hi = std::min(kinematics.upper_limit(i), 3.0);
+        q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+      }
+      const Vector3d goal = kinematics.tool_position_B(q);
+      const IkResult ik = kinematics.inverse_kinematics(goal, home);
+      ASSERT_TRUE(ik.ok()) << "trial " << trial << ": " << ik.reason;
+      EXPECT_LT((kinematics.tool_position_B(ik.q) - goal).norm(), 1e-6);
+      for (int i = 0; i < kinematics.size(); ++i) {
+        EXPECT_GE(ik.q[i], kinematics.lower_limit(i));
+        EXPECT_LE(ik.q[i], kinematics.upper_limit(i));
+      }
+      ++solved;
+    }
+    EXPECT_EQ(solved, 100);
   }
 }
 
