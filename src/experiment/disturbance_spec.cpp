@@ -2,146 +2,85 @@
 
 #include <string>
 
-#include "sim/random.hpp"
-
 namespace aerowrench::experiment {
 namespace {
 
-void read_constant(YamlReader& r, DisturbanceSpec& spec) {
-  sim::ConstantWrenchParams p;
-  r.read("force_N", p.force_W_N);
-  r.read("torque_Nm", p.torque_W_Nm);
-  r.read("point_m", p.point_B_m);
-  r.located([&] { p.validate(r.key_path("constant")); });
-  spec.constant.push_back(p);
-}
-
-void read_step(YamlReader& r, DisturbanceSpec& spec) {
-  sim::StepWrenchParams p;
-  r.read("force_N", p.force_W_N);
-  r.read("torque_Nm", p.torque_W_Nm);
-  r.read("point_m", p.point_B_m);
-  r.require("start_s", p.start_s);
-  r.read("end_s", p.end_s);
-  r.located([&] { p.validate(r.key_path("step")); });
-  spec.step.push_back(p);
-}
-
-void read_sine(YamlReader& r, DisturbanceSpec& spec) {
-  sim::SinusoidalWrenchParams p;
-  r.read("force_offset_N", p.force_offset_W_N);
-  r.read("force_amplitude_N", p.force_amplitude_W_N);
-  r.read("torque_offset_Nm", p.torque_offset_W_Nm);
-  r.read("torque_amplitude_Nm", p.torque_amplitude_W_Nm);
-  r.read("frequency_hz", p.frequency_hz);
-  r.read("phase_rad", p.phase_rad);
-  r.read("point_m", p.point_B_m);
-  r.located([&] { p.validate(r.key_path("sine")); });
-  spec.sine.push_back(p);
-}
-
-void read_fan(YamlReader& r, DisturbanceSpec& spec) {
-  sim::FanJetParams p;
-  r.read("exit_centre_m", p.exit_centre_W_m);
-  r.read("direction", p.direction_W);
-  r.read("nozzle_radius_m", p.nozzle_radius_m);
-  r.read("exit_speed_mps", p.exit_speed_mps);
-  r.read("decay_constant", p.decay_constant);
-  r.read("spreading_rate", p.spreading_rate);
-  r.read("turbulence_intensity", p.turbulence_intensity);
-  r.read("turbulence_time_constant_s", p.turbulence_time_constant_s);
-  if (p.direction_W.norm() < 1e-9) r.fail("direction", "expected a non-zero vector");
-  spec.fans.push_back(p);
-}
-
-void read_wind(YamlReader& r, DisturbanceSpec& spec) {
-  sim::WindParams p;
-  r.read("mean_velocity_mps", p.mean_velocity_W_mps);
-  if (r.has("turbulence")) {
-    p.turbulence_enabled = true;
-    YamlReader t = r.child("turbulence");
-    t.read("sigma_mps", p.turbulence.sigma_mps);
-    t.read("length_m", p.turbulence.length_m);
-    p.turbulence.airspeed_mps = std::max(p.mean_velocity_W_mps.norm(), 0.1);
-    t.read("airspeed_mps", p.turbulence.airspeed_mps);
-    t.finish();
+std::size_t type_index(std::string_view name) {
+  const std::vector<DisturbanceType>& types = disturbance_types();
+  for (std::size_t t = 0; t < types.size(); ++t) {
+    if (types[t].name == name) return t;
   }
-  spec.winds.push_back(p);
-}
-
-void read_drag(YamlReader& r, DisturbanceSpec& spec) {
-  if (spec.drag) r.fail("type", "only one drag entry is allowed");
-  sim::AeroDragParams p;
-  r.read("body_enabled", p.body_drag_enabled);
-  r.read("rotor_enabled", p.rotor_drag_enabled);
-  YamlReader body = r.child("body");
-  body.read("air_density_kgpm3", p.body.air_density_kgpm3);
-  body.read("linear_coeff_Nspm", p.body.linear_coeff_Nspm);
-  body.read("drag_area_m2", p.body.drag_area_m2);
-  body.finish();
-  YamlReader rotor = r.child("rotor");
-  rotor.read("drag_coeff", p.rotor.drag_coeff);
-  rotor.read("disc_radius_m", p.rotor.disc_radius_m);
-  rotor.finish();
-  spec.drag = p;
+  return types.size();
 }
 
 }  // namespace
 
-bool DisturbanceSpec::empty() const {
-  return constant.empty() && step.empty() && sine.empty() && fans.empty() && winds.empty() && !drag;
+std::size_t DisturbanceSpec::count(std::string_view type) const {
+  const std::size_t t = type_index(type);
+  std::size_t n = 0;
+  for (const Item& item : items) n += item.type == t;
+  return n;
+}
+
+const DisturbanceEntry& DisturbanceSpec::nth(std::string_view type, std::size_t index) const {
+  const std::size_t t = type_index(type);
+  for (const Item& item : items) {
+    if (item.type == t && index-- == 0) return *item.entry;
+  }
+  throw std::out_of_range("DisturbanceSpec: no " + std::string(type) + " entry " +
+                          std::to_string(index));
 }
 
 DisturbanceSpec read_disturbances(YamlReader& scenario) {
+  const std::vector<DisturbanceType>& types = disturbance_types();
+  std::vector<std::string> names;
+  for (const DisturbanceType& t : types) names.push_back(t.name);
   DisturbanceSpec spec;
+  bool air_flow = false;
   for (YamlReader& entry : scenario.children("disturbances")) {
     std::string type;
     entry.require("type", type);
-    if (type == "constant") {
-      read_constant(entry, spec);
-    } else if (type == "step") {
-      read_step(entry, spec);
-    } else if (type == "sine") {
-      read_sine(entry, spec);
-    } else if (type == "fan") {
-      read_fan(entry, spec);
-      entry.located([&] { spec.fans.back().validate(entry.key_path("fan")); });
-    } else if (type == "wind") {
-      read_wind(entry, spec);
-      entry.located([&] { spec.winds.back().validate(entry.key_path("wind")); });
-    } else if (type == "drag") {
-      read_drag(entry, spec);
-      entry.located([&] { spec.drag->validate(entry.key_path("drag")); });
-    } else {
-      const std::string suggestion =
-          nearest_key(type, {"constant", "step", "sine", "fan", "wind", "drag"});
-      entry.fail("type", "unknown disturbance type '" + type +
-                             "' (expected constant, step, sine, fan, wind or drag)" +
+    const std::size_t t = type_index(type);
+    if (t == types.size()) {
+      std::string listed;
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        listed += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+      }
+      const std::string suggestion = nearest_key(type, names);
+      entry.fail("type", "unknown disturbance type '" + type + "' (expected " + listed + ")" +
                              (suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?"));
     }
+    if (spec.count(type) >= types[t].max_entries) {
+      entry.fail("type", "only one " + type + " entry is allowed");
+    }
+    spec.items.push_back({t, types[t].read(entry)});
+    air_flow = air_flow || types[t].air_flow;
     entry.finish();
   }
-  if ((!spec.fans.empty() || !spec.winds.empty()) && !spec.drag) spec.drag = sim::AeroDragParams{};
+  if (air_flow && spec.count("drag") == 0) {
+    YAML::Node none(YAML::NodeType::Map);
+    YamlReader defaults(none, "<default drag>");
+    const std::size_t drag = type_index("drag");
+    spec.items.push_back({drag, types[drag].read(defaults)});
+  }
   return spec;
 }
 
 std::vector<std::unique_ptr<sim::Disturbance>> build_disturbances(const DisturbanceSpec& spec,
                                                                   unsigned long long run_seed) {
-  std::vector<std::unique_ptr<sim::Disturbance>> out;
-  for (const auto& p : spec.constant) out.push_back(std::make_unique<sim::ConstantWrench>(p));
-  for (const auto& p : spec.step) out.push_back(std::make_unique<sim::StepWrench>(p));
-  for (const auto& p : spec.sine) out.push_back(std::make_unique<sim::SinusoidalWrench>(p));
-  if (spec.drag) {
-    sim::CombinedAirFlow air;
-    for (std::size_t i = 0; i < spec.fans.size(); ++i) {
-      air.add(std::make_unique<sim::FanJet>(spec.fans[i], sim::make_stream(run_seed, "fan", i)));
+  RunDisturbances run;
+  run.run_seed = run_seed;
+  for (std::size_t t = 0; t < disturbance_types().size(); ++t) {
+    std::size_t index = 0;
+    for (const DisturbanceSpec::Item& item : spec.items) {
+      if (item.type == t) item.entry->add_to(run, index++);
     }
-    for (std::size_t i = 0; i < spec.winds.size(); ++i) {
-      air.add(std::make_unique<sim::Wind>(spec.winds[i], sim::make_stream(run_seed, "wind", i)));
-    }
-    out.push_back(std::make_unique<sim::AerodynamicDisturbance>(*spec.drag, std::move(air)));
   }
-  return out;
+  if (run.drag) {
+    run.wrenches.push_back(
+        std::make_unique<sim::AerodynamicDisturbance>(*run.drag, std::move(run.air)));
+  }
+  return std::move(run.wrenches);
 }
 
 }  // namespace aerowrench::experiment

@@ -15,6 +15,8 @@
 #include "experiment/runner.hpp"
 #include "experiment/scenario.hpp"
 #include "experiment/yaml_reader.hpp"
+#include "sim/disturbance_fan_jet.hpp"
+#include "sim/disturbance_wind.hpp"
 #include "support/temp_files.hpp"
 
 namespace aerowrench::experiment {
@@ -115,13 +117,10 @@ TEST_F(ScenarioDocs, ExampleParses) {
 
 TEST_F(ScenarioDocs, ExampleUsesEveryDisturbanceAndSegmentType) {
   const Scenario s = parse_scenario(example_, kExampleFile);
-  EXPECT_EQ(s.disturbances.constant.size(), 1u);
-  EXPECT_EQ(s.disturbances.step.size(), 1u);
-  EXPECT_EQ(s.disturbances.sine.size(), 1u);
-  EXPECT_EQ(s.disturbances.fans.size(), 1u);
-  ASSERT_EQ(s.disturbances.winds.size(), 1u);
-  EXPECT_TRUE(s.disturbances.winds[0].turbulence_enabled);
-  EXPECT_TRUE(s.disturbances.drag.has_value());
+  for (const DisturbanceType& type : disturbance_types()) {
+    EXPECT_EQ(s.disturbances.count(type.name), 1u) << type.name;
+  }
+  EXPECT_TRUE(s.disturbances.params<sim::WindParams>("wind", 0).turbulence_enabled);
   std::set<SegmentKind> kinds;
   for (const auto& segment : s.trajectory.segments()) kinds.insert(segment.kind);
   for (SegmentKind kind : {SegmentKind::take_off, SegmentKind::change_altitude,
@@ -248,8 +247,8 @@ trajectory:
 
   // Disturbance entries the example gives with default values (the fan's exit_centre_m and
   // the wind's mean velocity are its own choices).
-  ASSERT_EQ(documented.disturbances.fans.size(), 1u);
-  const sim::FanJetParams& fan = documented.disturbances.fans[0];
+  ASSERT_EQ(documented.disturbances.count("fan"), 1u);
+  const auto& fan = documented.disturbances.params<sim::FanJetParams>("fan", 0);
   const sim::FanJetParams fan_default;
   expect_near(fan.direction_W, fan_default.direction_W, "fan.direction");
   expect_near(fan.nozzle_radius_m, fan_default.nozzle_radius_m, "fan.nozzle_radius_m");
@@ -260,17 +259,17 @@ trajectory:
               "fan.turbulence_intensity");
   expect_near(fan.turbulence_time_constant_s, fan_default.turbulence_time_constant_s,
               "fan.turbulence_time_constant_s");
-  ASSERT_EQ(documented.disturbances.winds.size(), 1u);
-  const sim::DrydenParams& turbulence = documented.disturbances.winds[0].turbulence;
+  ASSERT_EQ(documented.disturbances.count("wind"), 1u);
+  const auto& wind = documented.disturbances.params<sim::WindParams>("wind", 0);
+  const sim::DrydenParams& turbulence = wind.turbulence;
   const sim::DrydenParams turbulence_default;
   expect_near(turbulence.sigma_mps, turbulence_default.sigma_mps, "wind.turbulence.sigma_mps");
   expect_near(turbulence.length_m, turbulence_default.length_m, "wind.turbulence.length_m");
   // airspeed_mps: documented default max(|mean_velocity_mps|, 0.1).
-  expect_near(turbulence.airspeed_mps,
-              std::max(documented.disturbances.winds[0].mean_velocity_W_mps.norm(), 0.1),
+  expect_near(turbulence.airspeed_mps, std::max(wind.mean_velocity_W_mps.norm(), 0.1),
               "wind.turbulence.airspeed_mps");
-  ASSERT_TRUE(documented.disturbances.drag.has_value());
-  const sim::AeroDragParams& drag = *documented.disturbances.drag;
+  ASSERT_EQ(documented.disturbances.count("drag"), 1u);
+  const auto& drag = documented.disturbances.params<sim::AeroDragParams>("drag", 0);
   const sim::AeroDragParams drag_default;
   EXPECT_EQ(drag.body_drag_enabled, drag_default.body_drag_enabled);
   EXPECT_EQ(drag.rotor_drag_enabled, drag_default.rotor_drag_enabled);
