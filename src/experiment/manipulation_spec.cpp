@@ -88,6 +88,7 @@ void read_manipulation(YamlReader& root, runtime::CoSimulationConfig& sim) {
   YamlReader grasp = root.child("grasp");
   grasp.read("object", sim.grasp_object);
   grasp.read("attach", sim.use_attachment);
+  grasp.read("slip_tolerance_m", sim.sequencer.slip_tolerance_m);
   grasp.finish();
   YamlReader seq = root.child("sequencer");
   seq.read("arm_kp_scale", sim.arm_kp_scale);

@@ -186,6 +186,7 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
     j["tasks"] = tasks;
     j["tasks_ok"] = outcome.status.tasks_ok;
     j["max_grasp_drift_m"] = outcome.status.max_grasp_drift_m;
+    j["grasp_slip_s"] = outcome.status.grasp_slip_s;
     j["object_final_position_m"] = vector_json(outcome.status.object_final_p_W_m);
   }
   if (!scenario.sim.faults.empty()) {

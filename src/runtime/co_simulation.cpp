@@ -276,6 +276,7 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
     status.tasks = plant.sequencer()->records();
     status.tasks_ok = plant.sequencer()->succeeded();
     status.max_grasp_drift_m = tasks->max_grasp_drift_m();
+    status.grasp_slip_s = tasks->slip_s();
   }
   if (sim::GraspMonitor* monitor = plant.monitor()) {
     status.object_final_p_W_m = plant.objects()->pose_W(monitor->object()).translation();

@@ -56,6 +56,9 @@ struct RunStatus {
   // from where it sat at the first grasped period, over the periods it was grasped [m]; and its
   // final position in W [m]. NaN without a grasp object / without a grasp.
   double max_grasp_drift_m = std::numeric_limits<double>::quiet_NaN();
+  // When that drift first exceeded the slip tolerance (SequencerConfig::slip_tolerance_m) [s];
+  // NaN if it never did.
+  double grasp_slip_s = std::numeric_limits<double>::quiet_NaN();
   Eigen::Vector3d object_final_p_W_m =
       Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   // Faults: one record per config fault (detected or not), and every detector event of the run

@@ -1,6 +1,7 @@
 #include "runtime/task_driver.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "control/angle_wrap.hpp"
 #include "sim/ground_contact.hpp"
@@ -48,7 +49,11 @@ void TaskDriver::step(double t_s) {
         grasp_offset_T_ = p_T;
         max_grasp_drift_m_ = 0.0;
       }
-      max_grasp_drift_m_ = std::max(max_grasp_drift_m_, (p_T - *grasp_offset_T_).norm());
+      obs.grasp_drift_m = (p_T - *grasp_offset_T_).norm();
+      max_grasp_drift_m_ = std::max(max_grasp_drift_m_, obs.grasp_drift_m);
+      if (obs.grasp_drift_m > config_.sequencer.slip_tolerance_m && std::isnan(slip_s_)) {
+        slip_s_ = t_s;
+      }
     }
   }
   obs.landed = t_s > 0 && !sim::links_touching_ground(plant_.world(), robot).empty();

@@ -30,6 +30,8 @@ class TaskDriver {
   // Largest distance of the grasped object from where it sat in the tool frame at the first
   // grasped period, over the grasped periods [m]; NaN before a grasp.
   double max_grasp_drift_m() const { return max_grasp_drift_m_; }
+  // When the drift first exceeded the sequencer's slip_tolerance_m [s]; NaN if it never did.
+  double slip_s() const { return slip_s_; }
 
  private:
   Plant& plant_;
@@ -40,6 +42,7 @@ class TaskDriver {
   std::optional<ReferenceWorld> last_reference_;
   std::optional<Eigen::Vector3d> grasp_offset_T_;
   double max_grasp_drift_m_ = std::numeric_limits<double>::quiet_NaN();
+  double slip_s_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace aerowrench::runtime

@@ -110,6 +110,8 @@ void SequencerConfig::validate(int arm_joints) const {
           joint_tolerance_rad, "a finite value > 0 [rad]");
   require(settle_s >= 0.0 && std::isfinite(settle_s), p, "settle_s", settle_s,
           "a finite value >= 0 [s]");
+  require(slip_tolerance_m > 0.0 && std::isfinite(slip_tolerance_m), p, "slip_tolerance_m",
+          slip_tolerance_m, "a finite value > 0 [m]");
   require(grasp_loss_s >= 0.0 && std::isfinite(grasp_loss_s), p, "grasp_loss_s", grasp_loss_s,
           "a finite value >= 0 [s]");
 }
@@ -240,6 +242,13 @@ bool TaskSequencer::evaluate(const TaskObservation& obs) {
   if (needs_grasp(task.kind) && t - last_grasped_s_ > config_.grasp_loss_s) {
     std::ostringstream out;
     out << "grasp lost at t = " << last_grasped_s_ << " s";
+    finish(TaskStatus::failed, t, out.str());
+    return true;
+  }
+  if (needs_grasp(task.kind) && obs.grasp_drift_m > config_.slip_tolerance_m) {
+    std::ostringstream out;
+    out << "the object slipped " << 100.0 * obs.grasp_drift_m << " cm in the gripper (tolerance "
+        << 100.0 * config_.slip_tolerance_m << " cm) at t = " << t << " s";
     finish(TaskStatus::failed, t, out.str());
     return true;
   }

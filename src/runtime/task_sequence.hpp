@@ -12,9 +12,9 @@
 //             yaw tolerance of the yaw goal (a go_to that turns ends after the turn, so that a
 //             reach after it is planned for the vehicle's final heading).
 //   go_to     vehicle goal `position` (world) [and yaw]; ok as take_off.
-//   carry     as go_to, but fails when the grasp is lost (longer than grasp_loss_s).
+//   carry     as go_to, but fails when the grasp is lost (longer than grasp_loss_s) or slips.
 //   lift      vehicle goal = the current goal + (0, 0, position.z); ok as take_off; fails when the
-//             grasp is lost.
+//             grasp is lost or slips.
 //   reach     tool goal `position` in `frame` (vehicle base B, or world W converted with the
 //             vehicle pose at the start); arm joint targets follow a quintic joint trajectory
 //             (joint_trajectory.hpp) to the inverse-kinematics solution (ArmKinematics, any
@@ -22,7 +22,10 @@
 //             and the tool point (X_WB · FK(q)) is within tolerance_m of the goal. A world goal
 //             missed at the trajectory's end (the vehicle drifted) is re-solved from the current
 //             pose. Fails at once when the goal is unreachable (reason from the IK).
-//   place     as reach, but fails when the grasp is lost.
+//   place     as reach, but fails when the grasp is lost or slips.
+// A grasp slips when the object has moved more than slip_tolerance_m in the gripper since it was
+// first grasped (TaskObservation::grasp_drift_m): a friction grasp that lets the object slide is
+// a failed carry, not a success with a moved object.
 //   grasp     gripper closes (finger target closed_m, force limit grip_force_N); ok when the
 //             grasp has been reported continuously for settle_s; then an attachment request.
 //   release   gripper opens (finger target open_m), a request to remove an attachment; ok when
@@ -97,6 +100,7 @@ struct SequencerConfig {
   double joint_tolerance_rad = 0.02;  // retract [rad], > 0
   double settle_s = 0.2;              // grasp/release must hold this long [s], >= 0
   double grasp_loss_s = 0.1;          // a grasp gap shorter than this is not a loss [s], >= 0
+  double slip_tolerance_m = 0.01;     // object drift in the gripper that fails a task [m], > 0
   bool stop_on_failure = true;
 
   void validate(int arm_joints) const;  // throws std::invalid_argument
@@ -106,8 +110,11 @@ struct TaskObservation {
   double t_s = 0.0;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // vehicle base pose
   Eigen::Vector3d v_WB_mps = Eigen::Vector3d::Zero();      // vehicle velocity
-  Eigen::VectorXd q_arm;        // arm chain joint positions (ArmKinematics order)
-  bool grasped = false;         // GraspStatus::grasped
+  Eigen::VectorXd q_arm;  // arm chain joint positions (ArmKinematics order)
+  bool grasped = false;   // GraspStatus::grasped
+  // Distance of the object from where it sat in the gripper (tool frame) when first grasped [m];
+  // NaN while not grasped.
+  double grasp_drift_m = std::numeric_limits<double>::quiet_NaN();
   bool object_contact = false;  // GraspStatus::any_contact
   bool landed = false;          // e.g. feet touching the ground
 };

@@ -271,6 +271,34 @@ TEST(TaskSequencer, LosingTheBoxFailsTheCarry) {
   }
 }
 
+// A box that slides in the gripper (2 cm/s from 0.5 s into the carry) fails the carry once it has
+// moved the slip tolerance (1 cm): 0.5 s later, with the distance in the message.
+TEST(TaskSequencer, ASlippingBoxFailsTheCarry) {
+  const std::vector<TaskSpec> tasks = {
+      task(TaskKind::take_off, {0, 0, 1.0}), task(TaskKind::go_to, {0.9, 0.0, 0.75}),
+      task(TaskKind::reach, {1.0, 0.0, 0.52}), task(TaskKind::grasp),
+      task(TaskKind::carry, {-0.5, 0.4, 0.95})};
+  TaskSequencer dry(tasks, arm(), config());
+  FakePlant p;
+  run(dry, p, 60.0);
+  ASSERT_TRUE(dry.succeeded());
+  const double slip_from = dry.records()[4].start_s + 0.5;
+  const double slip_mps = 0.02;
+
+  TaskSequencer seq(tasks, arm(), config());
+  FakePlant plant;
+  while (plant.t < 60.0 && !seq.finished()) {
+    TaskObservation obs = plant.observe();
+    if (obs.grasped) obs.grasp_drift_m = slip_mps * std::max(0.0, plant.t - slip_from);
+    plant.apply(seq.step(obs));
+  }
+  const TaskRecord& carry = seq.records()[4];
+  EXPECT_EQ(carry.status, TaskStatus::failed);
+  EXPECT_NE(carry.message.find("slipped"), std::string::npos) << carry.message;
+  EXPECT_NEAR(carry.end_s, slip_from + config().slip_tolerance_m / slip_mps, 2 * kPeriod);
+  EXPECT_FALSE(seq.succeeded());
+}
+
 // Reach needs no closed-form arm: yaw + three pitch joints (test/sim/data/ik_yaw_3pitch.urdf)
 // reach a vehicle-frame goal through the numeric inverse kinematics, the servos following their
 // targets one period late.
