@@ -1,6 +1,8 @@
-# One GoogleTest executable per layer; test/<layer>/<name>_test.cpp tests src/<layer>/<name>.cpp.
+# One GoogleTest executable per layer; test/<layer>/<name>_test.cpp tests src/<layer>/<name>.cpp,
+# and test/<layer>/<folder>/<name>_test.cpp src/<layer>/<folder>/<name>.cpp.
 function(aerowrench_add_layer_tests layer)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*/*_test.cpp)
   if(NOT sources)
     return()
   endif()

@@ -1,5 +1,7 @@
 # The physical world: URDF -> btMultiBody, rotors, servos. Knows nothing of the controller.
-file(GLOB AEROWRENCH_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# bullet/: the subclasses of Bullet's multibody solver and world (bullet/README.md).
+file(GLOB AEROWRENCH_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/bullet/*.cpp)
 if(AEROWRENCH_SIM_SOURCES)
   add_library(aerowrench_sim STATIC ${AEROWRENCH_SIM_SOURCES})
 else()

@@ -24,8 +24,8 @@
 // Settings, against Bullet's defaults: damping 0 (Bullet 0), sleeping below
 // WorldSettings::sleep_speed_mps and sleep_angular_speed_radps for 2 s (Bullet 0.8 m/s and
 // 1 rad/s; a finger or another moving body touching a sleeping object wakes it in the step of
-// contact, contact_island_world.hpp), friction anchors (WorldSettings::friction_anchors; Bullet
-// off: static friction creeps), friction from the spec (Bullet 0.5; default WorldSettings::
+// contact, sim/bullet/contact_island_world.hpp), friction anchors (WorldSettings::friction_anchors;
+// Bullet off: static friction creeps), friction from the spec (Bullet 0.5; default WorldSettings::
 // contact_friction, combined by product with the other side), rolling and spinning friction 0
 // unless given, restitution 0 unless given, collision margin WorldSettings::collision_margin_m
 // (Bullet 0.04 m), continuous collision detection optional (for small fast objects: motion

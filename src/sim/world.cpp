@@ -17,9 +17,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/bullet/contact_island_world.hpp"
+#include "sim/bullet/contact_row_solver.hpp"
 #include "sim/bullet_conversions.hpp"
-#include "sim/contact_island_world.hpp"
-#include "sim/contact_row_solver.hpp"
 
 namespace aerowrench::sim {
 namespace {

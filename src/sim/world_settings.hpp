@@ -21,7 +21,8 @@
 //    sleep_angular_speed_radps): one that has moved slower than both for 2 s (Bullet's
 //    gDeactivationTime, left as it is) stops and is no longer solved until something touches
 //    it. Islands join bodies in contact, not bodies that are merely near
-//    (contact_island_world.hpp), so a box resting on a table under the hovering arm sleeps.
+//    (sim/bullet/contact_island_world.hpp), so a box resting on a table under the hovering arm
+//    sleeps.
 //  - Joint damping/friction: Bullet stores URDF <dynamics> but never applies it; Robot applies
 //    it as joint torques (robot.hpp).
 //  - Gyroscopic term: on (Bullet's default, kept): without it angular momentum drifts ~30%.

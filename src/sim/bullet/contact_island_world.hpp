@@ -14,10 +14,10 @@
 // or through a multibody's joints (btMultiBodyDynamicsWorld adds those unions itself).
 //
 // A contact manifold without points has no rows to solve, so solving is unchanged: every row
-// Bullet solves lies within one island either way. Only sleeping changes: test/sim/
-// contact_island_world_test.cpp.
+// Bullet solves lies within one island either way. Only sleeping changes:
+// test/sim/bullet/contact_island_world_test.cpp.
 
-#include "sim/discrete_multibody_world.hpp"
+#include "sim/bullet/discrete_multibody_world.hpp"
 
 namespace aerowrench::sim {
 

@@ -9,8 +9,8 @@
 // btCollisionWorld::updateSingleAabb are for rigid bodies only), and the steps here are
 // discrete: stepSimulation with maxSubSteps = 0 and Bullet's default DISPATCH_DISCRETE. The
 // rigid bodies' own prediction (their damping, their CCD transforms) still runs. Every step is
-// that of btMultiBodyDynamicsWorld bit for bit (test/sim/discrete_multibody_world_test.cpp); the
-// prediction was 3 % of the instructions of a pick_and_place run.
+// that of btMultiBodyDynamicsWorld bit for bit (test/sim/bullet/discrete_multibody_world_test.cpp);
+// the prediction was 3 % of the instructions of a pick_and_place run.
 
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 

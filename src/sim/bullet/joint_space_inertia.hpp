@@ -13,7 +13,7 @@
 //   M = Σ_bodies ( m Jᵥᵀ Jᵥ + J_ωᵀ I_W J_ω ),
 // Jᵥ, J_ω the body's velocity Jacobians at its centre of mass, I_W its inertia in world axes.
 // Bullet's articulated-body pass (btMultiBody::calcAccelerationDeltasMultiDof) applies the same
-// M⁻¹ without forming M; test/sim/joint_space_inertia_test.cpp compares the two, and the
+// M⁻¹ without forming M; test/sim/bullet/joint_space_inertia_test.cpp compares the two, and the
 // Jacobians with btMultiBody::fillContactJacobianMultiDof.
 //
 // A fixed base has no velocity: its six coordinates get no response and M is the joints' block.

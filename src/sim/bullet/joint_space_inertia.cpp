@@ -1,4 +1,4 @@
-#include "sim/joint_space_inertia.hpp"
+#include "sim/bullet/joint_space_inertia.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -24,7 +24,7 @@
 // atan2, sin and cos (contact_row_iterations.cpp). Where spinning or rolling friction rows
 // exist, or the implicit friction cone is off, Bullet's own sweep runs.
 //
-// Tests (test/sim/contact_row_solver_test.cpp): with Bullet's per-row Jacobian and response
+// Tests (test/sim/bullet/contact_row_solver_test.cpp): with Bullet's per-row Jacobian and response
 // (shared_inverse_mass = false) and Bullet's sweep, every row field and every step equals
 // Bullet's solver bit for bit; this sweep, and the shared M, agree with Bullet's to rounding.
 
@@ -32,7 +32,7 @@
 
 #include <vector>
 
-#include "sim/joint_space_inertia.hpp"
+#include "sim/bullet/joint_space_inertia.hpp"
 
 class btManifoldPoint;
 class btMultiBody;

@@ -9,14 +9,14 @@
 //    side, limits) agrees with Bullet's to rounding, and so does the motion;
 //  - manifolds it does not take over (rolling friction) are Bullet's, bit for bit.
 
-#include "sim/contact_row_solver.hpp"
+#include "sim/bullet/contact_row_solver.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "sim/falling_scene.hpp"
+#include "sim/bullet/falling_scene.hpp"
 
 namespace aerowrench::sim {
 namespace {

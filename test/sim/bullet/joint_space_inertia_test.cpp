@@ -4,7 +4,7 @@
 // merged or kept), the Jacobians of random contacts on every link equal Bullet's to 1e-12 and
 // the responses to random generalized impulses Bullet's to 1e-9 (relative).
 
-#include "sim/joint_space_inertia.hpp"
+#include "sim/bullet/joint_space_inertia.hpp"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <gtest/gtest.h>

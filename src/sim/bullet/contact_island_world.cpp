@@ -1,4 +1,4 @@
-#include "sim/contact_island_world.hpp"
+#include "sim/bullet/contact_island_world.hpp"
 
 #include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
 #include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>

@@ -4,13 +4,13 @@
 // onto the multibody — has the same state after every step, bit for bit, through contacts of the
 // multibody with the slab and with the box.
 
-#include "sim/discrete_multibody_world.hpp"
+#include "sim/bullet/discrete_multibody_world.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "sim/falling_scene.hpp"
+#include "sim/bullet/falling_scene.hpp"
 
 namespace aerowrench::sim {
 namespace {

@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include "sim/contact_row_solver.hpp"
+#include "sim/bullet/contact_row_solver.hpp"
 
 namespace aerowrench::sim {
 namespace {

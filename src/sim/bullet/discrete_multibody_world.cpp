@@ -1,4 +1,4 @@
-#include "sim/discrete_multibody_world.hpp"
+#include "sim/bullet/discrete_multibody_world.hpp"
 
 namespace aerowrench::sim {
 

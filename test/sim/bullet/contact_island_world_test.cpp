@@ -4,7 +4,7 @@
 // never-sleeping vehicle keeps the box awake); a box dropped on a sleeping one wakes it and the
 // stack comes to rest where it does with sleeping off; zero thresholds mean never.
 
-#include "sim/contact_island_world.hpp"
+#include "sim/bullet/contact_island_world.hpp"
 
 #include <BulletCollision/BroadphaseCollision/btOverlappingPairCache.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>

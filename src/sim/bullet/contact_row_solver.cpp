@@ -1,4 +1,4 @@
-#include "sim/contact_row_solver.hpp"
+#include "sim/bullet/contact_row_solver.hpp"
 
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletCollision/NarrowPhaseCollision/btManifoldPoint.h>
