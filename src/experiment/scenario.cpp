@@ -157,6 +157,7 @@ void read_world(YamlReader r, sim::WorldSettings& w) {
   r.read("linear_damping", w.linear_damping);
   r.read("angular_damping", w.angular_damping);
   r.read("friction_anchors", w.friction_anchors);
+  r.read("contact_solver", w.contact_solver);
   r.read("sleep_speed_mps", w.sleep_speed_mps);
   r.read("sleep_angular_speed_radps", w.sleep_angular_speed_radps);
   r.finish();

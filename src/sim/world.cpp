@@ -136,10 +136,18 @@ World::World(const WorldSettings& settings) : settings_(settings) {
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   pair_filter_ = std::make_unique<PairFilter>();
   broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(pair_filter_.get());
-  // Bullet's solver, with a multibody's contact rows set up against one M⁻¹ per step.
-  solver_ = std::make_unique<ContactRowSolver>();
-  dynamics_world_ = std::make_unique<ContactIslandWorld>(
-      dispatcher_.get(), broadphase_.get(), solver_.get(), collision_configuration_.get());
+  if (settings_.contact_solver == "bullet") {
+    // Stock Bullet: its solver, its islands, its prediction of link transforms.
+    solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+    dynamics_world_ = std::make_unique<btMultiBodyDynamicsWorld>(
+        dispatcher_.get(), broadphase_.get(), solver_.get(), collision_configuration_.get());
+  } else {
+    // Bullet's solver, with a multibody's contact rows set up against one M⁻¹ per step, in a
+    // world whose islands join bodies in contact (src/sim/bullet/).
+    solver_ = std::make_unique<ContactRowSolver>();
+    dynamics_world_ = std::make_unique<ContactIslandWorld>(
+        dispatcher_.get(), broadphase_.get(), solver_.get(), collision_configuration_.get());
+  }
   dynamics_world_->setGravity(to_bullet(settings_.gravity_W));
   // Broadphase boxes of active objects only: static fixtures and the ground cannot move
   // (SceneObjects refuses to), and a sleeping object is not integrated; a robot never sleeps.

@@ -1,6 +1,7 @@
 #pragma once
-// The simulated world: a Bullet btMultiBodyDynamicsWorld (double precision), an optional ground
-// plane z = 0, and the robots in it. One World per run: Bullet's caches make a reused world
+// The simulated world: a Bullet btMultiBodyDynamicsWorld (double precision; stock Bullet's or
+// src/sim/bullet/'s, by WorldSettings::contact_solver), an optional ground plane z = 0, and the
+// robots in it. One World per run: Bullet's caches make a reused world
 // non-deterministic, a fresh one is bitwise repeatable.
 //
 // Stepping: World::step(dt) applies each robot's joint damping/friction torques, then runs

@@ -14,6 +14,11 @@ namespace {
   throw std::invalid_argument(out.str());
 }
 
+[[noreturn]] void reject(const std::string& field, const std::string& value,
+                         const std::string& expected) {
+  throw std::invalid_argument("world." + field + " = '" + value + "': expected " + expected);
+}
+
 }  // namespace
 
 void WorldSettings::validate() const {
@@ -46,6 +51,9 @@ void WorldSettings::validate() const {
   }
   if (!(collision_margin_m > 0.0 && collision_margin_m <= 0.1)) {
     reject("collision_margin_m", collision_margin_m, "a value in (0, 0.1] m");
+  }
+  if (contact_solver != "project" && contact_solver != "bullet") {
+    reject("contact_solver", contact_solver, "project or bullet");
   }
 }
 

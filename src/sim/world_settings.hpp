@@ -22,10 +22,11 @@
 //    gDeactivationTime, left as it is) stops and is no longer solved until something touches
 //    it. Islands join bodies in contact, not bodies that are merely near
 //    (sim/bullet/contact_island_world.hpp), so a box resting on a table under the hovering arm
-//    sleeps.
+//    sleeps; with contact_solver "bullet", Bullet's own islands, under which it does not.
 //  - Joint damping/friction: Bullet stores URDF <dynamics> but never applies it; Robot applies
 //    it as joint torques (robot.hpp).
 //  - Gyroscopic term: on (Bullet's default, kept): without it angular momentum drifts ~30%.
+//  - Solver and world: Bullet's, or subclasses of them (contact_solver; src/sim/bullet/README.md).
 //  - Solver: 10 → 50 iterations of the sequential-impulse solver, for contacts and joint limits
 //    (grasping and resting contacts need more than 10); SOLVER_USE_2_FRICTION_DIRECTIONS is
 //    ORed into the world's solver mode (the mode is only ever ORed into, never assigned: the
@@ -43,6 +44,7 @@
 //    non-deterministic).
 
 #include <Eigen/Core>
+#include <string>
 
 namespace aerowrench::sim {
 
@@ -83,6 +85,14 @@ struct WorldSettings {
   // solver iterations and 3 slip 3.2–3.6 cm at 20; with anchors none moves more than 4.4 mm at 5
   // to 50 (with little margin: docs/scenario.md, solver_iterations).
   bool friction_anchors = true;
+  // The constraint solver and the dynamics world (src/sim/bullet/README.md):
+  //  "project": src/sim/bullet/'s subclasses of Bullet's (written against Bullet 3.24): a
+  //    multibody's contact rows set up against one M⁻¹ per step, no per-step prediction of link
+  //    transforms, islands that join bodies in contact;
+  //  "bullet": stock btMultiBodyConstraintSolver and btMultiBodyDynamicsWorld. The same physics
+  //    to rounding; sleeping by Bullet's own islands, which join bodies whose broadphase boxes
+  //    overlap, so a free object at rest near a robot (which never sleeps) stays awake.
+  std::string contact_solver = "project";
 
   // Throws std::invalid_argument naming the field, its value and the allowed range, e.g.
   // "world.solver_iterations = 0: expected >= 1".

@@ -213,6 +213,7 @@ trajectory:
   EXPECT_EQ(vw.ground_plane, dw.ground_plane);
   expect_near(vw.linear_damping, dw.linear_damping, "world.linear_damping");
   expect_near(vw.angular_damping, dw.angular_damping, "world.angular_damping");
+  EXPECT_EQ(vw.contact_solver, dw.contact_solver);
 
   const auto& vl = documented.sim.failure;
   const auto& dl = defaults.sim.failure;

@@ -1,11 +1,12 @@
 // Tests of the world: the ground plane still catches what falls on it although pairs with it are
 // skipped while a collider's box clears it (world.cpp near callback), contacts go away when the
-// body lifts off, and settings are validated.
+// body lifts off, settings are validated, and world.contact_solver picks the Bullet classes.
 
 #include "sim/world.hpp"
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 #include "sim/ground_contact.hpp"
@@ -92,9 +94,34 @@ TEST(World, RejectsBadSettingsAndSteps) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("sleep_speed_mps = -0.01"), std::string::npos) << e.what();
   }
+  settings = WorldSettings{};
+  settings.contact_solver = "Bullet";
+  try {
+    World{settings};
+    ADD_FAILURE() << "contact_solver 'Bullet' was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("contact_solver = 'Bullet': expected project or bullet"),
+              std::string::npos)
+        << e.what();
+  }
   World world;
   EXPECT_THROW(world.step(0.0), std::invalid_argument);
   EXPECT_THROW(world.step(-1e-3), std::invalid_argument);
+}
+
+// "bullet": stock Bullet's solver and world, not subclasses; "project" (the default): not stock.
+TEST(World, ContactSolverPicksStockOrProjectClasses) {
+  WorldSettings settings;
+  settings.contact_solver = "bullet";
+  World stock(settings);
+  EXPECT_EQ(typeid(stock.bullet_world()), typeid(btMultiBodyDynamicsWorld));
+  EXPECT_EQ(typeid(*stock.bullet_world().getConstraintSolver()),
+            typeid(btMultiBodyConstraintSolver));
+  World project;
+  EXPECT_EQ(project.settings().contact_solver, "project");
+  EXPECT_NE(typeid(project.bullet_world()), typeid(btMultiBodyDynamicsWorld));
+  EXPECT_NE(typeid(*project.bullet_world().getConstraintSolver()),
+            typeid(btMultiBodyConstraintSolver));
 }
 
 }  // namespace
