@@ -9,6 +9,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(AEROWRENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AEROWRENCH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(AEROWRENCH_BUILD_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
+# src/sim/bullet/ subclasses Bullet 3.24's multibody solver and world (world.contact_solver:
+# project). OFF leaves it and its tests out: stock Bullet classes only (world.contact_solver:
+# bullet), the way to build against another Bullet version (src/sim/bullet/README.md).
+option(AEROWRENCH_BULLET_EXTENSIONS "Build src/sim/bullet/ (needs Bullet 3.24)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)

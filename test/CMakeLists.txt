@@ -3,6 +3,9 @@
 function(aerowrench_add_layer_tests layer)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*/*_test.cpp)
+  if(NOT AEROWRENCH_BULLET_EXTENSIONS)
+    list(FILTER sources EXCLUDE REGEX "/sim/bullet/")  # the tests of src/sim/bullet/
+  endif()
   if(NOT sources)
     return()
   endif()

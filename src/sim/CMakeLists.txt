@@ -1,7 +1,18 @@
 # The physical world: URDF -> btMultiBody, rotors, servos. Knows nothing of the controller.
-# bullet/: the subclasses of Bullet's multibody solver and world (bullet/README.md).
-file(GLOB AEROWRENCH_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/bullet/*.cpp)
+file(GLOB AEROWRENCH_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# bullet/: the subclasses of Bullet 3.24's multibody solver and world (bullet/README.md); without
+# them World builds stock Bullet's only. The two files that choose see AEROWRENCH_BULLET_EXTENSIONS.
+if(AEROWRENCH_BULLET_EXTENSIONS)
+  file(GLOB AEROWRENCH_SIM_BULLET_SOURCES CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/bullet/*.cpp)
+  list(APPEND AEROWRENCH_SIM_SOURCES ${AEROWRENCH_SIM_BULLET_SOURCES})
+  set(AEROWRENCH_BULLET_EXTENSIONS_VALUE 1)
+else()
+  set(AEROWRENCH_BULLET_EXTENSIONS_VALUE 0)
+endif()
+set_source_files_properties(
+  world.cpp world_settings.cpp
+  PROPERTIES COMPILE_DEFINITIONS AEROWRENCH_BULLET_EXTENSIONS=${AEROWRENCH_BULLET_EXTENSIONS_VALUE})
 if(AEROWRENCH_SIM_SOURCES)
   add_library(aerowrench_sim STATIC ${AEROWRENCH_SIM_SOURCES})
 else()

@@ -17,9 +17,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/bullet_conversions.hpp"
+#if AEROWRENCH_BULLET_EXTENSIONS
 #include "sim/bullet/contact_island_world.hpp"
 #include "sim/bullet/contact_row_solver.hpp"
-#include "sim/bullet_conversions.hpp"
+#endif
 
 namespace aerowrench::sim {
 namespace {
@@ -136,16 +138,20 @@ World::World(const WorldSettings& settings) : settings_(settings) {
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   pair_filter_ = std::make_unique<PairFilter>();
   broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(pair_filter_.get());
-  if (settings_.contact_solver == "bullet") {
-    // Stock Bullet: its solver, its islands, its prediction of link transforms.
-    solver_ = std::make_unique<btMultiBodyConstraintSolver>();
-    dynamics_world_ = std::make_unique<btMultiBodyDynamicsWorld>(
-        dispatcher_.get(), broadphase_.get(), solver_.get(), collision_configuration_.get());
-  } else {
+#if AEROWRENCH_BULLET_EXTENSIONS
+  if (settings_.contact_solver == "project") {
     // Bullet's solver, with a multibody's contact rows set up against one M⁻¹ per step, in a
     // world whose islands join bodies in contact (src/sim/bullet/).
     solver_ = std::make_unique<ContactRowSolver>();
     dynamics_world_ = std::make_unique<ContactIslandWorld>(
+        dispatcher_.get(), broadphase_.get(), solver_.get(), collision_configuration_.get());
+  }
+#endif
+  if (!dynamics_world_) {
+    // "bullet" (the only solver validate() accepts without src/sim/bullet/): stock Bullet, its
+    // solver, its islands, its prediction of link transforms.
+    solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+    dynamics_world_ = std::make_unique<btMultiBodyDynamicsWorld>(
         dispatcher_.get(), broadphase_.get(), solver_.get(), collision_configuration_.get());
   }
   dynamics_world_->setGravity(to_bullet(settings_.gravity_W));

@@ -21,6 +21,8 @@ namespace {
 
 }  // namespace
 
+bool project_contact_solver_built() { return AEROWRENCH_BULLET_EXTENSIONS != 0; }
+
 void WorldSettings::validate() const {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(gravity_W[i])) {
@@ -51,6 +53,10 @@ void WorldSettings::validate() const {
   }
   if (!(collision_margin_m > 0.0 && collision_margin_m <= 0.1)) {
     reject("collision_margin_m", collision_margin_m, "a value in (0, 0.1] m");
+  }
+  if (!project_contact_solver_built() && contact_solver == "project") {
+    reject("contact_solver", contact_solver,
+           "bullet: this build has no src/sim/bullet/ (AEROWRENCH_BULLET_EXTENSIONS=OFF)");
   }
   if (contact_solver != "project" && contact_solver != "bullet") {
     reject("contact_solver", contact_solver, "project or bullet");

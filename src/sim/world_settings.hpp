@@ -48,6 +48,10 @@
 
 namespace aerowrench::sim {
 
+// Whether this build has src/sim/bullet/ (CMake option AEROWRENCH_BULLET_EXTENSIONS, on by
+// default), and with it WorldSettings::contact_solver "project".
+bool project_contact_solver_built();
+
 struct WorldSettings {
   // Gravity in the world frame W (z up) [m/s²]. Standard gravity by default.
   Eigen::Vector3d gravity_W = Eigen::Vector3d(0.0, 0.0, -9.80665);
@@ -92,7 +96,8 @@ struct WorldSettings {
   //  "bullet": stock btMultiBodyConstraintSolver and btMultiBodyDynamicsWorld. The same physics
   //    to rounding; sleeping by Bullet's own islands, which join bodies whose broadphase boxes
   //    overlap, so a free object at rest near a robot (which never sleeps) stays awake.
-  std::string contact_solver = "project";
+  // "project" by default; "bullet", the only one, in a build without src/sim/bullet/.
+  std::string contact_solver = project_contact_solver_built() ? "project" : "bullet";
 
   // Throws std::invalid_argument naming the field, its value and the allowed range, e.g.
   // "world.solver_iterations = 0: expected >= 1".

@@ -117,6 +117,12 @@ TEST(World, ContactSolverPicksStockOrProjectClasses) {
   EXPECT_EQ(typeid(stock.bullet_world()), typeid(btMultiBodyDynamicsWorld));
   EXPECT_EQ(typeid(*stock.bullet_world().getConstraintSolver()),
             typeid(btMultiBodyConstraintSolver));
+  if (!project_contact_solver_built()) {
+    EXPECT_EQ(WorldSettings{}.contact_solver, "bullet");
+    settings.contact_solver = "project";
+    EXPECT_THROW(World{settings}, std::invalid_argument);
+    GTEST_SKIP() << "built without src/sim/bullet/ (AEROWRENCH_BULLET_EXTENSIONS=OFF)";
+  }
   World project;
   EXPECT_EQ(project.settings().contact_solver, "project");
   EXPECT_NE(typeid(project.bullet_world()), typeid(btMultiBodyDynamicsWorld));

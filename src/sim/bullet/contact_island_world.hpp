@@ -17,6 +17,7 @@
 // Bullet solves lies within one island either way. Only sleeping changes:
 // test/sim/bullet/contact_island_world_test.cpp.
 
+#include "sim/bullet/bullet_version.hpp"
 #include "sim/bullet/discrete_multibody_world.hpp"
 
 namespace aerowrench::sim {

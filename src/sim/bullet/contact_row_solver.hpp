@@ -32,6 +32,7 @@
 
 #include <vector>
 
+#include "sim/bullet/bullet_version.hpp"
 #include "sim/bullet/joint_space_inertia.hpp"
 
 class btManifoldPoint;

@@ -14,6 +14,8 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
+#include "sim/bullet/bullet_version.hpp"
+
 namespace aerowrench::sim {
 
 class DiscreteMultiBodyWorld : public btMultiBodyDynamicsWorld {

@@ -22,6 +22,8 @@
 
 #include <vector>
 
+#include "sim/bullet/bullet_version.hpp"
+
 namespace aerowrench::sim {
 
 class JointSpaceInertia {
