@@ -5,8 +5,8 @@
 // within 3 cm of the place goal, and the change of mean f̂_z from `before_grasp` to `loaded`
 // −m g within 10 %. The two runs agree to a tolerance, not bit for bit: the shared M⁻¹ and the
 // friction cone's quotient differ from Bullet's arithmetic in rounding, and under Bullet's
-// islands the box does not sleep on the table. Measured: the final positions differ by 0.9 mm,
-// drift 0.9 mm (project) and 0.3 mm (bullet), place error 2.3 and 2.2 cm.
+// islands the box does not sleep on the table. Measured: the final positions differ by 1.6 mm,
+// drift 0.3 mm with both, place error 2.2 cm with both, f̂_z change −1.971 N with both.
 
 #include <gtest/gtest.h>
 

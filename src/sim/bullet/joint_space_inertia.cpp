@@ -1,5 +1,6 @@
 #include "sim/bullet/joint_space_inertia.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
@@ -41,7 +42,7 @@ bool JointSpaceInertia::update(const btMultiBody& body) {
     }
   }
 
-  mass_matrix_.assign(coordinates_ * coordinates_, 0.0);
+  mass_matrix_.setZero(coordinates_, coordinates_);
   column_index_.resize(coordinates_);
   column_angular_.resize(coordinates_);
   column_linear_.resize(coordinates_);
@@ -54,57 +55,33 @@ bool JointSpaceInertia::update(const btMultiBody& body) {
   return factorize();
 }
 
-// M = L Lᵀ over the coordinates that move (all but a fixed base's six), by Cholesky's rows.
+// M = L Lᵀ over the coordinates that move (all but a fixed base's six), by Eigen's LLT in place
+// (L overwrites M's lower triangle), then M⁻¹ by solving M X = I; a fixed base's rows and
+// columns of M⁻¹ stay zero.
 bool JointSpaceInertia::factorize() {
-  const int n = coordinates_;
-  const int first = fixed_base_ ? 6 : 0;
-  cholesky_factor_.assign(n * n, 0.0);
-  for (int j = first; j < n; ++j) {
-    double diagonal = mass_matrix_[j * n + j];
-    for (int k = first; k < j; ++k)
-      diagonal -= cholesky_factor_[j * n + k] * cholesky_factor_[j * n + k];
-    if (!(diagonal > 0.0)) return false;
-    const double l_jj = std::sqrt(diagonal);
-    cholesky_factor_[j * n + j] = l_jj;
-    for (int i = j + 1; i < n; ++i) {
-      double value = mass_matrix_[j * n + i];  // M(i, j) from the upper triangle
-      for (int k = first; k < j; ++k)
-        value -= cholesky_factor_[i * n + k] * cholesky_factor_[j * n + k];
-      cholesky_factor_[i * n + j] = value / l_jj;
-    }
+  const int moving = coordinates_ - (fixed_base_ ? 6 : 0);
+  inverse_mass_.setZero(coordinates_, coordinates_);
+  if (moving == 0) return true;  // a fixed base without joints
+  Eigen::Ref<Eigen::MatrixXd> moving_block = mass_matrix_.bottomRightCorner(moving, moving);
+  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(moving_block);
+  // LLT stops at a pivot <= 0, not at a NaN one; a NaN pivot makes every later one NaN.
+  if (llt.info() != Eigen::Success || !std::isfinite(moving_block(moving - 1, moving - 1))) {
+    return false;
   }
-  // L⁻¹ (lower triangular) by forward substitution, then M⁻¹ = L⁻ᵀ L⁻¹; a fixed base's rows and
-  // columns stay zero.
-  inverse_factor_.assign(n * n, 0.0);
-  for (int j = first; j < n; ++j) {
-    inverse_factor_[j * n + j] = 1.0 / cholesky_factor_[j * n + j];
-    for (int i = j + 1; i < n; ++i) {
-      double value = 0.0;
-      for (int k = j; k < i; ++k) value -= cholesky_factor_[i * n + k] * inverse_factor_[k * n + j];
-      inverse_factor_[i * n + j] = value / cholesky_factor_[i * n + i];
-    }
-  }
-  inverse_mass_.assign(n * n, 0.0);
-  for (int i = first; i < n; ++i) {
-    for (int j = first; j <= i; ++j) {
-      double value = 0.0;
-      for (int k = i; k < n; ++k) value += inverse_factor_[k * n + i] * inverse_factor_[k * n + j];
-      inverse_mass_[i * n + j] = value;
-      inverse_mass_[j * n + i] = value;
-    }
-  }
+  auto inverse_moving = inverse_mass_.bottomRightCorner(moving, moving);
+  inverse_moving.setIdentity();
+  llt.solveInPlace(inverse_moving);
   return true;
 }
 
 void JointSpaceInertia::add_body(int first_link, double mass_kg,
                                  const btVector3& principal_inertia_kgm2,
                                  const btMatrix3x3& world_to_body, const btVector3& com_W) {
-  // M += m Jᵥᵀ Jᵥ + J_ωᵀ I_W J_ω over the upper triangle; I_W = R diag(I) Rᵀ, R body to world.
+  // M += m Jᵥᵀ Jᵥ + J_ωᵀ I_W J_ω over the lower triangle; I_W = R diag(I) Rᵀ, R body to world.
   const btMatrix3x3 body_to_world = world_to_body.transpose();
   const btMatrix3x3 inertia_W =
       body_to_world.scaled(principal_inertia_kgm2) * body_to_world.transpose();
-  const int n = coordinates_;
-  double* M = mass_matrix_.data();
+  Eigen::MatrixXd& M = mass_matrix_;
 
   // The base's block. Its angular velocity ω moves the centre of mass at ω × r, r the lever from
   // the base's: columns e_k × r of Jᵥ; its linear velocity at v: columns e_k.
@@ -113,10 +90,10 @@ void JointSpaceInertia::add_body(int first_link, double mass_kg,
                                       btVector3(-r.y(), r.x(), 0)};  // e_k × r
   for (int i = 0; i < 3; ++i) {
     for (int j = i; j < 3; ++j) {
-      M[i * n + j] += inertia_W[i][j] + mass_kg * lever_columns[i].dot(lever_columns[j]);
+      M(j, i) += inertia_W[i][j] + mass_kg * lever_columns[i].dot(lever_columns[j]);
     }
-    for (int j = 0; j < 3; ++j) M[i * n + 3 + j] += mass_kg * lever_columns[i][j];
-    M[(3 + i) * n + 3 + i] += mass_kg;
+    for (int j = 0; j < 3; ++j) M(3 + j, i) += mass_kg * lever_columns[i][j];
+    M(3 + i, 3 + i) += mass_kg;
   }
 
   // The joints that move the body: angular velocity a and centre-of-mass velocity l per unit
@@ -135,13 +112,13 @@ void JointSpaceInertia::add_body(int first_link, double mass_kg,
     const btVector3 mass_times_linear = mass_kg * column_linear_[j];
     const btVector3 angular_row = inertia_times_angular + r.cross(mass_times_linear);
     for (int k = 0; k < 3; ++k) {
-      M[k * n + c] += angular_row[k];
-      M[(3 + k) * n + c] += mass_times_linear[k];
+      M(c, k) += angular_row[k];
+      M(c, 3 + k) += mass_times_linear[k];
     }
     for (int i = 0; i <= j; ++i) {
       const int row = std::min(column_index_[i], c);
       const int column = std::max(column_index_[i], c);
-      M[row * n + column] +=
+      M(column, row) +=
           column_angular_[i].dot(inertia_times_angular) + column_linear_[i].dot(mass_times_linear);
     }
   }

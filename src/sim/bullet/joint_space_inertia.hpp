@@ -20,6 +20,7 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "sim/bullet/bullet_version.hpp"
@@ -61,10 +62,8 @@ class JointSpaceInertia {
   std::vector<int> column_index_;
   std::vector<btVector3> column_angular_;
   std::vector<btVector3> column_linear_;
-  std::vector<double> mass_matrix_;      // row-major, upper triangle
-  std::vector<double> cholesky_factor_;  // row-major, lower triangle: M = L Lᵀ
-  std::vector<double> inverse_factor_;   // L⁻¹, row-major, lower triangle
-  std::vector<double> inverse_mass_;     // M⁻¹, symmetric
+  Eigen::MatrixXd mass_matrix_;   // M's lower triangle, then its Cholesky factor L: M = L Lᵀ
+  Eigen::MatrixXd inverse_mass_;  // M⁻¹ (column k: the response to a unit impulse on k)
 };
 
 }  // namespace aerowrench::sim
