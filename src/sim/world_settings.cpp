@@ -14,7 +14,14 @@ namespace {
   throw std::invalid_argument(out.str());
 }
 
+[[noreturn]] void reject(const std::string& field, const std::string& value,
+                         const std::string& expected) {
+  throw std::invalid_argument("world." + field + " = '" + value + "': expected " + expected);
+}
+
 }  // namespace
+
+bool project_contact_solver_built() { return AEROWRENCH_BULLET_EXTENSIONS != 0; }
 
 void WorldSettings::validate() const {
   for (int i = 0; i < 3; ++i) {
@@ -46,6 +53,13 @@ void WorldSettings::validate() const {
   }
   if (!(collision_margin_m > 0.0 && collision_margin_m <= 0.1)) {
     reject("collision_margin_m", collision_margin_m, "a value in (0, 0.1] m");
+  }
+  if (!project_contact_solver_built() && contact_solver == "project") {
+    reject("contact_solver", contact_solver,
+           "bullet: this build has no src/sim/bullet/ (AEROWRENCH_BULLET_EXTENSIONS=OFF)");
+  }
+  if (contact_solver != "project" && contact_solver != "bullet") {
+    reject("contact_solver", contact_solver, "project or bullet");
   }
 }
 

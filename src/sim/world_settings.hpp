@@ -21,10 +21,12 @@
 //    sleep_angular_speed_radps): one that has moved slower than both for 2 s (Bullet's
 //    gDeactivationTime, left as it is) stops and is no longer solved until something touches
 //    it. Islands join bodies in contact, not bodies that are merely near
-//    (contact_island_world.hpp), so a box resting on a table under the hovering arm sleeps.
+//    (sim/bullet/contact_island_world.hpp), so a box resting on a table under the hovering arm
+//    sleeps; with contact_solver "bullet", Bullet's own islands, under which it does not.
 //  - Joint damping/friction: Bullet stores URDF <dynamics> but never applies it; Robot applies
 //    it as joint torques (robot.hpp).
 //  - Gyroscopic term: on (Bullet's default, kept): without it angular momentum drifts ~30%.
+//  - Solver and world: Bullet's, or subclasses of them (contact_solver; src/sim/bullet/README.md).
 //  - Solver: 10 → 50 iterations of the sequential-impulse solver, for contacts and joint limits
 //    (grasping and resting contacts need more than 10); SOLVER_USE_2_FRICTION_DIRECTIONS is
 //    ORed into the world's solver mode (the mode is only ever ORed into, never assigned: the
@@ -42,8 +44,13 @@
 //    non-deterministic).
 
 #include <Eigen/Core>
+#include <string>
 
 namespace aerowrench::sim {
+
+// Whether this build has src/sim/bullet/ (CMake option AEROWRENCH_BULLET_EXTENSIONS, on by
+// default), and with it WorldSettings::contact_solver "project".
+bool project_contact_solver_built();
 
 struct WorldSettings {
   // Gravity in the world frame W (z up) [m/s²]. Standard gravity by default.
@@ -82,6 +89,15 @@ struct WorldSettings {
   // solver iterations and 3 slip 3.2–3.6 cm at 20; with anchors none moves more than 4.4 mm at 5
   // to 50 (with little margin: docs/scenario.md, solver_iterations).
   bool friction_anchors = true;
+  // The constraint solver and the dynamics world (src/sim/bullet/README.md):
+  //  "project": src/sim/bullet/'s subclasses of Bullet's (written against Bullet 3.24): a
+  //    multibody's contact rows set up against one M⁻¹ per step, no per-step prediction of link
+  //    transforms, islands that join bodies in contact;
+  //  "bullet": stock btMultiBodyConstraintSolver and btMultiBodyDynamicsWorld. The same physics
+  //    to rounding; sleeping by Bullet's own islands, which join bodies whose broadphase boxes
+  //    overlap, so a free object at rest near a robot (which never sleeps) stays awake.
+  // "project" by default; "bullet", the only one, in a build without src/sim/bullet/.
+  std::string contact_solver = project_contact_solver_built() ? "project" : "bullet";
 
   // Throws std::invalid_argument naming the field, its value and the allowed range, e.g.
   // "world.solver_iterations = 0: expected >= 1".

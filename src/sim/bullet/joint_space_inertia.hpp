@@ -13,14 +13,17 @@
 //   M = Σ_bodies ( m Jᵥᵀ Jᵥ + J_ωᵀ I_W J_ω ),
 // Jᵥ, J_ω the body's velocity Jacobians at its centre of mass, I_W its inertia in world axes.
 // Bullet's articulated-body pass (btMultiBody::calcAccelerationDeltasMultiDof) applies the same
-// M⁻¹ without forming M; test/sim/joint_space_inertia_test.cpp compares the two, and the
+// M⁻¹ without forming M; test/sim/bullet/joint_space_inertia_test.cpp compares the two, and the
 // Jacobians with btMultiBody::fillContactJacobianMultiDof.
 //
 // A fixed base has no velocity: its six coordinates get no response and M is the joints' block.
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
+#include <Eigen/Core>
 #include <vector>
+
+#include "sim/bullet/bullet_version.hpp"
 
 namespace aerowrench::sim {
 
@@ -59,10 +62,8 @@ class JointSpaceInertia {
   std::vector<int> column_index_;
   std::vector<btVector3> column_angular_;
   std::vector<btVector3> column_linear_;
-  std::vector<double> mass_matrix_;      // row-major, upper triangle
-  std::vector<double> cholesky_factor_;  // row-major, lower triangle: M = L Lᵀ
-  std::vector<double> inverse_factor_;   // L⁻¹, row-major, lower triangle
-  std::vector<double> inverse_mass_;     // M⁻¹, symmetric
+  Eigen::MatrixXd mass_matrix_;   // M's lower triangle, then its Cholesky factor L: M = L Lᵀ
+  Eigen::MatrixXd inverse_mass_;  // M⁻¹ (column k: the response to a unit impulse on k)
 };
 
 }  // namespace aerowrench::sim
