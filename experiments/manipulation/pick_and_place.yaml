@@ -33,7 +33,7 @@ world:
   # at 10 — one finger's contact thinning as the palm, which rests on the box's top edge, comes
   # off it at lift-off. The palm's press is part of the grasp: with the approach 4–8 mm higher,
   # 1–3 of the six slipped at most counts (measured with Bullet's own contact rows, before
-  # sim/contact_row_solver.hpp). The box sleeps while it rests on a table (sleep_speed_mps), and
+  # sim/bullet/contact_row_solver.hpp). The box sleeps while it rests on a table (sleep_speed_mps), and
   # the fingers wake it.
   solver_iterations: 10
 
