@@ -28,6 +28,6 @@ target_compile_definitions(aerowrench_experiment_tests PRIVATE
                            AEROWRENCH_BINARY="$<TARGET_FILE:aerowrench>")
 add_dependencies(aerowrench_experiment_tests aerowrench)
 # The CLI tests run build/<preset>/aerowrench on the bad-input corpus of test/bad_input/.
-aerowrench_add_layer_tests(cli)
+aerowrench_add_layer_tests(cli yaml-cpp)
 target_compile_definitions(aerowrench_cli_tests PRIVATE AEROWRENCH_BINARY="$<TARGET_FILE:aerowrench>")
 add_dependencies(aerowrench_cli_tests aerowrench)

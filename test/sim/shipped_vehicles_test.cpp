@@ -327,6 +327,38 @@ TEST(ShippedVehicles, LayoutsFlyInTheControllersFrameAtHover) {
   }
 }
 
+// Every shipped layout with all its spins turned one way gives no independent yaw moment, and
+// with its rotors too weak to hover (max speed at 90 % of the hover speed) no hover: refused
+// naming the rotors.
+TEST(ShippedVehicles, EveryLayoutIsRefusedWithOneSpinOrTooWeakRotors) {
+  for (const Design& d : designs()) {
+    SCOPED_TRACE(d.name);
+    const Loaded v = load(d.name);
+    const double weight_N = compute_mass_properties(v.model).total_mass_kg * kG;
+    std::vector<control::RotorGeometry> one_spin = controller_rotors(v);
+    for (control::RotorGeometry& r : one_spin) r.spin_sign = 1.0;
+    try {
+      control::check_rotor_layout(one_spin, weight_N);
+      ADD_FAILURE() << "one spin accepted";
+    } catch (const control::RotorLayoutError& e) {
+      EXPECT_NE(std::string(e.what()).find("no independent yaw moment"), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find(one_spin.back().name), std::string::npos) << e.what();
+    }
+    std::vector<control::RotorGeometry> weak = controller_rotors(v);
+    double rho_sum = 0.0;
+    for (const control::RotorGeometry& r : weak) rho_sum += r.thrust_coeff_Ns2;
+    const double hover_radps = std::sqrt(weight_N / rho_sum);  // equal speeds, upright rotors
+    for (control::RotorGeometry& r : weak) r.max_speed_radps = 0.9 * hover_radps;
+    try {
+      control::check_rotor_layout(weak, weight_N);
+      ADD_FAILURE() << "rotors too weak to hover accepted";
+    } catch (const control::RotorLayoutError& e) {
+      EXPECT_NE(std::string(e.what()).find("cannot hover"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // Test the check: the X quad's rotors with the Pelican's alternating spin order (1 and 3 ccw)
 // put both front rotors on one spin, which ties yaw to pitch.
 TEST(ShippedVehicles, XQuadWithThePelicansSpinOrderIsRefused) {
