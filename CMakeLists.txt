@@ -28,6 +28,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/aerowrench/version.hpp @ONLY)
 
+include(GNUInstallDirs)
+include(cmake/aerowrench_layers.cmake)  # each layer's include root
+
 add_subdirectory(src)
 
 if(AEROWRENCH_BUILD_TESTS)

@@ -6,6 +6,5 @@ foreach(source ${bench_sources})
   target_link_libraries(aerowrench_${name} PRIVATE aerowrench::experiment aerowrench::runtime
                                                    aerowrench::sim aerowrench::control
                                                    benchmark::benchmark)
-  target_include_directories(aerowrench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(aerowrench_${name} PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -7,7 +7,9 @@ function(aerowrench_add_layer_tests layer)
   set(target aerowrench_${layer}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/test)
+  # The layer's headers come with the libraries linked (cmake/aerowrench_layers.cmake); test/ for
+  # support/.
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/test)
   target_compile_definitions(${target} PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
 endfunction()
@@ -26,3 +28,5 @@ add_dependencies(aerowrench_experiment_tests aerowrench)
 aerowrench_add_layer_tests(cli)
 target_compile_definitions(aerowrench_cli_tests PRIVATE AEROWRENCH_BINARY="$<TARGET_FILE:aerowrench>")
 add_dependencies(aerowrench_cli_tests aerowrench)
+# Each layer sees its own headers and those below only (cmake/aerowrench_layers.cmake).
+add_subdirectory(structure)

@@ -1,7 +1,7 @@
 file(GLOB AEROWRENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(aerowrench ${AEROWRENCH_CLI_SOURCES})
-target_include_directories(aerowrench PRIVATE ${PROJECT_SOURCE_DIR}/src
-                                              ${PROJECT_BINARY_DIR}/generated)
+aerowrench_layer_includes(aerowrench cli PRIVATE)  # + every layer (linked)
+target_include_directories(aerowrench PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(aerowrench PRIVATE aerowrench::experiment aerowrench::runtime
                                          aerowrench::sim aerowrench::control CLI11::CLI11
                                          nlohmann_json::nlohmann_json)

@@ -2,7 +2,7 @@
 file(GLOB AEROWRENCH_EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(AEROWRENCH_EXPERIMENT_SOURCES)
   add_library(aerowrench_experiment STATIC ${AEROWRENCH_EXPERIMENT_SOURCES})
-  target_include_directories(aerowrench_experiment PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  aerowrench_layer_includes(aerowrench_experiment experiment PUBLIC)  # + runtime and below
   target_link_libraries(aerowrench_experiment PUBLIC aerowrench::runtime
                         PUBLIC yaml-cpp nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
   # aerowrench/version.hpp (configured from src/version.hpp.in) for summary.json.

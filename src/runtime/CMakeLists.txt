@@ -2,7 +2,7 @@
 file(GLOB AEROWRENCH_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(AEROWRENCH_RUNTIME_SOURCES)
   add_library(aerowrench_runtime STATIC ${AEROWRENCH_RUNTIME_SOURCES})
-  target_include_directories(aerowrench_runtime PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  aerowrench_layer_includes(aerowrench_runtime runtime PUBLIC)  # + control, sim (linked)
   target_link_libraries(aerowrench_runtime PUBLIC aerowrench::control aerowrench::sim
                         Threads::Threads)
 else()

@@ -11,8 +11,8 @@ if(AEROWRENCH_SIM_SOURCES)
   # config defines no target, only orocos_kdl_INCLUDE_DIRS and orocos_kdl_LIBRARIES; kept out of
   # the public headers.
   find_package(orocos_kdl 1.4 REQUIRED)
-  target_include_directories(aerowrench_sim PUBLIC ${PROJECT_SOURCE_DIR}/src
-                             PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  aerowrench_layer_includes(aerowrench_sim sim PUBLIC)  # sim only: not control
+  target_include_directories(aerowrench_sim PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(aerowrench_sim PUBLIC PkgConfig::BULLET Eigen3::Eigen
                         PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp yaml-cpp
                                 ${orocos_kdl_LIBRARIES})
