@@ -14,6 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/run_errors.hpp"
+#include "experiment/data_dir.hpp"
 #include "experiment/manipulation_table.hpp"
 #include "experiment/runner.hpp"
 
@@ -30,8 +31,7 @@ std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "
 // Draws the experiment's figures; returns false (and says why) when they could not be drawn.
 bool plot_experiment(const std::string& name, const std::filesystem::path& out) {
   const std::filesystem::path python = "/usr/bin/python3";
-  const std::filesystem::path script =
-      experiment::source_tree() / "scripts" / "plot_manipulation.py";
+  const std::filesystem::path script = experiment::data_dir() / "scripts" / "plot_manipulation.py";
   if (!std::filesystem::exists(python)) {
     std::cerr << "manipulation: " << python << " not found (scripts/install-deps.sh installs it); "
               << "no plots\n";
@@ -66,7 +66,7 @@ void add_manipulation_command(CLI::App& app) {
       bool all_ok = true;
       for (const std::string name : {"arm_swing", "pick_and_place", "payload_drop"}) {
         const experiment::Scenario s = experiment::load_scenario(
-            experiment::source_tree() / "experiments" / "manipulation" / (name + ".yaml"));
+            experiment::data_dir() / "experiments" / "manipulation" / (name + ".yaml"));
         for (const bool compensate : {true, false}) {
           experiment::RunOptions run_options;
           run_options.compensation = compensate;

@@ -13,6 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/run_errors.hpp"
+#include "experiment/data_dir.hpp"
 #include "experiment/paper_table.hpp"
 
 namespace aerowrench::cli {
@@ -28,7 +29,7 @@ std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "
 // Draws the case's figures; returns false (and says why) when they could not be drawn.
 bool plot_case(const experiment::PaperCaseRuns& runs, const std::filesystem::path& out) {
   const std::filesystem::path python = "/usr/bin/python3";
-  const std::filesystem::path script = experiment::source_tree() / "scripts" / "plot_run.py";
+  const std::filesystem::path script = experiment::data_dir() / "scripts" / "plot_run.py";
   if (!std::filesystem::exists(python)) {
     std::cerr << "paper: " << python << " not found (scripts/install-deps.sh installs it); "
               << "no plots\n";
@@ -66,9 +67,8 @@ void add_paper_command(CLI::App& app) {
       for (const auto& [letter, scenario] :
            {std::pair{"A", "case_a_circle"}, std::pair{"B", "case_b_pendulum"},
             std::pair{"C", "case_c_fan"}}) {
-        const experiment::Scenario s =
-            experiment::load_scenario(experiment::source_tree() / "experiments" / "paper" /
-                                      (std::string(scenario) + ".yaml"));
+        const experiment::Scenario s = experiment::load_scenario(
+            experiment::data_dir() / "experiments" / "paper" / (std::string(scenario) + ".yaml"));
         experiment::PaperCaseRuns runs{letter, scenario, {}, {}};
         for (const bool compensate : {true, false}) {
           experiment::RunOptions run_options;

@@ -12,6 +12,7 @@
 #include "cli/run_errors.hpp"
 #include "experiment/batch.hpp"
 #include "experiment/batch_report.hpp"
+#include "experiment/data_dir.hpp"
 #include "experiment/runner.hpp"
 #include "experiment/scenario.hpp"
 #include "experiment/yaml_reader.hpp"
@@ -45,8 +46,7 @@ void add_report_command(CLI::App& app) {
       }
       std::vector<std::string> plots;
       if (!*no_plots) {
-        const std::filesystem::path script =
-            experiment::source_tree() / "scripts" / "plot_batch.py";
+        const std::filesystem::path script = experiment::data_dir() / "scripts" / "plot_batch.py";
         const std::string command =
             "/usr/bin/python3 " + shell_quote(script.string()) + " " + shell_quote(root.string());
         if (std::system(command.c_str()) != 0)

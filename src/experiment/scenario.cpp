@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "control/gain_presets.hpp"
+#include "experiment/data_dir.hpp"
 #include "experiment/faults_spec.hpp"
 #include "experiment/manipulation_spec.hpp"
 #include "experiment/sha256.hpp"
@@ -326,10 +327,8 @@ Scenario load_scenario(const std::filesystem::path& file,
   return parse_scenario(text.str(), file, overrides);
 }
 
-std::filesystem::path source_tree() { return AEROWRENCH_SOURCE_DIR; }
-
 std::filesystem::path default_scenario_path() {
-  return source_tree() / "experiments" / "paper" / "case_a_circle.yaml";
+  return data_dir() / "experiments" / "paper" / "case_a_circle.yaml";
 }
 
 control::GainCheckInput gain_check_input(const Scenario& s) {

@@ -61,9 +61,8 @@ Scenario load_scenario(const std::filesystem::path& file,
 Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::path& file,
                         const std::vector<std::string>& overrides = {});
 
-// The source tree the tool was built from: its experiments/, scripts/ and urdf/.
-std::filesystem::path source_tree();
-// The default scenario: the paper's case study A, experiments/paper/case_a_circle.yaml.
+// The default scenario: the paper's case study A, experiments/paper/case_a_circle.yaml in the
+// data folder (data_dir(), experiment/data_dir.hpp).
 std::filesystem::path default_scenario_path();
 
 // The loop the gain check sees for this scenario's controller, nominal vehicle and timing.
