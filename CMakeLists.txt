@@ -33,6 +33,8 @@ include(cmake/aerowrench_layers.cmake)  # each layer's include root
 
 add_subdirectory(src)
 
+include(cmake/aerowrench_install.cmake)  # cmake --install: bin, lib, include, share, config
+
 if(AEROWRENCH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
