@@ -2,7 +2,8 @@
 #   bin/aerowrench
 #   lib/libaerowrench_{control,sim,runtime,experiment}.a
 #   lib/cmake/aerowrench/aerowrench{Config,ConfigVersion,Targets,Targets-<config>}.cmake
-#   include/aerowrench/{control,sim,runtime,experiment}/*.hpp, include/aerowrench/aerowrench/version.hpp
+#   include/aerowrench/{control,sim,runtime,experiment}/**.hpp
+#   include/aerowrench/aerowrench/version.hpp
 #   share/aerowrench/{urdf,meshes,experiments,scripts,docs}
 # A consumer writes find_package(aerowrench) and links aerowrench::experiment (or ::runtime,
 # ::sim, ::control); its sources include "experiment/runner.hpp" as ours do. The installed
