@@ -30,3 +30,15 @@ target_compile_definitions(aerowrench_cli_tests PRIVATE AEROWRENCH_BINARY="$<TAR
 add_dependencies(aerowrench_cli_tests aerowrench)
 # Each layer sees its own headers and those below only (cmake/aerowrench_layers.cmake).
 add_subdirectory(structure)
+# cmake --install into a fresh prefix, the installed executable, a find_package(aerowrench)
+# consumer (test/install_consumer/); needs the whole build.
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+                 -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+                 -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600)
