@@ -32,7 +32,12 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/aerowrench/version.hpp @ONLY)
 
+include(GNUInstallDirs)
+include(cmake/aerowrench_layers.cmake)  # each layer's include root
+
 add_subdirectory(src)
+
+include(cmake/aerowrench_install.cmake)  # cmake --install: bin, lib, include, share, config
 
 if(AEROWRENCH_BUILD_TESTS)
   enable_testing()

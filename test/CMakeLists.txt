@@ -12,7 +12,9 @@ function(aerowrench_add_layer_tests layer)
   set(target aerowrench_${layer}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/test)
+  # The layer's headers come with the libraries linked (cmake/aerowrench_layers.cmake); test/ for
+  # support/.
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/test)
   target_compile_definitions(${target} PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
 endfunction()
@@ -31,3 +33,17 @@ add_dependencies(aerowrench_experiment_tests aerowrench)
 aerowrench_add_layer_tests(cli yaml-cpp)
 target_compile_definitions(aerowrench_cli_tests PRIVATE AEROWRENCH_BINARY="$<TARGET_FILE:aerowrench>")
 add_dependencies(aerowrench_cli_tests aerowrench)
+# Each layer sees its own headers and those below only (cmake/aerowrench_layers.cmake).
+add_subdirectory(structure)
+# cmake --install into a fresh prefix, the installed executable, a find_package(aerowrench)
+# consumer (test/install_consumer/); needs the whole build.
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+                 -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+                 -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600)
