@@ -71,7 +71,7 @@ GainFit fit_gains_to_loop(const GainCheckInput& input, double min_margin, double
     fit.time_scale = kappa;
     fit.controller = slowed.controller;
     fit.report = check_gain_stability(slowed);
-    if (fit.report.stable && fit.report.margin >= min_margin) {
+    if (fit.report.stable && (kappa == 1.0 || fit.report.margin >= min_margin)) {
       fit.found = true;
       break;
     }

@@ -69,8 +69,9 @@ PositionGains paper_position_gains(double mass_kg);
 // the motors can realise.
 ControllerParams slowed_gains(const ControllerParams& params, double kappa);
 
-// The fastest of κ = 1, 0.9, 0.9², … down to min_time_scale for which the gain check of `input`
-// with slowed_gains(input.controller, κ) is stable with a margin 1 − ρ >= min_margin.
+// κ = 1 when the gain check of `input` passes (stable) as it is; otherwise the fastest of
+// κ = 0.9, 0.9², … down to min_time_scale for which the check with slowed_gains(input.controller,
+// κ) is stable with a margin 1 − ρ >= min_margin (a set that had to be slowed gets a margin).
 struct GainFit {
   bool found = false;           // some κ >= min_time_scale passed
   double time_scale = 1.0;      // κ (the last one tried when !found)

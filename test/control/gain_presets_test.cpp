@@ -77,5 +77,64 @@ TEST(GainPresets, AttitudeGainsDefaultsAreTheRealizableSetForThePelican) {
   EXPECT_EQ(defaults.coupling_per_s, derived.coupling_per_s);
 }
 
+// The paper's position gains per unit mass: exact for its 1.2 kg, proportional to the mass.
+TEST(GainPresets, PaperPositionGainsScaleWithTheMass) {
+  const PositionGains pelican = paper_position_gains(1.2);
+  EXPECT_EQ(pelican.stiffness_N_per_m, Vec3(25.0, 25.0, 100.0));
+  EXPECT_EQ(pelican.damping_Ns_per_m, Vec3(10.0, 10.0, 20.0));
+  const PositionGains light = paper_position_gains(0.027);
+  EXPECT_NEAR(light.stiffness_N_per_m.z(), 100.0 * 0.027 / 1.2, 1e-12);
+  EXPECT_NEAR(light.damping_Ns_per_m.x(), 10.0 * 0.027 / 1.2, 1e-12);
+}
+
+// slowed_gains moves every continuous pole by κ: the hover error dynamics a1 = ν + D/I,
+// a0 = (ν D + K)/I become κ a1, κ² a0.
+TEST(GainPresets, SlowedGainsScaleEveryRate) {
+  ControllerParams p;
+  p.attitude = realizable_attitude_gains(VehicleParams{}.inertia_body_kgm2);
+  const double kappa = 0.7, inertia = VehicleParams{}.inertia_body_kgm2(0, 0);
+  const ControllerParams s = slowed_gains(p, kappa);
+  const auto a1 = [&](const AttitudeGains& g) {
+    return g.coupling_per_s + g.damping_Nms_per_rad(0) / inertia;
+  };
+  const auto a0 = [&](const AttitudeGains& g) {
+    return (g.coupling_per_s * g.damping_Nms_per_rad(0) + g.stiffness_Nm_per_rad(0)) / inertia;
+  };
+  EXPECT_NEAR(a1(s.attitude), kappa * a1(p.attitude), 1e-9);
+  EXPECT_NEAR(a0(s.attitude), kappa * kappa * a0(p.attitude), 1e-9);
+  EXPECT_NEAR(s.position.stiffness_N_per_m.z(), kappa * kappa * p.position.stiffness_N_per_m.z(),
+              1e-12);
+  EXPECT_NEAR(s.reference_filter.natural_frequency_radps,
+              kappa * p.reference_filter.natural_frequency_radps, 1e-12);
+  EXPECT_THROW(slowed_gains(p, 0.0), ParameterError);
+}
+
+// The fit keeps a set that passes, slows one that does not until it passes with the margin
+// (and no faster κ of the sequence would), and says when nothing down to the floor does.
+TEST(GainPresets, FitSlowsTheDefaultsOnlyAsMuchAsTheLoopNeeds) {
+  GainCheckInput input;
+  input.controller.attitude = realizable_attitude_gains(input.vehicle.inertia_body_kgm2);
+  input.timing.motor_time_constant_s = 0.025;
+  const GainFit pelican = fit_gains_to_loop(input, 0.02);
+  EXPECT_TRUE(pelican.found);
+  EXPECT_EQ(pelican.time_scale, 1.0);
+  EXPECT_TRUE(check_gain_stability(input).stable);
+
+  input.timing.motor_time_constant_s = 0.08;  // slow motors: the defaults do not fly
+  ASSERT_FALSE(check_gain_stability(input).stable);
+  const GainFit slow = fit_gains_to_loop(input, 0.02);
+  ASSERT_TRUE(slow.found);
+  EXPECT_LT(slow.time_scale, 1.0);
+  EXPECT_TRUE(slow.report.stable);
+  EXPECT_GE(slow.report.margin, 0.02);
+  GainCheckInput faster = input;
+  faster.controller = slowed_gains(input.controller, slow.time_scale / 0.9);
+  const GainCheckReport one_step_faster = check_gain_stability(faster);
+  EXPECT_FALSE(one_step_faster.stable && one_step_faster.margin >= 0.02);
+
+  input.timing.motor_time_constant_s = 2.0;
+  EXPECT_FALSE(fit_gains_to_loop(input, 0.02).found);
+}
+
 }  // namespace
 }  // namespace aerowrench::control

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "experiment/scenario.hpp"
 #include "experiment/sha256.hpp"
 #include "experiment/yaml_reader.hpp"
 #include "sim/random.hpp"
@@ -224,6 +225,30 @@ TEST(Sweep, ShardsPartitionTheRunList) {
     }
   }
   EXPECT_EQ(seen.size(), 10u);
+}
+
+// Every run of every shipped sweep is a scenario that parses and passes the gain check, so that
+// `aerowrench batch` on a shipped sweep never stops at bad input.
+TEST(Sweep, EveryRunOfEveryShippedSweepParses) {
+  const auto dir = std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "experiments" / "sweeps";
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    const Sweep sweep = load_sweep(entry.path());
+    ASSERT_FALSE(sweep.runs.empty());
+    for (const SweepRun& run : sweep.runs) {
+      std::vector<std::string> overrides = sweep.fixed_overrides;
+      for (const std::string& o : run.overrides()) overrides.push_back(o);
+      try {
+        const Scenario s = load_scenario(sweep.base, overrides);
+        EXPECT_TRUE(s.allow_unstable_gains ||
+                    control::check_gain_stability(gain_check_input(s)).stable)
+            << "run " << run.index;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "run " << run.index << ": " << e.what();
+      }
+    }
+  }
 }
 
 }  // namespace
