@@ -458,7 +458,21 @@ class Hexa:
     PALM = dict(mass=0.012, size=(0.030, 0.080, 0.006), center=(0, 0, -0.0675))
     FINGER_JOINT_Z_M = -0.0705  # palm underside, in arm_link_4
     FINGER = dict(mass=0.010, size=(0.020, 0.006, 0.035))  # pad: 20 mm wide, 35 mm long
-    TOOL_POINT_M = (0.0, 0.0, FINGER_JOINT_Z_M - 0.5 * 0.035)  # between the pads' centres
+    # Rubber domes on the pads' inner faces, the only points that touch a held object: two on
+    # the left finger, 14 mm apart along x, one on the right finger midway between them, all at
+    # one height. Two flat pads pressed on a box leave the rigid contact solver free to put each
+    # pad's whole force on one corner of its contact patch; when both land on the same corner
+    # nothing holds the box from turning about the pinch axis and it pivots out of the grip as it
+    # lifts off the table (experiments/vehicles/hexa_pick_and_place.yaml with flat 20 x 35 mm
+    # pads: 8 of 144 lifts, six box positions within 2 mm x 5 to 50 solver iterations x approach
+    # height +-2 mm x two arm speeds, moved 0.6-3.3 cm in the palm). With the domes the right
+    # finger's force always acts 7 mm from the left finger's, wherever the solver puts the
+    # left's, so friction holds the box against turning (the same 144: at most 2 mm).
+    DOME = dict(mass=0.0002, radius=0.003, z=-0.025, x=0.007)  # 6 mm silicone domes (estimate)
+    PAD_RECESS_M = 0.002  # the domes stand 2 mm proud of the pad's face
+    # the tool point: between the domes, 25 mm below the palm, so that with the domes at a 4 cm
+    # box's mid-height the palm clears its top by 5 mm
+    TOOL_POINT_M = (0.0, 0.0, FINGER_JOINT_Z_M + DOME["z"])
     FINGER_STROKE_M = 0.03
     LIMITS = {"arm_joint_1": (-math.pi, math.pi), "arm_joint_2": (-1.75, 1.75),
               "arm_joint_3": (-2.6, 2.6), "arm_joint_4": (-2.0, 2.0)}
@@ -561,15 +575,24 @@ class Hexa:
                             comment="wrist pitch, XL430-W250 at 11.1 V"))
         fx, fy, fz = self.FINGER["size"]
         finger_limit = (0.0, self.FINGER_STROKE_M, mp.FINGER_STALL_N, mp.FINGER_NO_LOAD_MPS)
-        for side, name in ((1.0, "finger_left"), (-1.0, "finger_right")):
+        d, r = self.DOME, self.DOME["radius"]
+        apex = 0.001  # closed, the domes' apexes sit 1 mm from the middle: 2 mm apart
+        for side, name, dome_x in ((1.0, "finger_left", (-d["x"], d["x"])),
+                                   (-1.0, "finger_right", (0.0,))):
+            face = apex + self.PAD_RECESS_M
             pad = box_solid("finger and pad", self.FINGER["mass"], self.FINGER["size"],
-                            (0, side * 0.5 * fy, -0.5 * fz), collide=False, material="rubber")
-            # the collision pad is 1 mm thinner on the inner side: closed fingers sit 2 mm apart
-            contact = box_solid("pad contact", 0.0, (fx, fy - 0.001, fz),
-                                (0, side * (0.5 * fy + 0.0005), -0.5 * fz))
-            links.append(Link(name, f"{name.replace('_', ' ')}: finger, rack and a flat rubber "
-                              f"pad {fx * 1000:.0f} x {fz * 1000:.0f} mm (10 g, estimate); inner "
-                              "face at y = 0 when closed", [pad, contact]))
+                            (0, side * (face + 0.5 * fy), -0.5 * fz), material="rubber")
+            domes = [Solid("dome", d["mass"], "sphere", r, (x, side * (apex + r), d["z"]),
+                           material="rubber") for x in dome_x]
+            where = (f"two, at x = -{d['x'] * 1000:g} and +{d['x'] * 1000:g} mm"
+                     if len(dome_x) == 2 else "one, at x = 0")
+            links.append(Link(name, f"{name.replace('_', ' ')}: finger, rack and a rubber pad "
+                              f"{fx * 1000:.0f} x {fz * 1000:.0f} mm (10 g, estimate) with "
+                              f"{2 * r * 1000:.0f} mm domes ({d['mass'] * 1000:g} g each, "
+                              f"estimate): {where}, {-d['z'] * 1000:.0f} mm below the palm, "
+                              f"standing {self.PAD_RECESS_M * 1000:.0f} mm proud of the pad; "
+                              f"their apexes {apex * 1000:.0f} mm from the middle when closed",
+                              [pad] + domes))
             joints.append(Joint(
                 f"{name}_joint", "prismatic", "arm_link_4", name, (0, 0, self.FINGER_JOINT_Z_M),
                 (0, side, 0), finger_limit,
@@ -583,7 +606,7 @@ class Hexa:
     def arm_mass(self):
         return (0.015 + mp.XL430_MASS_KG + 0.012 + mp.XM430_MASS_KG + 0.018 + mp.XM430_MASS_KG
                 + 0.012 + mp.XL430_MASS_KG + 0.008 + mp.XL430_MASS_KG + self.PALM["mass"]
-                + 2 * self.FINGER["mass"])
+                + 2 * self.FINGER["mass"] + 3 * self.DOME["mass"])
 
     def yaml(self, title, mass):
         n = len(self.ROTORS)
@@ -623,9 +646,10 @@ servos:
   # sides) and a = 10 m/s^2.
   - {{joint: finger_left_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: {fmt(fv)}}}
   - {{joint: finger_right_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: {fmt(fv)}}}
-# The arm: yaw, then shoulder, elbow and wrist pitch. Tool point: between the finger pads'
-# centres, {fmt(-self.TOOL_POINT_M[2])} m below the wrist axis. Open, the pads' inner faces are 60 mm apart
-# (a 40 mm box fits with 10 mm each side). home folds the arm under the body, above the feet.
+# The arm: yaw, then shoulder, elbow and wrist pitch. Tool point: between the finger domes'
+# apexes (two on the left finger, one on the right, 25 mm below the palm), {fmt(-self.TOOL_POINT_M[2])} m below
+# the wrist axis. Open, the apexes are 60 mm apart (a 40 mm box fits with 10 mm each side).
+# home folds the arm under the body, above the feet.
 arms:
   - name: arm
     joints: [arm_joint_1, arm_joint_2, arm_joint_3, arm_joint_4]

@@ -525,21 +525,39 @@
     <axis xyz="0 1 0"/>
     <limit lower="-2" upper="2" effort="1.4" velocity="5.96902604182061"/>
   </joint>
-  <!-- finger left: finger, rack and a flat rubber pad 20 x 35 mm (10 g, estimate); inner face at y = 0 when closed -->
+  <!-- finger left: finger, rack and a rubber pad 20 x 35 mm (10 g, estimate) with 6 mm domes (0.2 g each, estimate): two, at x = -7 and +7 mm, 25 mm below the palm, standing 2 mm proud of the pad; their apexes 1 mm from the middle when closed -->
   <link name="finger_left">
     <inertial>
-      <origin xyz="0 0.003 -0.0175" rpy="0 0 0"/>
-      <mass value="0.01"/>
-      <inertia ixx="1.05083333333333e-06" ixy="0" ixz="0" iyy="1.35416666666667e-06" iyz="0" izz="3.63333333333333e-07"/>
+      <origin xyz="0 0.00592307692307692 -0.0177884615384615" rpy="0 0 0"/>
+      <mass value="0.0104"/>
+      <inertia ixx="1.07544641025641e-06" ixy="0" ixz="0" iyy="1.39684128205128e-06" iyz="-5.76923076923077e-09" izz="3.85911794871795e-07"/>
     </inertial>
     <visual>
-      <origin xyz="0 0.003 -0.0175" rpy="0 0 0"/>
+      <origin xyz="0 0.006 -0.0175" rpy="0 0 0"/>
       <geometry><box size="0.02 0.006 0.035"/></geometry>
       <material name="rubber"/>
     </visual>
+    <visual>
+      <origin xyz="-0.007 0.004 -0.025" rpy="0 0 0"/>
+      <geometry><sphere radius="0.003"/></geometry>
+      <material name="rubber"/>
+    </visual>
+    <visual>
+      <origin xyz="0.007 0.004 -0.025" rpy="0 0 0"/>
+      <geometry><sphere radius="0.003"/></geometry>
+      <material name="rubber"/>
+    </visual>
     <collision>
-      <origin xyz="0 0.0035 -0.0175" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.005 0.035"/></geometry>
+      <origin xyz="0 0.006 -0.0175" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.006 0.035"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.007 0.004 -0.025" rpy="0 0 0"/>
+      <geometry><sphere radius="0.003"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.007 0.004 -0.025" rpy="0 0 0"/>
+      <geometry><sphere radius="0.003"/></geometry>
     </collision>
   </link>
   <!-- finger_left: 0 = closed .. 0.03 m open. One XL430-W250 drives both racks through a 20 mm pinion (as pelican_arm): per finger 35 N at stall, 0.1194 m/s unloaded. Each finger is its own servo joint (no mimic). -->
@@ -550,21 +568,30 @@
     <axis xyz="0 1 0"/>
     <limit lower="0" upper="0.03" effort="35" velocity="0.119380520836412"/>
   </joint>
-  <!-- finger right: finger, rack and a flat rubber pad 20 x 35 mm (10 g, estimate); inner face at y = 0 when closed -->
+  <!-- finger right: finger, rack and a rubber pad 20 x 35 mm (10 g, estimate) with 6 mm domes (0.2 g each, estimate): one, at x = 0, 25 mm below the palm, standing 2 mm proud of the pad; their apexes 1 mm from the middle when closed -->
   <link name="finger_right">
     <inertial>
-      <origin xyz="0 -0.003 -0.0175" rpy="0 0 0"/>
-      <mass value="0.01"/>
-      <inertia ixx="1.05083333333333e-06" ixy="0" ixz="0" iyy="1.35416666666667e-06" iyz="0" izz="3.63333333333333e-07"/>
+      <origin xyz="0 -0.00596078431372549 -0.0176470588235294" rpy="0 0 0"/>
+      <mass value="0.0102"/>
+      <inertia ixx="1.06336705882353e-06" ixy="0" ixz="0" iyy="1.36591607843137e-06" iyz="2.94117647058824e-09" izz="3.64837647058824e-07"/>
     </inertial>
     <visual>
-      <origin xyz="0 -0.003 -0.0175" rpy="0 0 0"/>
+      <origin xyz="0 -0.006 -0.0175" rpy="0 0 0"/>
       <geometry><box size="0.02 0.006 0.035"/></geometry>
       <material name="rubber"/>
     </visual>
+    <visual>
+      <origin xyz="0 -0.004 -0.025" rpy="0 0 0"/>
+      <geometry><sphere radius="0.003"/></geometry>
+      <material name="rubber"/>
+    </visual>
     <collision>
-      <origin xyz="0 -0.0035 -0.0175" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.005 0.035"/></geometry>
+      <origin xyz="0 -0.006 -0.0175" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.006 0.035"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.004 -0.025" rpy="0 0 0"/>
+      <geometry><sphere radius="0.003"/></geometry>
     </collision>
   </link>
   <!-- finger_right: 0 = closed .. 0.03 m open. One XL430-W250 drives both racks through a 20 mm pinion (as pelican_arm): per finger 35 N at stall, 0.1194 m/s unloaded. Each finger is its own servo joint (no mimic). -->

@@ -11,7 +11,7 @@ rotor_defaults:
   max_speed_radps: 785        # own estimate: 7500 rpm, ~73 % of 920 KV x 11.1 V under a 10 in propeller
   time_constant_up_s: 0.03      # own estimate for a 2212 motor with a 10 in propeller
   time_constant_down_s: 0.045   # own estimate: spin-down is unpowered braking, slower
-# Hover at 2.0386 kg: 484.4 rad/s per rotor; thrust/weight at max_speed 2.63.
+# Hover at 2.0392 kg: 484.5 rad/s per rotor; thrust/weight at max_speed 2.63.
 rotors:  # rotor_k at 30 + 60 (k - 1) deg counter-clockwise from forward; spin seen from above
   - {link: rotor_1, spin: ccw}  # at 30 deg
   - {link: rotor_2, spin: cw}  # at 90 deg
@@ -33,14 +33,15 @@ servos:
   # sides) and a = 10 m/s^2.
   - {joint: finger_left_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: 0.119380520836412}
   - {joint: finger_right_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: 0.119380520836412}
-# The arm: yaw, then shoulder, elbow and wrist pitch. Tool point: between the finger pads'
-# centres, 0.088 m below the wrist axis. Open, the pads' inner faces are 60 mm apart
-# (a 40 mm box fits with 10 mm each side). home folds the arm under the body, above the feet.
+# The arm: yaw, then shoulder, elbow and wrist pitch. Tool point: between the finger domes'
+# apexes (two on the left finger, one on the right, 25 mm below the palm), 0.0955 m below
+# the wrist axis. Open, the apexes are 60 mm apart (a 40 mm box fits with 10 mm each side).
+# home folds the arm under the body, above the feet.
 arms:
   - name: arm
     joints: [arm_joint_1, arm_joint_2, arm_joint_3, arm_joint_4]
     tool_link: arm_link_4
-    tool_point_m: [0, 0, -0.088]
+    tool_point_m: [0, 0, -0.0955]
     home: [0, 1.57, -2.6, -0.54]
     gripper:
       finger_joints: [finger_left_joint, finger_right_joint]

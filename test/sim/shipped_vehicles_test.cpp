@@ -144,8 +144,11 @@ Design x_quad_arm() {
 // ---- hexa_arm (scripts/make_vehicles.py Hexa) ----
 // Bare: stack 0.42, battery 0.36, six arms 0.045, motors 0.056 and propellers 0.014, four legs
 // 0.03 with feet 0.004 kg. Arm: mount at −0.041, yaw joint 0.04 below, shoulder 0.03 below that,
-// elbow 0.12 and wrist 0.10 further, finger joints 0.0705 below the wrist with 0.035 m pads.
-constexpr double kHexaShoulder_m = -0.111, kHexaWristToTool_m = 0.0705 + 0.0175;
+// elbow 0.12 and wrist 0.10 further, finger joints 0.0705 below the wrist with 0.035 m pads
+// whose inner faces sit 3 mm from the middle when closed; 6 mm domes of 0.2 g, 25 mm below the
+// finger joints, their apexes 1 mm from the middle: two on the left pad at x = ±7 mm, one on
+// the right pad at x = 0. The tool point is between the domes.
+constexpr double kHexaShoulder_m = -0.111, kHexaWristToTool_m = 0.0705 + 0.025;
 
 Design hexa_arm() {
   Design d;
@@ -163,8 +166,11 @@ Design hexa_arm() {
                {0.008, z(w - 0.03)},
                {kXL430_kg, z(w - 0.05025)},
                {0.012, z(w - 0.0675)},
-               {0.010, {0, 0.003, f - 0.0175}},
-               {0.010, {0, -0.003, f - 0.0175}}};
+               {0.010, {0, 0.006, f - 0.0175}},
+               {0.0002, {-0.007, 0.004, f - 0.025}},
+               {0.0002, {0.007, 0.004, f - 0.025}},
+               {0.010, {0, -0.006, f - 0.0175}},
+               {0.0002, {0, -0.004, f - 0.025}}};
   // rotor_k at 30° + 60°(k − 1), 0.275 m out, 0.035 m up; odd k ccw.
   for (int k = 0; k < 6; ++k) {
     const double angle = (30.0 + 60.0 * k) * std::numbers::pi / 180.0;
@@ -381,41 +387,73 @@ TEST(ShippedVehicles, StartAboveTheGroundWithoutSelfContact) {
   }
 }
 
-// The hexa's gripper around a 4 cm, 0.2 kg box: the pads' inner faces (their collision boxes)
-// open wider than the box with room to spare and close narrower than it, the tool point lies
-// midway between them and within their length, and the force limit holds the box by friction.
+// The hexa's gripper around a 4 cm, 0.2 kg box. What touches a held box are the fingers'
+// domes (spheres): two on the left finger, one on the right midway between them along x, all at
+// the tool point's height (a three-point pinch, scripts/make_vehicles.py); they open wider than
+// the box with room to spare and close narrower than it, the tool point lies midway between
+// their apexes, they stand proud of the pads (a box squeezed between them touches nothing
+// else), and with them at a 4 cm box's mid-height the palm clears its top. The force limit
+// holds the box by friction.
 TEST(ShippedVehicles, HexaGripperTakesA4cmBox) {
   const Loaded v = load("hexa_arm");
   const ArmConfig& arm = v.config.arms.front();
   ASSERT_TRUE(arm.gripper.has_value());
   const GripperConfig& g = *arm.gripper;
   const int tool = v.model.link_index(arm.tool_link);
-  // the pads' extent along y and z in the tool link's frame, fingers at q [m]
-  struct Extent {
-    double y_lo, y_hi, z_lo, z_hi;
+  // A finger's dome apexes and the inner face of its pad (y), and its frame's origin on the
+  // palm's underside, in the tool link's frame, with the finger at q [m].
+  struct Finger {
+    std::vector<Vector3d> apexes;
+    double pad_face_y = std::numeric_limits<double>::quiet_NaN();
+    Vector3d palm = Vector3d::Zero();
   };
-  const auto pad = [&](int k, double q) {
+  const auto finger = [&](int k, double q) {
     Eigen::VectorXd qs = Eigen::VectorXd::Zero(v.model.joint_count());
     qs[v.model.joint_index(g.finger_joints[static_cast<std::size_t>(k)])] = q;
     const std::vector<Eigen::Isometry3d> X = link_poses_in_root(v.model, qs);
     const int link = v.model.link_index(g.finger_links[static_cast<std::size_t>(k)]);
-    const Collision& c = v.model.links[static_cast<std::size_t>(link)].collisions.at(0);
-    EXPECT_EQ(c.geometry.type, GeometryType::box);
-    const Eigen::Isometry3d X_TG =
-        X[static_cast<std::size_t>(tool)].inverse() * X[static_cast<std::size_t>(link)] * c.X_LG;
-    const Vector3d half = 0.5 * X_TG.linear().cwiseAbs() * c.geometry.box_size_m;
-    const Vector3d p = X_TG.translation();
-    return Extent{p.y() - half.y(), p.y() + half.y(), p.z() - half.z(), p.z() + half.z()};
+    const Eigen::Isometry3d X_TF =
+        X[static_cast<std::size_t>(tool)].inverse() * X[static_cast<std::size_t>(link)];
+    const double inward = k == 0 ? -1.0 : 1.0;  // the left finger opens along +y
+    Finger f;
+    f.palm = X_TF.translation();
+    for (const Collision& c : v.model.links[static_cast<std::size_t>(link)].collisions) {
+      const Eigen::Isometry3d X_TG = X_TF * c.X_LG;
+      if (c.geometry.type == GeometryType::sphere) {
+        f.apexes.push_back(X_TG.translation() + inward * c.geometry.radius_m * Vector3d::UnitY());
+      } else {
+        EXPECT_EQ(c.geometry.type, GeometryType::box);
+        const Vector3d half = 0.5 * X_TG.linear().cwiseAbs() * c.geometry.box_size_m;
+        f.pad_face_y = X_TG.translation().y() + inward * half.y();
+      }
+    }
+    return f;
   };
   const double box_m = 0.04, box_kg = 0.2;
   const double open_m = g.open_m.value();
-  const Extent left_open = pad(0, open_m), right_open = pad(1, open_m);
-  EXPECT_GE(left_open.y_lo - right_open.y_hi, box_m + 2 * 0.005);  // 5 mm each side at least
-  EXPECT_LT(pad(0, 0.0).y_lo - pad(1, 0.0).y_hi, box_m);
-  EXPECT_NEAR(arm.tool_point_m.y(), 0.5 * (left_open.y_lo + right_open.y_hi), 1e-12);
-  EXPECT_GT(arm.tool_point_m.z(), left_open.z_lo);
-  EXPECT_LT(arm.tool_point_m.z(), left_open.z_hi);
-  EXPECT_NEAR(arm.tool_point_m.z(), 0.5 * (left_open.z_lo + left_open.z_hi), 1e-12);
+  const Finger left_open = finger(0, open_m), right_open = finger(1, open_m);
+  const Finger left_closed = finger(0, 0.0), right_closed = finger(1, 0.0);
+  ASSERT_EQ(left_open.apexes.size(), 2u);
+  ASSERT_EQ(right_open.apexes.size(), 1u);
+  const Vector3d &l0 = left_open.apexes[0], &l1 = left_open.apexes[1], &r = right_open.apexes[0];
+  // one plane of apexes on each side, the right one midway between the left two along x,
+  // 14 mm apart, all at the tool point's height
+  EXPECT_NEAR(l0.y(), l1.y(), 1e-12);
+  EXPECT_NEAR(r.x(), 0.5 * (l0.x() + l1.x()), 1e-12);
+  EXPECT_NEAR(std::abs(l1.x() - l0.x()), 0.014, 1e-12);
+  for (const Vector3d& p : {l0, l1, r}) EXPECT_NEAR(p.z(), arm.tool_point_m.z(), 1e-12);
+  EXPECT_NEAR(arm.tool_point_m.x(), r.x(), 1e-12);
+  // open wider than the box with 5 mm each side at least, closed narrower, tool point midway
+  EXPECT_GE(l0.y() - r.y(), box_m + 2 * 0.005);
+  EXPECT_LT(left_closed.apexes[0].y() - right_closed.apexes[0].y(), box_m);
+  EXPECT_NEAR(arm.tool_point_m.y(), 0.5 * (l0.y() + r.y()), 1e-12);
+  // the domes stand 2 mm proud of the pads, open and closed
+  for (const auto& [f, side] : {std::pair{left_open, 1.0}, std::pair{right_open, -1.0},
+                                std::pair{left_closed, 1.0}, std::pair{right_closed, -1.0}}) {
+    EXPECT_NEAR(side * (f.pad_face_y - f.apexes[0].y()), 0.002, 1e-12);
+  }
+  // the domes at the box's mid-height leave the palm 5 mm above its top
+  EXPECT_NEAR(left_open.palm.z() - arm.tool_point_m.z() - 0.5 * box_m, 0.005, 1e-12);
   // 2 mu F >= m (g + a): mu = 0.8 per collider, multiplied by Bullet; 1 g of upward acceleration
   const double mu = WorldSettings{}.contact_friction * WorldSettings{}.contact_friction;
   EXPECT_GE(2.0 * mu * g.max_force_N, box_kg * (kG + 10.0));
@@ -491,8 +529,8 @@ TEST(ShippedVehicles, XQuadArmReachesPointsInItsPlane) {
   EXPECT_NEAR(aside.closest_m, 0.05, 1e-6);
 }
 
-// Shoulder 0.111 m below the origin, 0.12 + 0.10 + 0.088 m to the tool: 0.2 to 0.35 m below the
-// base, around it, and not 0.45 m below (0.339 m from the shoulder).
+// Shoulder 0.111 m below the origin, 0.12 + 0.10 + 0.0955 m to the tool: 0.2 to 0.35 m below
+// the base, around it, and not 0.457 m below (0.346 m from the shoulder).
 TEST(ShippedVehicles, HexaArmReachesBelowTheBase) {
   expect_reaches({"hexa_arm",
                   {{0.0, 0.0, -0.2},
