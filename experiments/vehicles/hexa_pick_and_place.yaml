@@ -29,7 +29,11 @@
 # - lower goes to 1 cm above the grasp height and must end within 3 mm of its goal (the Pelican:
 #   2 cm): released while the vehicle still settles, the box was set down 1.1 cm off. place then
 #   reaches 1 cm down ([0.10, 0, −0.39] m), which stands the box on the table with the arm's 2 mm
-#   sag under the box taken up.
+#   sag under the box taken up. Lowered by the vehicle all the way instead, as the Pelican's, the
+#   box meets the table while the vehicle still moves and is set down 1.9–2.1 cm off. The target's
+#   place goal is the box's start moved by the vehicle from the first go_to to the last carry
+#   goal (manipulation_table.hpp), so here it lies 1 cm above the table: the box ends 1.0 cm
+#   below it, on the table, 0.2 mm from the spot 1 m from its start.
 
 name: hexa_pick_and_place
 description: hexa_arm picks a 0.2 kg box from a table, carries it 1 m, places it on another table
@@ -57,7 +61,8 @@ nominal:
 world:
   # 10 contact-solver iterations, as the Pelican's scenario (about 1.2x the speed of 50). The grasp
   # holds for six box positions within 2 mm of this one at 5, 10, 20 and 50 iterations: box drift
-  # in the palm ≤ 1.6 mm, placed within 1 cm, weight check 0.8 % off in all 24 runs
+  # in the palm ≤ 1.6 mm, set down within 1 cm of the spot 1 m from its start (1.4 cm of the
+  # target's goal), weight check 0.8 % off, every task ok, in all 24 runs
   # (test/experiment/hexa_manipulation_test.cpp checks the six at 10); ≤ 2.0 mm in 144 lifts that
   # also vary the approach height by ±2 mm and the arm's speed (0.3, 0.5 of the servos'), ≤ 2.3 mm
   # with 3 N of grip instead of 5. At 2 N (2 μ F = 2.6 N against m (g + a) ≈ 2.4 N at lift-off)
