@@ -52,7 +52,7 @@ nominal:
   # about x and y: the arm hangs 0.4 m below the rotors), as the Pelican's scenario knows its
   # hanging arm's. The attitude gains scale with it (realizable preset; the gain check passes at
   # kappa = 1), so they fit the vehicle that flies; with the bare vehicle's the attitude loop is
-  # too soft and underdamped for the true inertia and the run's largest attitude error nearly
+  # slower and less damped on the true inertia and the run's largest attitude error nearly
   # doubles (0.67° -> 1.27°). The arm's inertia is a rigid part of the airframe while it holds a
   # pose; its weight, its motion and the box stay unknown. Rotor constants: the vehicle file's.
   mass_kg: 1.606
@@ -64,7 +64,7 @@ world:
   # in the palm ≤ 1.6 mm, set down within 1 cm of the spot 1 m from its start (1.4 cm of the
   # target's goal), weight check 0.8 % off, every task ok, in all 24 runs
   # (test/experiment/hexa_manipulation_test.cpp checks the six at 10); ≤ 2.0 mm in 144 lifts that
-  # also vary the approach height by ±2 mm and the arm's speed (0.3, 0.5 of the servos'), ≤ 2.3 mm
+  # also vary the approach height by ±2 mm and arm_velocity_fraction (0.3; 0.5, the default), ≤ 2.3 mm
   # with 3 N of grip instead of 5. At 2 N (2 μ F = 2.6 N against m (g + a) ≈ 2.4 N at lift-off)
   # it slips up to 1.2 cm: it holds by friction, with the margin the forces give.
   solver_iterations: 10
