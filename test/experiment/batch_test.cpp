@@ -151,7 +151,7 @@ TEST(Batch, JobsOneJobsTwoAndMergedShardsGiveTheSameResults) {
   std::filesystem::remove_all(dir);
 }
 
-// A worker runs at most 100 runs (batch.cpp kRunsPerWorker): the 101st and later go to a fresh
+// A worker runs at most 100 runs (run_pool.hpp kRunsPerWorker): the 101st and later go to a fresh
 // fork, and every run still gets its row.
 TEST(Batch, MoreRunsThanAWorkerTakesAllGetTheirRows) {
   const auto dir = fresh_dir("many");
