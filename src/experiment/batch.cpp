@@ -55,7 +55,7 @@ nlohmann::json make_manifest(const Sweep& sweep, const BatchOptions& options,
   return j;
 }
 
-// What a finished child left: its status, reason and summary.json (null without one).
+// What a finished run left: its status, reason and summary.json (null without one).
 struct Finished {
   std::string status;
   std::string reason;
@@ -149,6 +149,227 @@ std::string duration_text(double seconds) {
   return buffer;
 }
 
+// The progress line on stderr, `NAME: done/total done, F failed, R running, ETA ...`, redrawn at
+// most every 250 ms, and a last one with the time taken. Nothing when not `enabled`.
+class Progress {
+ public:
+  Progress(const std::string& name, const BatchResult& result, bool enabled)
+      : name_(name), result_(result), enabled_(enabled) {}
+
+  void update(std::size_t running) {
+    const Clock::time_point now = Clock::now();
+    if (!enabled_ || now - last_ <= std::chrono::milliseconds(250)) return;
+    print(running, false);
+    last_ = now;
+  }
+  void finish() const {
+    if (enabled_) print(0, true);
+  }
+
+ private:
+  void print(std::size_t running, bool final_line) const {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    const std::size_t done = result_.skipped + result_.recovered + result_.ran;
+    std::string eta = "?";
+    if (result_.ran > 0) {
+      eta = duration_text(elapsed / static_cast<double>(result_.ran) *
+                          static_cast<double>(result_.total - done));
+    }
+    std::cerr << "\r\x1b[K" << name_ << ": " << done << "/" << result_.total << " done, "
+              << result_.failed << " failed, " << running << " running, "
+              << (final_line ? "took " + duration_text(elapsed) : "ETA " + eta)
+              << (final_line ? "\n" : "") << std::flush;
+  }
+
+  const std::string& name_;
+  const BatchResult& result_;
+  bool enabled_;
+  Clock::time_point start_ = Clock::now();
+  Clock::time_point last_ = start_ - std::chrono::seconds(1);
+};
+
+// Appends a run's row to results.csv (created with its header when absent) and counts the
+// failed ones into result.failed.
+class Recorder {
+ public:
+  Recorder(const std::filesystem::path& results, const std::vector<std::string>& columns,
+           BatchResult& result)
+      : appender_(results, columns), columns_(columns), result_(result) {}
+
+  void operator()(const SweepRun& run, const Finished& f) {
+    appender_.append(
+        result_row(columns_, run.index, run.id, f.status, f.reason, run.settings, f.summary));
+    if (f.status != "ok") ++result_.failed;
+  }
+
+ private:
+  ResultsAppender appender_;
+  const std::vector<std::string>& columns_;
+  BatchResult& result_;
+};
+
+void check_options(const BatchOptions& options) {
+  if (options.out_dir.empty()) throw ScenarioError("batch: an output directory is required");
+  if (options.jobs < 1) throw ScenarioError("batch: --jobs must be >= 1");
+  if (options.shard_count < 1 || options.shard_index < 1 ||
+      options.shard_index > options.shard_count) {
+    throw ScenarioError("batch: --shard " + std::to_string(options.shard_index) + "/" +
+                        std::to_string(options.shard_count) + ": expected I/N with 1 <= I <= N");
+  }
+}
+
+// Whether DIR already holds a batch; throws unless it holds none or this is a --resume of the
+// same sweep and shard (its batch.json has our manifest's sweep hash, shard and columns).
+bool holds_this_batch(const BatchOptions& options, const nlohmann::json& manifest) {
+  const std::filesystem::path manifest_file = options.out_dir / "batch.json";
+  const bool existing = std::filesystem::exists(manifest_file) ||
+                        std::filesystem::exists(options.out_dir / "results.csv");
+  if (existing && !options.resume) {
+    throw ScenarioError(options.out_dir.string() +
+                        " already holds a batch; use --resume to continue it, or another --out");
+  }
+  if (!existing) return false;
+  const nlohmann::json old = read_batch_manifest(options.out_dir);
+  for (const char* key : {"sweep_sha256", "shard", "columns"}) {
+    if (old.value(key, nlohmann::json()) != manifest[key]) {
+      throw ScenarioError(manifest_file.string() + ": '" + key + "' is " +
+                          old.value(key, nlohmann::json()).dump() + ", this batch has " +
+                          manifest[key].dump() + ": --resume needs the same sweep and shard");
+    }
+  }
+  return true;
+}
+
+// The ids of the runs in `results` (dropping a partial last line), counting the failed ones
+// into result.failed.
+std::set<std::string> read_recorded(const std::filesystem::path& results,
+                                    const std::vector<std::string>& columns, BatchResult& result) {
+  ResultsTable table;
+  try {
+    table = read_results(results, /*repair=*/true);
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(e.what());
+  }
+  if (table.header != columns)
+    throw ScenarioError(results.string() + ": its header is not this batch's columns");
+  const std::size_t status = table.column("status");
+  std::set<std::string> recorded;
+  for (const auto& row : table.rows) {
+    if (!recorded.insert(row[1]).second)
+      throw ScenarioError(results.string() + ": run " + row[1] + " appears twice");
+    if (row[status] != "ok") ++result.failed;
+  }
+  return recorded;
+}
+
+// The runs not yet recorded (counting the others into result.skipped), each checked to parse:
+// bad input stops the batch before anything runs (exit code 2).
+std::vector<const SweepRun*> parse_unrecorded(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                                              const std::set<std::string>& recorded,
+                                              BatchResult& result) {
+  const bool drop_fault = test_faults_enabled();
+  std::vector<const SweepRun*> pending;
+  for (const auto& run : runs) {
+    if (recorded.count(run.id)) {
+      ++result.skipped;
+      continue;
+    }
+    try {
+      load_scenario(sweep.base, run_overrides(sweep, run, drop_fault));
+    } catch (const ScenarioError& e) {
+      std::string settings;
+      for (const auto& o : run.overrides()) settings += " --set " + o;
+      throw ScenarioError(sweep.file.string() + ": run " + std::to_string(run.index) + " (id " +
+                          run.id + (settings.empty() ? "" : "," + settings) + "): " + e.what());
+    }
+    pending.push_back(&run);
+  }
+  return pending;
+}
+
+// Records the runs that finished after the last row was written (the batch was killed in
+// between: --resume finds their summary.json) and returns the others, still to run.
+std::vector<const SweepRun*> recover_finished(const std::vector<const SweepRun*>& pending,
+                                              const BatchOptions& options, Recorder& record,
+                                              BatchResult& result) {
+  std::vector<const SweepRun*> to_run;
+  for (const SweepRun* run : pending) {
+    const auto summary =
+        options.resume ? read_summary(run_directory(options.out_dir, run->id)) : std::nullopt;
+    if (summary) {
+      record(*run, from_summary(*summary));
+      ++result.recovered;
+    } else {
+      to_run.push_back(run);
+    }
+  }
+  return to_run;
+}
+
+// The command line of an exec'd run: `EXE batch-run BASE --out DIR --cpus N --set k=v...`.
+std::vector<std::string> batch_run_argv(const Sweep& sweep, const SweepRun& run,
+                                        const std::filesystem::path& executable,
+                                        const std::filesystem::path& dir, int cpus) {
+  std::vector<std::string> argv = {executable.string(), "batch-run", sweep.base.string(), "--out",
+                                   dir.string(),        "--cpus",    std::to_string(cpus)};
+  for (const auto& o : run_overrides(sweep, run, false)) {
+    argv.push_back("--set");
+    argv.push_back(o);
+  }
+  return argv;
+}
+
+// Runs `to_run`, options.jobs at a time, and records each run as it ends.
+void run_all(const Sweep& sweep, const BatchOptions& options, double timeout_s,
+             const std::vector<const SweepRun*>& to_run, Recorder& record, BatchResult& result,
+             Progress& progress) {
+  // Each run's share of the CPUs: with a job per core, the controller thread of a run has no
+  // core of its own (lockstep_worker.hpp).
+  const int cpus_per_run =
+      std::max(1, runtime::cpus_of_this_process() / static_cast<int>(options.jobs));
+  const auto dir_of = [&](std::uint32_t index) {
+    return run_directory(options.out_dir, to_run[index]->id);
+  };
+  RunPool pool(options.jobs, timeout_s, [&](std::uint32_t index) {
+    const std::filesystem::path dir = dir_of(index);
+    if (!redirect_output(dir / "run.log")) return 127;
+    return run_here(sweep, *to_run[index], dir, cpus_per_run);
+  });
+  std::uint32_t next = 0;
+  while (next < to_run.size() || pool.running() > 0) {
+    for (; !pool.full() && next < to_run.size(); ++next) {
+      const std::filesystem::path dir = dir_of(next);
+      std::filesystem::create_directories(dir);
+      if (options.executable.empty()) {
+        pool.start_in_worker(next);
+      } else {
+        pool.start_exec(next,
+                        batch_run_argv(sweep, *to_run[next], options.executable, dir, cpus_per_run),
+                        dir / "run.log");
+      }
+    }
+    // Until a run ends, a deadline passes or it is time for the next progress line.
+    for (const RunPool::Ended& ended : pool.wait(std::chrono::milliseconds(250))) {
+      record(*to_run[ended.index], finished_run(ended, timeout_s, dir_of(ended.index)));
+      ++result.ran;
+    }
+    progress.update(pool.running());
+  }
+}
+
+// Rewrites results.csv sorted by run index, so that the file does not depend on the order the
+// runs finished in; throws if a run of the shard has no row.
+void sort_results(const std::filesystem::path& results, const std::vector<SweepRun>& runs) {
+  ResultsTable table = read_results(results);
+  std::set<std::string> ids;
+  for (const auto& row : table.rows) ids.insert(row[1]);
+  for (const auto& run : runs) {
+    if (!ids.count(run.id))
+      throw std::runtime_error(results.string() + ": run " + run.id + " has no row");
+  }
+  write_results_sorted(results, std::move(table));
+}
+
 }  // namespace
 
 void apply_test_fault(std::vector<std::string>& overrides) {
@@ -184,168 +405,31 @@ nlohmann::json read_batch_manifest(const std::filesystem::path& out_dir) {
 }
 
 BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
-  if (options.out_dir.empty()) throw ScenarioError("batch: an output directory is required");
-  if (options.jobs < 1) throw ScenarioError("batch: --jobs must be >= 1");
-  if (options.shard_count < 1 || options.shard_index < 1 ||
-      options.shard_index > options.shard_count) {
-    throw ScenarioError("batch: --shard " + std::to_string(options.shard_index) + "/" +
-                        std::to_string(options.shard_count) + ": expected I/N with 1 <= I <= N");
-  }
+  check_options(options);
   const double timeout_s = options.timeout_s.value_or(sweep.timeout_s);
   const std::vector<SweepRun> runs = shard_runs(sweep, options.shard_index, options.shard_count);
   const std::vector<std::string> columns = result_columns(sweep.parameters);
   const std::filesystem::path results = options.out_dir / "results.csv";
-  const std::filesystem::path manifest_file = options.out_dir / "batch.json";
   const nlohmann::json manifest = make_manifest(sweep, options, columns, runs.size());
-
-  // The directory: new, or a resume of the same sweep and shard.
   BatchResult result;
   result.total = runs.size();
+
+  // The directory (new, or a --resume of the same sweep and shard), what it has recorded, and
+  // every other run's scenario parsed before anything runs.
+  const bool existing = holds_this_batch(options, manifest);
   std::set<std::string> recorded;
-  const bool existing = std::filesystem::exists(manifest_file) || std::filesystem::exists(results);
-  if (existing && !options.resume) {
-    throw ScenarioError(options.out_dir.string() +
-                        " already holds a batch; use --resume to continue it, or another --out");
-  }
-  if (existing) {
-    const nlohmann::json old = read_batch_manifest(options.out_dir);
-    for (const char* key : {"sweep_sha256", "shard", "columns"}) {
-      if (old.value(key, nlohmann::json()) != manifest[key]) {
-        throw ScenarioError(manifest_file.string() + ": '" + key + "' is " +
-                            old.value(key, nlohmann::json()).dump() + ", this batch has " +
-                            manifest[key].dump() + ": --resume needs the same sweep and shard");
-      }
-    }
-  }
-  const bool drop_fault = test_faults_enabled();
-  // Every scenario must parse before anything runs (bad input stops the batch, exit code 2).
-  std::vector<const SweepRun*> pending;
-  if (existing && std::filesystem::exists(results)) {
-    ResultsTable table;
-    try {
-      table = read_results(results, /*repair=*/true);
-    } catch (const std::runtime_error& e) {
-      throw ScenarioError(e.what());
-    }
-    if (table.header != columns)
-      throw ScenarioError(results.string() + ": its header is not this batch's columns");
-    const std::size_t status = table.column("status");
-    for (const auto& row : table.rows) {
-      if (!recorded.insert(row[1]).second)
-        throw ScenarioError(results.string() + ": run " + row[1] + " appears twice");
-      if (row[status] != "ok") ++result.failed;
-    }
-  }
-  for (const auto& run : runs) {
-    if (recorded.count(run.id)) {
-      ++result.skipped;
-      continue;
-    }
-    try {
-      load_scenario(sweep.base, run_overrides(sweep, run, drop_fault));
-    } catch (const ScenarioError& e) {
-      std::string settings;
-      for (const auto& o : run.overrides()) settings += " --set " + o;
-      throw ScenarioError(sweep.file.string() + ": run " + std::to_string(run.index) + " (id " +
-                          run.id + (settings.empty() ? "" : "," + settings) + "): " + e.what());
-    }
-    pending.push_back(&run);
-  }
+  if (existing && std::filesystem::exists(results))
+    recorded = read_recorded(results, columns, result);
+  const std::vector<const SweepRun*> pending = parse_unrecorded(sweep, runs, recorded, result);
   std::filesystem::create_directories(options.out_dir / "runs");
-  if (!existing) write_file_atomically(manifest_file, manifest.dump(2) + "\n");
+  if (!existing) write_file_atomically(options.out_dir / "batch.json", manifest.dump(2) + "\n");
 
-  ResultsAppender appender(results, columns);
-  const auto record = [&](const SweepRun& run, const Finished& f) {
-    appender.append(
-        result_row(columns, run.index, run.id, f.status, f.reason, run.settings, f.summary));
-    if (f.status != "ok") ++result.failed;
-  };
-  // Runs that finished after the last row was written (the batch was killed in between).
-  std::vector<const SweepRun*> to_run;
-  for (const SweepRun* run : pending) {
-    const auto summary =
-        options.resume ? read_summary(run_directory(options.out_dir, run->id)) : std::nullopt;
-    if (summary) {
-      record(*run, from_summary(*summary));
-      ++result.recovered;
-    } else {
-      to_run.push_back(run);
-    }
-  }
-
-  const Clock::time_point start = Clock::now();
-  Clock::time_point last_progress = start - std::chrono::seconds(1);
-  const auto print_progress = [&](bool final_line, std::size_t running) {
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    const std::size_t done = result.skipped + result.recovered + result.ran;
-    std::string eta = "?";
-    if (result.ran > 0) {
-      eta = duration_text(elapsed / static_cast<double>(result.ran) *
-                          static_cast<double>(result.total - done));
-    }
-    std::cerr << "\r\x1b[K" << sweep.name << ": " << done << "/" << result.total << " done, "
-              << result.failed << " failed, " << running << " running, "
-              << (final_line ? "took " + duration_text(elapsed) : "ETA " + eta)
-              << (final_line ? "\n" : "") << std::flush;
-  };
-  {
-    // Each run's share of the CPUs: with a job per core, the controller thread of a run has no
-    // core of its own (lockstep_worker.hpp).
-    const int cpus_per_run =
-        std::max(1, runtime::cpus_of_this_process() / static_cast<int>(options.jobs));
-    RunPool pool(options.jobs, timeout_s, [&](std::uint32_t index) {
-      const SweepRun& run = *to_run[index];
-      const std::filesystem::path dir = run_directory(options.out_dir, run.id);
-      if (!redirect_output(dir / "run.log")) return 127;
-      return run_here(sweep, run, dir, cpus_per_run);
-    });
-    std::uint32_t next = 0;
-    while (next < to_run.size() || pool.running() > 0) {
-      for (; !pool.full() && next < to_run.size(); ++next) {
-        const SweepRun& run = *to_run[next];
-        const std::filesystem::path dir = run_directory(options.out_dir, run.id);
-        std::filesystem::create_directories(dir);
-        if (options.executable.empty()) {
-          pool.start_in_worker(next);
-          continue;
-        }
-        std::vector<std::string> argv = {options.executable.string(),
-                                         "batch-run",
-                                         sweep.base.string(),
-                                         "--out",
-                                         dir.string(),
-                                         "--cpus",
-                                         std::to_string(cpus_per_run)};
-        for (const auto& o : run_overrides(sweep, run, false)) {
-          argv.push_back("--set");
-          argv.push_back(o);
-        }
-        pool.start_exec(next, argv, dir / "run.log");
-      }
-      // Until a run ends, a deadline passes or it is time for the next progress line.
-      for (const RunPool::Ended& ended : pool.wait(std::chrono::milliseconds(250))) {
-        const SweepRun& run = *to_run[ended.index];
-        record(run, finished_run(ended, timeout_s, run_directory(options.out_dir, run.id)));
-        ++result.ran;
-      }
-      const Clock::time_point now = Clock::now();
-      if (options.progress && now - last_progress > std::chrono::milliseconds(250)) {
-        print_progress(false, pool.running());
-        last_progress = now;
-      }
-    }
-  }  // the pool retires its idle workers
-  if (options.progress) print_progress(true, 0);
-
-  // Sorted by run index, so the file does not depend on the order the runs finished in.
-  ResultsTable table = read_results(results);
-  std::set<std::string> ids;
-  for (const auto& row : table.rows) ids.insert(row[1]);
-  for (const auto& run : runs) {
-    if (!ids.count(run.id))
-      throw std::runtime_error(results.string() + ": run " + run.id + " has no row");
-  }
-  write_results_sorted(results, std::move(table));
+  Recorder record(results, columns, result);
+  const std::vector<const SweepRun*> to_run = recover_finished(pending, options, record, result);
+  Progress progress(sweep.name, result, options.progress);
+  run_all(sweep, options, timeout_s, to_run, record, result, progress);
+  progress.finish();
+  sort_results(results, runs);
   return result;
 }
 
