@@ -185,7 +185,70 @@ Eigen::Isometry3d compose(const btTransform& X_WC, const Eigen::Isometry3d& X_CL
   return X_WL;
 }
 
+// A floating base must carry mass: Bullet would move a massless root body freely.
+void check_floating_base_mass(const UrdfModel& model) {
+  if (root_body_mass_kg(model) != 0.0) return;
+  throw ModelError(where(model, "link '" + model.links[0].name +
+                                    "': massless floating base (neither the root link nor a "
+                                    "link fixed to it has mass): massless link would move "
+                                    "freely: give it an <inertial> or load the robot with "
+                                    "a fixed base"));
+}
+
+// Sets up Bullet link `k` of `mb`: its mass `m` and the joint that moves it relative to Bullet
+// link `bullet_parent`, from the URDF joint and the COM frames X_LC of the joint's parent and
+// child links.
+void setup_link(btMultiBody& mb, int k, const LinkMass& m, int bullet_parent, const Joint& joint,
+                const Eigen::Isometry3d& X_LC_parent, const Eigen::Isometry3d& X_LC_child) {
+  // The joint frame J (= child link frame at q = 0) seen from the parent body's COM frame, and
+  // from the child body's COM frame.
+  const Eigen::Isometry3d X_CpJ = X_LC_parent.inverse() * joint.X_PJ;
+  const Eigen::Isometry3d X_CcJ = X_LC_child.inverse();
+  const btQuaternion rot_parent_to_this = quaternion_of(X_CcJ) * quaternion_of(X_CpJ).inverse();
+  const btVector3 parent_com_to_pivot = to_bullet(Eigen::Vector3d(X_CpJ.translation()));
+  const btVector3 pivot_to_com = -to_bullet(Eigen::Vector3d(X_CcJ.translation()));
+  const btVector3 axis = to_bullet(Eigen::Vector3d(X_CcJ.linear() * joint.axis_J));
+  switch (joint.type) {
+    case JointType::revolute:
+    case JointType::continuous:
+      mb.setupRevolute(k, m.mass_kg, m.principal_moments, bullet_parent, rot_parent_to_this, axis,
+                       parent_com_to_pivot, pivot_to_com, /*disableParentCollision=*/true);
+      break;
+    case JointType::prismatic:
+      mb.setupPrismatic(k, m.mass_kg, m.principal_moments, bullet_parent, rot_parent_to_this, axis,
+                        parent_com_to_pivot, pivot_to_com, /*disableParentCollision=*/true);
+      break;
+    case JointType::fixed:
+      mb.setupFixed(k, m.mass_kg, m.principal_moments, bullet_parent, rot_parent_to_this,
+                    parent_com_to_pivot, pivot_to_com);
+      break;
+  }
+}
+
+// Broadphase group and mask of a collider: none for a body without geometry (never paired),
+// static for a body welded to the world (never paired with another static one), else all.
+struct CollisionFilter {
+  int group = btBroadphaseProxy::DefaultFilter;
+  int mask = btBroadphaseProxy::AllFilter;
+};
+
+CollisionFilter collision_filter(bool has_geometry, bool is_static) {
+  if (!has_geometry) return {0, 0};
+  if (is_static) {
+    return {btBroadphaseProxy::StaticFilter,
+            btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter};
+  }
+  return {};
+}
+
 }  // namespace
+
+// The Bullet bodies: the links each carries, and per body (0 the base, b Bullet link b − 1) its
+// mass, principal moments and COM frame in its root link's frame.
+struct Robot::BodyPlan {
+  BodyLayout layout;
+  std::vector<LinkMass> masses;
+};
 
 void RobotOptions::validate() const {
   if (!X_WB.matrix().allFinite()) {
@@ -207,23 +270,25 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
              const RobotOptions& options)
     : world_(world), model_(std::move(model)), options_(options) {
   options_.validate();
-  if (!options_.fixed_base && root_body_mass_kg(model_) == 0.0) {
-    throw ModelError(where(model_, "link '" + model_.links[0].name +
-                                       "': massless floating base (neither the root link nor a "
-                                       "link fixed to it has mass): massless link would move "
-                                       "freely: give it an <inertial> or load the robot with "
-                                       "a fixed base"));
-  }
-  const BodyLayout layout = body_layout(model_, options_.merge_fixed_links);
+  if (!options_.fixed_base) check_floating_base_mass(model_);
+  const BodyPlan plan = plan_bodies();
+  build_multibody(plan, settings);
+  add_colliders(plan, settings);
+  if (options_.enforce_joint_limits) add_joint_limits();
+  joint_dynamics_torques_ = Eigen::VectorXd::Zero(model_.joint_count());
+}
+
+Robot::BodyPlan Robot::plan_bodies() {
+  BodyPlan plan{body_layout(model_, options_.merge_fixed_links), {}};
+  const BodyLayout& layout = plan.layout;
   const int n_bodies = static_cast<int>(layout.root_link.size());
   body_root_link_ = layout.root_link;
-  std::vector<LinkMass> masses;  // per body
-  masses.reserve(static_cast<std::size_t>(n_bodies));
-  for (int b = 0; b < n_bodies; ++b) masses.push_back(body_mass(model_, layout, b));
+  plan.masses.reserve(static_cast<std::size_t>(n_bodies));
+  for (int b = 0; b < n_bodies; ++b) plan.masses.push_back(body_mass(model_, layout, b));
   for (int k = 0; k < model_.link_count(); ++k) {
     const auto link = static_cast<std::size_t>(k);
     const int body = layout.body_of_link[link];
-    const Eigen::Isometry3d& X_RC = masses[static_cast<std::size_t>(body)].X_LC;
+    const Eigen::Isometry3d& X_RC = plan.masses[static_cast<std::size_t>(body)].X_LC;
     X_LC_.push_back(layout.root_link[static_cast<std::size_t>(body)] == k
                         ? X_RC
                         : Eigen::Isometry3d(layout.X_RL[link].inverse() * X_RC));
@@ -235,42 +300,21 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
     const bool own_body = layout.root_link[static_cast<std::size_t>(body)] == joint.child_link;
     bullet_joint_.push_back(own_body ? body - 1 : -1);
   }
+  return plan;
+}
 
+void Robot::build_multibody(const BodyPlan& plan, const WorldSettings& settings) {
+  const std::vector<LinkMass>& masses = plan.masses;
+  const int n_bodies = static_cast<int>(masses.size());
   multibody_ = std::make_unique<btMultiBody>(n_bodies - 1, masses[0].mass_kg,
                                              masses[0].principal_moments, options_.fixed_base,
                                              /*canSleep=*/false);
   for (int b = 1; b < n_bodies; ++b) {
-    const auto child = static_cast<std::size_t>(layout.root_link[static_cast<std::size_t>(b)]);
+    const auto child = static_cast<std::size_t>(plan.layout.root_link[static_cast<std::size_t>(b)]);
     const Joint& joint = model_.joints[child - 1];
     const auto parent = static_cast<std::size_t>(joint.parent_link);
-    // The joint frame J (= child link frame at q = 0) seen from the parent body's COM frame, and
-    // from the child body's COM frame.
-    const Eigen::Isometry3d X_CpJ = X_LC_[parent].inverse() * joint.X_PJ;
-    const Eigen::Isometry3d X_CcJ = X_LC_[child].inverse();
-    const btQuaternion rot_parent_to_this = quaternion_of(X_CcJ) * quaternion_of(X_CpJ).inverse();
-    const btVector3 parent_com_to_pivot = to_bullet(Eigen::Vector3d(X_CpJ.translation()));
-    const btVector3 pivot_to_com = -to_bullet(Eigen::Vector3d(X_CcJ.translation()));
-    const btVector3 axis = to_bullet(Eigen::Vector3d(X_CcJ.linear() * joint.axis_J));
-    const int bullet_parent = body_of_link_[parent];
-    const int k = b - 1;
-    const LinkMass& m = masses[static_cast<std::size_t>(b)];
-    switch (joint.type) {
-      case JointType::revolute:
-      case JointType::continuous:
-        multibody_->setupRevolute(k, m.mass_kg, m.principal_moments, bullet_parent,
-                                  rot_parent_to_this, axis, parent_com_to_pivot, pivot_to_com,
-                                  /*disableParentCollision=*/true);
-        break;
-      case JointType::prismatic:
-        multibody_->setupPrismatic(k, m.mass_kg, m.principal_moments, bullet_parent,
-                                   rot_parent_to_this, axis, parent_com_to_pivot, pivot_to_com,
-                                   /*disableParentCollision=*/true);
-        break;
-      case JointType::fixed:
-        multibody_->setupFixed(k, m.mass_kg, m.principal_moments, bullet_parent, rot_parent_to_this,
-                               parent_com_to_pivot, pivot_to_com);
-        break;
-    }
+    setup_link(*multibody_, b - 1, masses[static_cast<std::size_t>(b)], body_of_link_[parent],
+               joint, X_LC_[parent], X_LC_[child]);
   }
   multibody_->setHasSelfCollision(options_.self_collision);
   multibody_->finalizeMultiDof();
@@ -280,59 +324,34 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
   multibody_->setCanSleep(false);
   multibody_->setBaseWorldTransform(to_bullet(options_.X_WB * X_LC_[0]));
   world_.addMultiBody(multibody_.get());
+}
 
-  // A collider for the base and every body: a compound of the collision shapes of its links,
-  // placed in the body's COM frame (X_CG = X_LC⁻¹ · X_LG). A body without geometry gets an empty
-  // compound in no collision group, so that constraints on it are still solved (their island
-  // comes from the collider) while the broadphase never pairs it. With compound_aabb_trees the
-  // children sit in a dynamic AABB tree: Bullet then tests a pair of colliders child against
-  // child only where the boxes overlap, instead of every child of one against the other's box
-  // (the merged base of pelican_arm_pendulum has 12 children and 5 self-collision pairs).
+// A collider for the base and every body: a compound of the collision shapes of its links,
+// placed in the body's COM frame (X_CG = X_LC⁻¹ · X_LG). A body without geometry gets an empty
+// compound in no collision group, so that constraints on it are still solved (their island
+// comes from the collider) while the broadphase never pairs it. With compound_aabb_trees the
+// children sit in a dynamic AABB tree: Bullet then tests a pair of colliders child against
+// child only where the boxes overlap, instead of every child of one against the other's box
+// (the merged base of pelican_arm_pendulum has 12 children and 5 self-collision pairs).
+void Robot::add_colliders(const BodyPlan& plan, const WorldSettings& settings) {
   const std::vector<bool> is_static = static_links(model_, options_.fixed_base);
   const std::vector<btTransform> X_WC = com_transforms(*multibody_);
+  const int n_bodies = static_cast<int>(plan.layout.root_link.size());
   shape_links_.resize(static_cast<std::size_t>(n_bodies));
   for (int b = 0; b < n_bodies; ++b) {
-    std::vector<int>& shape_links = shape_links_[static_cast<std::size_t>(b)];
-    for (int k = 0; k < model_.link_count(); ++k) {
-      if (layout.body_of_link[static_cast<std::size_t>(k)] != b) continue;
-      const std::size_t n = model_.links[static_cast<std::size_t>(k)].collisions.size();
-      shape_links.insert(shape_links.end(), n, k);
-    }
-    const int root = layout.root_link[static_cast<std::size_t>(b)];
-    auto compound = std::make_shared<btCompoundShape>(options_.compound_aabb_trees,
-                                                      static_cast<int>(shape_links.size()));
-    for (int k = 0; k < model_.link_count(); ++k) {
-      if (layout.body_of_link[static_cast<std::size_t>(k)] != b) continue;
-      const Link& link = model_.links[static_cast<std::size_t>(k)];
-      for (const Collision& collision : link.collisions) {
-        std::shared_ptr<btCollisionShape> shape;
-        try {
-          shape = make_collision_shape(collision.geometry, is_static[static_cast<std::size_t>(k)],
-                                       settings.collision_margin_m);
-        } catch (const ModelError& e) {
-          throw collision_mesh_error(model_, link, e);
-        }
-        compound->addChildShape(
-            to_bullet(X_LC_[static_cast<std::size_t>(k)].inverse() * collision.X_LG), shape.get());
-        shapes_.push_back(std::move(shape));
-      }
-    }
+    const auto body = static_cast<std::size_t>(b);
+    std::shared_ptr<btCompoundShape> compound =
+        body_shape(b, plan, is_static, settings.collision_margin_m);
     auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody_.get(), b - 1);
     collider->setCollisionShape(compound.get());
-    collider->setWorldTransform(X_WC[static_cast<std::size_t>(b)]);
+    collider->setWorldTransform(X_WC[body]);
     collider->setFriction(settings.contact_friction);
     collider->setRestitution(settings.contact_restitution);
     collider->setActivationState(DISABLE_DEACTIVATION);
-    int group = btBroadphaseProxy::DefaultFilter;
-    int mask = btBroadphaseProxy::AllFilter;
-    if (shape_links.empty()) {
-      group = 0;
-      mask = 0;
-    } else if (is_static[static_cast<std::size_t>(root)]) {
-      group = btBroadphaseProxy::StaticFilter;
-      mask = btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter;
-    }
-    world_.addCollisionObject(collider.get(), group, mask);
+    const int root = plan.layout.root_link[body];
+    const CollisionFilter filter =
+        collision_filter(!shape_links_[body].empty(), is_static[static_cast<std::size_t>(root)]);
+    world_.addCollisionObject(collider.get(), filter.group, filter.mask);
     if (b == 0) {
       multibody_->setBaseCollider(collider.get());
     } else {
@@ -342,22 +361,52 @@ Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, Urd
     colliders_.push_back(std::move(collider));
   }
   update_kinematics();
+}
 
-  if (options_.enforce_joint_limits) {
-    for (int j = 0; j < model_.joint_count(); ++j) {
-      const Joint& joint = model_.joints[static_cast<std::size_t>(j)];
-      const bool limited =
-          (joint.type == JointType::revolute || joint.type == JointType::prismatic) &&
-          joint.limits.has_position_limits;
-      if (!limited) continue;
-      auto constraint = std::make_unique<btMultiBodyJointLimitConstraint>(
-          multibody_.get(), bullet_joint_[static_cast<std::size_t>(j)], joint.limits.lower,
-          joint.limits.upper);
-      world_.addMultiBodyConstraint(constraint.get());
-      limit_constraints_.push_back(std::move(constraint));
+std::shared_ptr<btCompoundShape> Robot::body_shape(int body, const BodyPlan& plan,
+                                                   const std::vector<bool>& is_static,
+                                                   double margin_m) {
+  const std::vector<int>& body_of_link = plan.layout.body_of_link;
+  std::vector<int>& shape_links = shape_links_[static_cast<std::size_t>(body)];
+  for (int k = 0; k < model_.link_count(); ++k) {
+    if (body_of_link[static_cast<std::size_t>(k)] != body) continue;
+    const std::size_t n = model_.links[static_cast<std::size_t>(k)].collisions.size();
+    shape_links.insert(shape_links.end(), n, k);
+  }
+  auto compound = std::make_shared<btCompoundShape>(options_.compound_aabb_trees,
+                                                    static_cast<int>(shape_links.size()));
+  for (int k = 0; k < model_.link_count(); ++k) {
+    if (body_of_link[static_cast<std::size_t>(k)] != body) continue;
+    const Link& link = model_.links[static_cast<std::size_t>(k)];
+    for (const Collision& collision : link.collisions) {
+      std::shared_ptr<btCollisionShape> shape;
+      try {
+        shape = make_collision_shape(collision.geometry, is_static[static_cast<std::size_t>(k)],
+                                     margin_m);
+      } catch (const ModelError& e) {
+        throw collision_mesh_error(model_, link, e);
+      }
+      compound->addChildShape(
+          to_bullet(X_LC_[static_cast<std::size_t>(k)].inverse() * collision.X_LG), shape.get());
+      shapes_.push_back(std::move(shape));
     }
   }
-  joint_dynamics_torques_ = Eigen::VectorXd::Zero(model_.joint_count());
+  return compound;
+}
+
+void Robot::add_joint_limits() {
+  for (int j = 0; j < model_.joint_count(); ++j) {
+    const Joint& joint = model_.joints[static_cast<std::size_t>(j)];
+    const bool limited =
+        (joint.type == JointType::revolute || joint.type == JointType::prismatic) &&
+        joint.limits.has_position_limits;
+    if (!limited) continue;
+    auto constraint = std::make_unique<btMultiBodyJointLimitConstraint>(
+        multibody_.get(), bullet_joint_[static_cast<std::size_t>(j)], joint.limits.lower,
+        joint.limits.upper);
+    world_.addMultiBodyConstraint(constraint.get());
+    limit_constraints_.push_back(std::move(constraint));
+  }
 }
 
 Robot::~Robot() {

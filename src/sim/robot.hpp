@@ -50,6 +50,7 @@ class btMultiBodyDynamicsWorld;
 class btMultiBodyLinkCollider;
 class btMultiBodyConstraint;
 class btCollisionShape;
+class btCompoundShape;
 
 namespace aerowrench::sim {
 
@@ -180,6 +181,25 @@ class Robot {
   const Eigen::Isometry3d& com_frame_in_link(int link) const { return X_LC_[link]; }
 
  private:
+  // The build steps, in the constructor's order: Bullet's results depend on the order of links,
+  // colliders and constraints, so each keeps the order of the URDF's links and joints.
+  struct BodyPlan;
+  // The Bullet bodies (links on fixed joints merged into their parent's with merge_fixed_links)
+  // and their mass properties; fills X_LC_, X_CL_, body_of_link_, bullet_joint_, body_root_link_.
+  BodyPlan plan_bodies();
+  // The btMultiBody: base, one Bullet link and joint per body after it, damping; adds it to the
+  // world.
+  void build_multibody(const BodyPlan& plan, const WorldSettings& settings);
+  // One collider per body with its collision filter, added to the world; then the collider
+  // transforms from the initial state.
+  void add_colliders(const BodyPlan& plan, const WorldSettings& settings);
+  // The compound shape of `body` (its links' collision shapes in its COM frame); fills
+  // shape_links_[body] and keeps the child shapes in shapes_.
+  std::shared_ptr<btCompoundShape> body_shape(int body, const BodyPlan& plan,
+                                              const std::vector<bool>& is_static, double margin_m);
+  // A btMultiBodyJointLimitConstraint for each revolute and prismatic joint with limits.
+  void add_joint_limits();
+
   void check_link(int link) const;
   void check_joint(int joint) const;
   void update_kinematics();
