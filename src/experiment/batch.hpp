@@ -10,7 +10,8 @@
 // killed by a signal gets status "crashed_process" and the signal as reason; one that exits without
 // a summary.json gets "error" and the last line of its output; otherwise the row has the run's own
 // status (ok, nan, diverged, crashed, saturated) and metrics from its summary.json. Children die
-// with the parent (PR_SET_PDEATHSIG), so a killed batch leaves no run behind.
+// with the parent (PR_SET_PDEATHSIG), so a killed batch leaves no run behind. The processes:
+// experiment/run_pool.hpp.
 //
 // DIR/batch.json records what the directory holds (sweep hash, shard, columns, run count); a
 // second batch into the same DIR must be a --resume of the same sweep and shard. --resume keeps
