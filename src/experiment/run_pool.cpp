@@ -88,17 +88,10 @@ void RunPool::start_exec(std::uint32_t index, const std::vector<std::string>& ar
 }
 
 std::vector<RunPool::Ended> RunPool::wait(Clock::duration longest) {
-  // Sleep until a run ends, the nearest deadline or `longest`.
-  auto wake = Clock::now() + longest;
-  if (timeout_s_ > 0) {
-    for (const Running& r : running_) {
-      if (!r.timed_out) wake = std::min(wake, r.deadline);
-    }
-  }
   std::vector<pollfd> fds;
   for (const Running& r : running_) fds.push_back({r.process.reports, POLLIN, 0});
   const auto wait_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
-      std::max(Clock::duration::zero(), wake - Clock::now()));
+      std::max(Clock::duration::zero(), wake_time(longest) - Clock::now()));
   ::poll(fds.data(), fds.size(), static_cast<int>(wait_ms.count()) + 1);
 
   // Kill the runs past their deadline; collect those whose pipe has news (a report or its end).
@@ -107,33 +100,49 @@ std::vector<RunPool::Ended> RunPool::wait(Clock::duration longest) {
   std::vector<Running> still_running;
   for (std::size_t i = 0; i < running_.size(); ++i) {
     Running& r = running_[i];
-    if (fds[i].revents == 0) {
-      if (timeout_s_ > 0 && !r.timed_out && now >= r.deadline) {
-        ::kill(r.process.pid, SIGKILL);
-        r.timed_out = true;
-      }
-      still_running.push_back(r);
+    if (fds[i].revents != 0) {
+      ended.push_back(collect(r));
       continue;
     }
-    // A worker that reported goes back to the idle ones (or retires after kRunsPerWorker runs);
-    // anything else has ended, and waitpid tells how.
-    unsigned char code = 0;
-    const bool reported = !r.timed_out && read_exactly(r.process.reports, &code, 1);
-    int wait_status = 0;
-    if (reported) {
-      wait_status = W_EXITCODE(code, 0);
-      if (r.process.runs < kRunsPerWorker) {
-        idle_.push_back(r.process);
-      } else {
-        retire(r.process, nullptr);
-      }
-    } else {
-      retire(r.process, &wait_status);
+    if (timeout_s_ > 0 && !r.timed_out && now >= r.deadline) {
+      ::kill(r.process.pid, SIGKILL);
+      r.timed_out = true;
     }
-    ended.push_back({r.index, wait_status, r.timed_out});
+    still_running.push_back(r);
   }
   running_ = std::move(still_running);
   return ended;
+}
+
+// `longest` from now, or the nearest deadline of a run not yet killed if sooner.
+RunPool::Clock::time_point RunPool::wake_time(Clock::duration longest) const {
+  auto wake = Clock::now() + longest;
+  if (timeout_s_ > 0) {
+    for (const Running& r : running_) {
+      if (!r.timed_out) wake = std::min(wake, r.deadline);
+    }
+  }
+  return wake;
+}
+
+// How run `r`, whose pipe has news, ended. A worker that reported its exit code goes back to the
+// idle ones (or retires after kRunsPerWorker runs); any other process has ended, and waitpid
+// tells how.
+RunPool::Ended RunPool::collect(const Running& r) {
+  unsigned char code = 0;
+  const bool reported = !r.timed_out && read_exactly(r.process.reports, &code, 1);
+  int wait_status = 0;
+  if (reported) {
+    wait_status = W_EXITCODE(code, 0);
+    if (r.process.runs < kRunsPerWorker) {
+      idle_.push_back(r.process);
+    } else {
+      retire(r.process, nullptr);
+    }
+  } else {
+    retire(r.process, &wait_status);
+  }
+  return {r.index, wait_status, r.timed_out};
 }
 
 // Forks a child with stdin from /dev/null, SIGPIPE's default action and death with the parent,

@@ -77,6 +77,8 @@ class RunPool {
 
   Process spawn(const std::function<void(int, int)>& body, bool with_commands) const;
   Process hand_to_worker(std::uint32_t index);
+  Clock::time_point wake_time(Clock::duration longest) const;
+  Ended collect(const Running& r);
   void add_running(Process process, std::uint32_t index);
   std::vector<int> parent_fds() const;
   static void retire(const Process& process, int* wait_status);
