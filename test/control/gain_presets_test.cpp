@@ -120,7 +120,10 @@ TEST(GainPresets, FitSlowsTheDefaultsOnlyAsMuchAsTheLoopNeeds) {
   EXPECT_EQ(pelican.time_scale, 1.0);
   EXPECT_TRUE(check_gain_stability(input).stable);
 
-  input.timing.motor_time_constant_s = 0.08;  // slow motors: the defaults do not fly
+  // Slower motors: the defaults do not fly (margin −0.0004), 0.9⁴ ≈ 0.66 passes with 0.022.
+  // (At 0.08 s none passes with 0.02: slowing moves the poles towards 1 as well, and the
+  // margin peaks at 0.0145 near κ = 0.43.)
+  input.timing.motor_time_constant_s = 0.06;
   ASSERT_FALSE(check_gain_stability(input).stable);
   const GainFit slow = fit_gains_to_loop(input, 0.02);
   ASSERT_TRUE(slow.found);
