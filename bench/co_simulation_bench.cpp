@@ -12,6 +12,7 @@
 //     CPUs as `aerowrench batch` does (CoSimulationConfig::cpus), so hybrid runs inline there;
 //   - log: with the log written (log.csv + summary.json to a temporary directory) or not.
 //
+// A run whose status is not ok is reported as an error, not timed.
 // Counters: rtf = simulated seconds per wall second of one run (mean over the jobs), throughput =
 // simulated seconds per wall second summed over the jobs.
 // Figures: src/runtime/lockstep_worker.hpp. One CPU: prefix the command with taskset -c 1.
@@ -57,6 +58,7 @@ experiment::Scenario variant(Mode mode, int delay_periods) {
 struct Timed {
   double sim_s = 0.0;
   double wall_s = 0.0;
+  std::string status;  // "ok" or the failure kind (runner.hpp)
 };
 
 Timed run_once(const experiment::Scenario& scenario, const fs::path& out_dir) {
@@ -65,7 +67,8 @@ Timed run_once(const experiment::Scenario& scenario, const fs::path& out_dir) {
   const auto start = std::chrono::steady_clock::now();
   const experiment::RunOutcome outcome = experiment::run_scenario(scenario, options);
   const auto stop = std::chrono::steady_clock::now();
-  return {outcome.status.sim_time_s, std::chrono::duration<double>(stop - start).count()};
+  return {outcome.status.sim_time_s, std::chrono::duration<double>(stop - start).count(),
+          outcome.status.status};
 }
 
 // Args: mode, delay periods, jobs, write log (0/1).
@@ -104,6 +107,10 @@ void BM_CaseB(benchmark::State& state) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     double total_sim_s = 0.0;
     for (const Timed& t : timed) {
+      if (t.status != "ok") {
+        state.SkipWithError(("run not ok: " + t.status).c_str());
+        break;
+      }
       rtf_sum += t.sim_s / t.wall_s / jobs;
       total_sim_s += t.sim_s;
     }

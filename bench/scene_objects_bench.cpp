@@ -2,17 +2,26 @@
 // a 0-link btMultiBody, in the two situations of a manipulation run:
 //   - resting: a 0.2 kg, 4 cm box resting on a static table (the pelican_arm hanging at 1 m,
 //     fixed base, finger servos holding open);
-//   - held: the same box squeezed by the two fingers (sim::GripperDrive, 5 N each), gravity on.
+//   - held: the same box squeezed by the two fingers (sim::GripperDrive, 5 N each), gravity on,
+//     its centre placed at the arm's tool point (urdf/pelican_arm.yaml's tool_point_m, the
+//     middle of the finger pads) with the pads touching its sides (the pad's inner face from
+//     the finger link's collision box in the URDF);
 //   - held_10_iterations: held, with 10 solver iterations instead of WorldSettings' 50;
 //   - attached: grasped, attached (GraspMonitor::attach), fingers opened: the fixed constraint
 //     alone holds it;
 // and the baseline without an object. Each iteration is 1000 steps in a fresh, settled world
 // (settling with the timer paused). time_per_step: time per step.
+// Physical checks (a failed one is reported as an error, so the smoke test in the suite fails):
+// a resting box stays on the table (centre within 1 mm of 2 cm above its top); a held or
+// attached box is between the pads (centre within 1 cm of the tool point: it sags a few mm
+// while the grip force builds) and does not move in the gripper over the timed steps (its
+// centre in the tool link's frame moves by at most 0.5 mm). Counters: box_offset_m, that
+// distance at the end; box_drift_m, that motion.
 // Run: build/<dir>/bench/aerowrench_scene_objects_bench --benchmark_repetitions=5
-// Measured (median CPU time per step, 5 repetitions, shared 2-core VM at load ~7, 2026-12-15):
-//   resting_none 7.4 µs, resting_rigid_body 18.9 µs, resting_multibody 21.6 µs,
-//   held_rigid_body 60.1 µs, held_multibody 66.5 µs, held_rigid_body_10_iterations 23.6 µs,
-//   attached_rigid_body 21.3 µs. The box stays held in every held variant (box_z_m ≈ 0.672).
+// Measured (median CPU time per step of 3 repetitions, 2-core VM, 2026-12-23): resting_none
+// 3.3 µs, resting_rigid_body 11.5, resting_multibody 11.4, held_rigid_body 19.5 (sag 1.7 mm,
+// drift 7 nm), held_multibody 26.2 (5.3 mm, 67 µm), held_rigid_body_10_iterations 12.5 (0.9 mm,
+// 23 nm), attached_rigid_body 12.5 (1.7 mm, 12 nm).
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
@@ -24,6 +33,7 @@
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "sim/arm_setup.hpp"
 #include "sim/bullet_conversions.hpp"
@@ -42,8 +52,24 @@ constexpr double kDt = 1e-3;
 constexpr int kSteps = 1000;
 const std::filesystem::path kUrdfDir = std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "urdf";
 
-sim::GripperConfig pelican_arm_gripper() {
-  return *sim::load_vehicle_config(kUrdfDir / "pelican_arm.yaml").arms.at(0).gripper;
+constexpr double kBoxSide_m = 0.04;
+const Eigen::Vector3d kTableTop_W(0.3, 0.0, 0.5);
+const Eigen::Vector3d kTableSize_m(0.6, 0.6, 0.5);
+
+const sim::ArmConfig& pelican_arm() {
+  static const sim::ArmConfig arm =
+      sim::load_vehicle_config(kUrdfDir / "pelican_arm.yaml").arms.at(0);
+  return arm;
+}
+sim::GripperConfig pelican_arm_gripper() { return *pelican_arm().gripper; }
+
+// How far the left pad's inner face is from the finger joint's axis at q = 0 [m]: the near side
+// of the finger link's first collision box (the pad), along the joint axis (+y).
+double pad_inner_face_m(const sim::Robot& robot) {
+  const sim::Link& finger = robot.model().links.at(
+      static_cast<std::size_t>(robot.link_index(pelican_arm_gripper().finger_links.at(0))));
+  const sim::Collision& pad = finger.collisions.at(0);
+  return pad.X_LG.translation().y() - 0.5 * pad.geometry.box_size_m.y();
 }
 
 enum class Body { none, rigid_body, multibody };
@@ -68,9 +94,10 @@ struct Scene {
     options.fixed_base = true;
     options.X_WB.translation() = Eigen::Vector3d(0, 0, 1);
     robot = &world->load_robot(kUrdfDir / "pelican_arm.urdf", options);
-    const bool held = situation != Situation::resting;
-    // Held: the fingers start 0.5 mm from the box so that it is caught before it falls far.
-    const double finger = held ? 0.0195 : 0.03;
+    held = situation != Situation::resting;
+    // Held: the pads start on the box's sides, so that the box is caught before it falls (an
+    // open gap of 1.5 mm let it drop 1.5 cm before the fingers closed on it).
+    const double finger = held ? 0.5 * kBoxSide_m - pad_inner_face_m(*robot) : 0.03;
     robot->set_joint_position(robot->joint_index("finger_left_joint"), finger);
     robot->set_joint_position(robot->joint_index("finger_right_joint"), finger);
     std::vector<sim::ServoParams> arm_servos;
@@ -83,19 +110,18 @@ struct Scene {
         *robot, sim::gripper_drive_params(pelican_arm_gripper(), robot->model()));
     if (held) gripper->close(5.0);
     objects = std::make_unique<sim::SceneObjects>(*world);
-    const Eigen::Vector3d p_box =
-        held ? Eigen::Vector3d(0, 0, 0.677) : Eigen::Vector3d(0.3, 0, 0.52);
-    objects->add(
-        sim::table_spec("table", Eigen::Vector3d(0.6, 0.6, 0.5), Eigen::Vector3d(0.3, 0, 0.5)));
+    p_rest_W = kTableTop_W + Eigen::Vector3d(0.0, 0.0, 0.5 * kBoxSide_m);
+    const Eigen::Vector3d p_box = held ? tool_point_W() : p_rest_W;
+    objects->add(sim::table_spec("table", kTableSize_m, kTableTop_W));
     if (body == Body::rigid_body) {
       sim::SceneObjectSpec spec;
       spec.name = "box";
-      spec.geometry.box_size_m = Eigen::Vector3d::Constant(0.04);
+      spec.geometry.box_size_m = Eigen::Vector3d::Constant(kBoxSide_m);
       spec.mass_kg = 0.2;
       spec.X_WO.translation() = p_box;
       objects->add(spec);
     } else if (body == Body::multibody) {
-      const double m = 0.2, I = m / 6.0 * 0.04 * 0.04;
+      const double m = 0.2, I = m / 6.0 * kBoxSide_m * kBoxSide_m;
       box_mb = std::make_unique<btMultiBody>(0, m, btVector3(I, I, I), false, false);
       box_mb->setBaseWorldTransform(
           btTransform(btQuaternion::getIdentity(), sim::to_bullet(p_box)));
@@ -103,7 +129,8 @@ struct Scene {
       box_mb->setAngularDamping(0.0);
       box_mb->setMaxCoordinateVelocity(1e4);
       box_mb->finalizeMultiDof();
-      box_shape = std::make_unique<btBoxShape>(btVector3(0.02, 0.02, 0.02));
+      const double half_m = 0.5 * kBoxSide_m;
+      box_shape = std::make_unique<btBoxShape>(btVector3(half_m, half_m, half_m));
       box_shape->setMargin(world->settings().collision_margin_m);
       box_collider = std::make_unique<btMultiBodyLinkCollider>(box_mb.get(), -1);
       box_collider->setCollisionShape(box_shape.get());
@@ -139,26 +166,56 @@ struct Scene {
     gripper->apply(*robot, kDt);
     world->step(kDt);
   }
-  double box_z() const {
-    if (box_mb) return box_mb->getBaseWorldTransform().getOrigin().z();
-    if (objects->size() > 1) return objects->pose_W(1).translation().z();
-    return 0.0;
+  Eigen::Vector3d tool_point_W() const {
+    return robot->link_pose_W(pelican_arm().tool_link) * pelican_arm().tool_point_m;
   }
+  bool has_box() const { return box_mb != nullptr || objects->size() > 1; }
+  Eigen::Vector3d box_W() const {
+    if (box_mb) return sim::to_eigen(box_mb->getBaseWorldTransform().getOrigin());
+    return objects->pose_W(1).translation();
+  }
+  // Distance of the box from where it should be: the tool point (held) or on the table [m].
+  double box_offset_m() const { return (box_W() - (held ? tool_point_W() : p_rest_W)).norm(); }
+  // The box's centre in the tool link's frame [m].
+  Eigen::Vector3d box_in_tool_m() const {
+    return robot->link_pose_W(pelican_arm().tool_link).inverse() * box_W();
+  }
+
+  bool held = false;
+  Eigen::Vector3d p_rest_W = Eigen::Vector3d::Zero();
 };
 
 void BM_SceneObject(benchmark::State& state, Body body, Situation situation) {
-  double z = 0.0;
+  double offset_m = 0.0, drift_m = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     Scene scene(body, situation);
+    const Eigen::Vector3d start_T = scene.has_box() ? scene.box_in_tool_m() : Eigen::Vector3d();
     state.ResumeTiming();
     for (int k = 0; k < kSteps; ++k) scene.step();
-    z = scene.box_z();
+    state.PauseTiming();
+    if (scene.has_box()) {
+      offset_m = std::max(offset_m, scene.box_offset_m());
+      drift_m = std::max(drift_m, (scene.box_in_tool_m() - start_T).norm());
+    }
+    state.ResumeTiming();
   }
   state.counters["time_per_step"] = benchmark::Counter(
       static_cast<double>(kSteps),
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["box_z_m"] = z;
+  state.counters["box_offset_m"] = offset_m;
+  const bool resting = situation == Situation::resting;
+  if (!resting) state.counters["box_drift_m"] = drift_m;
+  const double offset_limit_m = resting ? 1e-3 : 1e-2;
+  if (offset_m > offset_limit_m) {
+    state.SkipWithError(("the box is " + std::to_string(offset_m) + " m from where it should be (" +
+                         std::to_string(offset_limit_m) + " m at most)")
+                            .c_str());
+  } else if (!resting && drift_m > 5e-4) {
+    state.SkipWithError(
+        ("the box moved " + std::to_string(drift_m) + " m in the gripper (0.0005 m at most)")
+            .c_str());
+  }
 }
 
 BENCHMARK_CAPTURE(BM_SceneObject, resting_none, Body::none, Situation::resting)

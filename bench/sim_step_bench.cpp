@@ -193,7 +193,14 @@ void BM_SimStep(benchmark::State& state, const std::string& name, ServoMode mode
   // Seconds of CPU per step, printed with an SI prefix (e.g. 5.2u = 5.2 µs).
   state.counters["time_per_step"] = benchmark::Counter(
       static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["tilt_after_1s_rad"] = max_tilt_rad;  // guard: it did hover
+  state.counters["tilt_after_1s_rad"] = max_tilt_rad;
+  // Guard: it did hover (about 0.03 rad with the arm swinging); a flipped vehicle would time
+  // ground contacts instead of flight.
+  if (max_tilt_rad > 0.2) {
+    state.SkipWithError(("the vehicle tilted " + std::to_string(max_tilt_rad) +
+                         " rad in 1 s of hover (0.2 rad at most)")
+                            .c_str());
+  }
 }
 
 }  // namespace
