@@ -25,15 +25,15 @@
 #include <memory>
 #include <stdexcept>
 
-#include "sim/arm_setup.hpp"
-#include "sim/bullet_conversions.hpp"
-#include "sim/grasp_monitor.hpp"
-#include "sim/gripper_drive.hpp"
-#include "sim/robot.hpp"
-#include "sim/scene_objects.hpp"
-#include "sim/servo_model.hpp"
-#include "sim/vehicle_config.hpp"
-#include "sim/world.hpp"
+#include "sim/actuators/gripper_drive.hpp"
+#include "sim/actuators/servo_model.hpp"
+#include "sim/model/arm_setup.hpp"
+#include "sim/model/robot.hpp"
+#include "sim/model/vehicle_config.hpp"
+#include "sim/objects/grasp_monitor.hpp"
+#include "sim/objects/scene_objects.hpp"
+#include "sim/world/bullet_conversions.hpp"
+#include "sim/world/world.hpp"
 
 namespace {
 

@@ -1,11 +1,11 @@
 // Cost of one 1 ms physics step of each shipped model with its actuators active: four rotors
 // (motor lag, thrust, reaction torque) and, on the arm models, five servos tracking moving
 // targets; ground plane, colliders on every link, self-collision on (pairs that cannot touch are
-// filtered before the narrow phase, world.cpp). A small attitude/height loop keeps the vehicle
-// hovering (an open-loop vehicle with a pendulum on a hook flips within a second and would
+// filtered before the narrow phase, sim/world/world.cpp). A small attitude/height loop keeps the
+// vehicle hovering (an open-loop vehicle with a pendulum on a hook flips within a second and would
 // measure ground contacts instead of flight).
 //
-// Servo variants on pelican_arm_pendulum (the servo_model.hpp choice):
+// Servo variants on pelican_arm_pendulum (the sim/actuators/servo_model.hpp choice):
 //   - pd_implicit: sim::ServoSet, explicit PD torque with the implicit-velocity envelope (default)
 //   - pd_explicit: sim::ServoSet, torque from the start-of-step state
 //   - bullet_motor: btMultiBodyJointMotor per servo (position + velocity targets, impulse limit)
@@ -15,7 +15,8 @@
 //   - merge_fixed_links: the rotors and the arm mount are folded into the base's Bullet body
 //     (7 Bullet links instead of 12). Why: a rigid chain of links is one rigid body, so Bullet's
 //     per-link work (articulated-body passes, collider transforms, broadphase proxies, one pair
-//     per collider) was spent on nothing physical; robot.hpp explains the frame bookkeeping.
+//     per collider) was spent on nothing physical; sim/model/robot.hpp explains the frame
+//     bookkeeping.
 //   - compound_aabb_trees: collider compounds keep their children in an AABB tree, so a
 //     self-collision pair tests only children whose boxes overlap (the merged base has 12).
 //   separate_no_trees is the step before both (the reproducible "before").
@@ -25,8 +26,8 @@
 //   no_self_collision 5.2. Under callgrind (load-independent): 76 k instructions per step vs
 //   118 k for separate_no_trees. Full run at load ~6: pelican 1.6 µs (separate_no_trees 2.8),
 //   pelican_pendulum 3.4, pelican_arm 5.0.
-// Then the near callback skipped pairs whose exact boxes are apart (world.cpp); the binaries
-// before and after, alternated five times on the idle machine (load 0.4), medians:
+// Then the near callback skipped pairs whose exact boxes are apart (sim/world/world.cpp); the
+// binaries before and after, alternated five times on the idle machine (load 0.4), medians:
 //   pelican_arm_pendulum 6.50 -> 5.86 µs, no_self_collision 5.35 -> 5.36, pelican_arm
 //   4.88 -> 4.61, pelican_pendulum 2.44 -> 2.46, pelican 1.09 -> 1.09.
 //
@@ -50,12 +51,12 @@
 #include "control/rotor_mixer.hpp"
 #include "control/vehicle_params.hpp"
 #include "runtime/frame_adapter.hpp"
-#include "sim/model_kinematics.hpp"
-#include "sim/robot.hpp"
-#include "sim/rotor_model.hpp"
-#include "sim/servo_model.hpp"
-#include "sim/vehicle_config.hpp"
-#include "sim/world.hpp"
+#include "sim/actuators/rotor_model.hpp"
+#include "sim/actuators/servo_model.hpp"
+#include "sim/model/model_kinematics.hpp"
+#include "sim/model/robot.hpp"
+#include "sim/model/vehicle_config.hpp"
+#include "sim/world/world.hpp"
 
 namespace {
 

@@ -11,9 +11,9 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/mesh_cache.hpp"
-#include "sim/urdf_model.hpp"
-#include "sim/world.hpp"
+#include "sim/model/mesh_cache.hpp"
+#include "sim/model/urdf_model.hpp"
+#include "sim/world/world.hpp"
 
 namespace {
 

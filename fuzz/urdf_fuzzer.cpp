@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/model_error.hpp"
-#include "sim/model_kinematics.hpp"
-#include "sim/urdf_model.hpp"
+#include "sim/model/model_error.hpp"
+#include "sim/model/model_kinematics.hpp"
+#include "sim/model/urdf_model.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

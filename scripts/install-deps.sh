@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev
   libbullet-dev libbullet-extras-dev
   liburdfdom-dev libassimp-dev
-  liborocos-kdl-dev  # numeric inverse kinematics (src/sim/arm_kinematics.cpp)
+  liborocos-kdl-dev  # numeric inverse kinematics (src/sim/model/arm_kinematics.cpp)
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libqhull-dev  # mujocoConfig.cmake lists /usr/include/libqhull_r

@@ -45,7 +45,7 @@ foreach(file bin/aerowrench
              lib/cmake/aerowrench/aerowrenchConfig.cmake
              lib/cmake/aerowrench/aerowrenchConfigVersion.cmake
              lib/cmake/aerowrench/aerowrenchTargets.cmake
-             include/aerowrench/control/types.hpp include/aerowrench/sim/world.hpp
+             include/aerowrench/control/types.hpp include/aerowrench/sim/world/world.hpp
              include/aerowrench/runtime/co_simulation.hpp include/aerowrench/experiment/runner.hpp
              include/aerowrench/aerowrench/version.hpp
              share/aerowrench/urdf/pelican.urdf share/aerowrench/urdf/pelican.yaml

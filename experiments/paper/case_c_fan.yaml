@@ -1,7 +1,7 @@
 # Case study C of the paper (Section 7.2.3): a fan 1.1 m above the ground blows along the world
 # x axis; the vehicle flies the vertical profile 0.6 -> 1.8 -> 0.6 -> 1.1 m at 0.5 m/s through
 # its jet, then holds in front of it. The fan's exit plane is 20 cm from the nearest rotor disc
-# (0.538 m from the centre of mass: 0.20 + l + rotor radius, sim/disturbance_aero.hpp), and with
+# (0.538 m from the centre of mass: 0.20 + l + rotor radius, sim/aero/disturbance_aero.hpp), and with
 # the default jet (40 cm fan, 5.2 m/s) and drag the vehicle feels about 0.8 N along x there.
 name: case_c_fan
 description: Paper case study C, vertical passes through a fan jet and a hold in front of it

@@ -8,7 +8,7 @@
 // frames. Rotors come from the vehicle YAML beside the URDF (same stem, e.g. urdf/pelican.yaml
 // for urdf/pelican.urdf) when there is one — it is then checked against the URDF — otherwise
 // from the links named rotor_<n>. With a vehicle file the rotor layout is checked as a run would
-// check it (sim/rotor_mounts.hpp, control::check_rotor_layout at the robot's weight) and the
+// check it (sim/model/rotor_mounts.hpp, control::check_rotor_layout at the robot's weight) and the
 // hover speeds and thrust-to-weight ratio are printed.
 // --json prints one JSON object instead (keys total_mass_kg, com_m, inertia_about_com_kgm2,
 // links, joints, rotors, rotor_source, and with a vehicle file nominal and hover).
@@ -32,12 +32,12 @@
 #include "cli/commands.hpp"
 #include "control/rotor_allocation.hpp"
 #include "runtime/nominal_vehicle.hpp"
-#include "sim/collision_shapes.hpp"
-#include "sim/model_error.hpp"
-#include "sim/model_kinematics.hpp"
-#include "sim/rotor_mounts.hpp"
-#include "sim/urdf_model.hpp"
-#include "sim/vehicle_config.hpp"
+#include "sim/model/collision_shapes.hpp"
+#include "sim/model/model_error.hpp"
+#include "sim/model/model_kinematics.hpp"
+#include "sim/model/rotor_mounts.hpp"
+#include "sim/model/urdf_model.hpp"
+#include "sim/model/vehicle_config.hpp"
 
 namespace aerowrench::cli {
 namespace {

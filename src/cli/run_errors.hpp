@@ -8,8 +8,8 @@
 #include "cli/commands.hpp"
 #include "control/parameter_check.hpp"
 #include "experiment/yaml_reader.hpp"
-#include "sim/model_error.hpp"
-#include "sim/vehicle_config.hpp"
+#include "sim/model/model_error.hpp"
+#include "sim/model/vehicle_config.hpp"
 
 namespace aerowrench::cli {
 

@@ -3,8 +3,8 @@
 // an entry may have are registered in experiment/disturbance_types.hpp.
 //
 // Wind and fan jets are air flows: they act on the vehicle only through its drag (body and rotor
-// drag, sim/disturbance_aero.hpp), which sees their summed velocity once. A scenario with a flow
-// and no `drag` entry gets the default drag.
+// drag, sim/aero/disturbance_aero.hpp), which sees their summed velocity once. A scenario with a
+// flow and no `drag` entry gets the default drag.
 
 #include <memory>
 #include <stdexcept>
@@ -13,7 +13,7 @@
 
 #include "experiment/disturbance_types.hpp"
 #include "experiment/yaml_reader.hpp"
-#include "sim/disturbance.hpp"
+#include "sim/aero/disturbance.hpp"
 
 namespace aerowrench::experiment {
 

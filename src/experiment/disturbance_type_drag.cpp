@@ -1,4 +1,5 @@
-// Body and rotor drag in the scenario's air flows (sim/disturbance_aero.hpp); at most one entry.
+// Body and rotor drag in the scenario's air flows (sim/aero/disturbance_aero.hpp); at most one
+// entry.
 
 #include "experiment/disturbance_types.hpp"
 

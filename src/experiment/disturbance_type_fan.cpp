@@ -1,7 +1,7 @@
-// A fan's turbulent round jet (sim/disturbance_fan_jet.hpp), felt through the drag.
+// A fan's turbulent round jet (sim/aero/disturbance_fan_jet.hpp), felt through the drag.
 
 #include "experiment/disturbance_types.hpp"
-#include "sim/disturbance_fan_jet.hpp"
+#include "sim/aero/disturbance_fan_jet.hpp"
 #include "sim/random.hpp"
 
 namespace aerowrench::experiment {

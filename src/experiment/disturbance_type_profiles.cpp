@@ -1,7 +1,7 @@
-// The wrench profiles at a body point: constant, step, sine (sim/disturbance_profiles.hpp).
+// The wrench profiles at a body point: constant, step, sine (sim/aero/disturbance_profiles.hpp).
 
 #include "experiment/disturbance_types.hpp"
-#include "sim/disturbance_profiles.hpp"
+#include "sim/aero/disturbance_profiles.hpp"
 
 namespace aerowrench::experiment {
 

@@ -1,10 +1,10 @@
-// A uniform mean wind with optional Dryden turbulence (sim/disturbance_wind.hpp), felt through
+// A uniform mean wind with optional Dryden turbulence (sim/aero/disturbance_wind.hpp), felt through
 // the drag.
 
 #include <algorithm>
 
 #include "experiment/disturbance_types.hpp"
-#include "sim/disturbance_wind.hpp"
+#include "sim/aero/disturbance_wind.hpp"
 #include "sim/random.hpp"
 
 namespace aerowrench::experiment {

@@ -3,7 +3,7 @@
 // them (disturbance_types()).
 //
 // Adding a type takes: its physics, a sim::Disturbance or sim::AirFlow in a file pair of its own
-// under src/sim/; the reader of its entry, experiment/disturbance_type_<name>.cpp (one function
+// under src/sim/aero/; the reader of its entry, experiment/disturbance_type_<name>.cpp (one function
 // returning its DisturbanceType: the `type:` name, how to read and validate an entry's keys and
 // what the entry adds to a run); one registration line in disturbance_types.cpp; its row in
 // docs/scenario.md ("disturbances"); a bad-input case under test/bad_input/scenario/.
@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "experiment/yaml_reader.hpp"
-#include "sim/air_flow.hpp"
-#include "sim/disturbance.hpp"
-#include "sim/disturbance_aero.hpp"
+#include "sim/aero/air_flow.hpp"
+#include "sim/aero/disturbance.hpp"
+#include "sim/aero/disturbance_aero.hpp"
 
 namespace aerowrench::experiment {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "sim/vehicle_config.hpp"
+#include "sim/model/vehicle_config.hpp"
 
 namespace aerowrench::experiment {
 namespace {

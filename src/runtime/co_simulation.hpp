@@ -40,7 +40,7 @@
 #include "runtime/log_row.hpp"
 #include "runtime/reference.hpp"
 #include "runtime/state_sensor.hpp"
-#include "sim/disturbance.hpp"
+#include "sim/aero/disturbance.hpp"
 
 namespace aerowrench::runtime {
 

@@ -11,8 +11,8 @@
 #include "runtime/fault_injection.hpp"
 #include "runtime/lockstep_worker.hpp"
 #include "runtime/task_sequence.hpp"
-#include "sim/scene_objects.hpp"
-#include "sim/world_settings.hpp"
+#include "sim/objects/scene_objects.hpp"
+#include "sim/world/world_settings.hpp"
 
 namespace aerowrench::runtime {
 

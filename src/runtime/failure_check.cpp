@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/ground_contact.hpp"
+#include "sim/world/ground_contact.hpp"
 
 namespace aerowrench::runtime {
 namespace {

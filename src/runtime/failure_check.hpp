@@ -10,8 +10,8 @@
 #include "runtime/co_simulation_config.hpp"
 #include "runtime/frame_adapter.hpp"
 #include "runtime/reference.hpp"
-#include "sim/robot.hpp"
-#include "sim/world.hpp"
+#include "sim/model/robot.hpp"
+#include "sim/world/world.hpp"
 
 namespace aerowrench::runtime {
 

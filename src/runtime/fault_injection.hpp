@@ -30,10 +30,10 @@
 
 #include "runtime/sensor_suite.hpp"
 #include "runtime/state_sensor.hpp"
+#include "sim/actuators/rotor_model.hpp"
+#include "sim/actuators/servo_model.hpp"
+#include "sim/model/robot.hpp"
 #include "sim/random.hpp"
-#include "sim/robot.hpp"
-#include "sim/rotor_model.hpp"
-#include "sim/servo_model.hpp"
 
 namespace aerowrench::runtime {
 

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/servo_model.hpp"
+#include "sim/actuators/servo_model.hpp"
 
 namespace aerowrench::runtime {
 

@@ -27,7 +27,7 @@ struct LogRow {
   bool mixer_saturated = false;
   std::vector<double> joint_q;    // arm/gripper joint positions [rad or m]
   std::vector<double> joint_tau;  // servo torques applied [N m or N]
-  // Tool point of the arm chain (sim/arm_kinematics.hpp) in W [m]: X_WB · FK(q), true state;
+  // Tool point of the arm chain (sim/model/arm_kinematics.hpp) in W [m]: X_WB · FK(q), true state;
   // only with tasks (an arm chain).
   std::optional<Eigen::Vector3d> p_tool_W_m;
   // In the estimator's own coordinates, for the fidelity metric (paper frames: f in Σi z down,

@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "runtime/frame_adapter.hpp"
-#include "sim/model_kinematics.hpp"
-#include "sim/rotor_mounts.hpp"
+#include "sim/model/model_kinematics.hpp"
+#include "sim/model/rotor_mounts.hpp"
 
 namespace aerowrench::runtime {
 

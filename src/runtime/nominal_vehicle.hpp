@@ -16,8 +16,8 @@
 
 #include "control/rotor_allocation.hpp"
 #include "control/vehicle_params.hpp"
-#include "sim/urdf_model.hpp"
-#include "sim/vehicle_config.hpp"
+#include "sim/model/urdf_model.hpp"
+#include "sim/model/vehicle_config.hpp"
 
 namespace aerowrench::runtime {
 
@@ -33,12 +33,12 @@ struct NominalVehicle {
 
 // The rotors of `config` on `model` as the controller knows them: hub, axis and spin from
 // sim::rotor_mounts turned into Σb, ρ_u, c and speed limits from the vehicle file. Throws
-// sim::VehicleConfigError (sim/rotor_mounts.hpp).
+// sim::VehicleConfigError (sim/model/rotor_mounts.hpp).
 std::vector<control::RotorGeometry> nominal_rotors(const sim::VehicleConfig& config,
                                                    const sim::UrdfModel& model);
 
 // q: one entry per URDF joint (empty: zero positions). Throws sim::VehicleConfigError (rotor
-// layout, sim/rotor_mounts.hpp) or std::invalid_argument (a robot without mass).
+// layout, sim/model/rotor_mounts.hpp) or std::invalid_argument (a robot without mass).
 NominalVehicle nominal_vehicle(const sim::UrdfModel& model, const sim::VehicleConfig& config,
                                const Eigen::VectorXd& q, double gravity_mps2);
 

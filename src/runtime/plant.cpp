@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "sim/arm_setup.hpp"
-#include "sim/ground_contact.hpp"
-#include "sim/vehicle_config.hpp"
+#include "sim/model/arm_setup.hpp"
+#include "sim/model/vehicle_config.hpp"
+#include "sim/world/ground_contact.hpp"
 
 namespace aerowrench::runtime {
 namespace {

@@ -2,8 +2,8 @@
 // The simulated side of a co-simulation, assembled from its config: the world, the true robot
 // (URDF with the model mismatch applied), its rotors and servos, and — for runs with tasks — the
 // scene objects, the arm the tasks use, its gripper drive, the grasp monitor and the task
-// sequencer. Everything named comes from the URDF, the vehicle file (sim/vehicle_config.hpp) and
-// the scenario; nothing here knows a shipped robot.
+// sequencer. Everything named comes from the URDF, the vehicle file (sim/model/vehicle_config.hpp)
+// and the scenario; nothing here knows a shipped robot.
 //
 // The true vehicle: the vehicle file's rotors with ρ_u and c scaled by the mismatch, the URDF's
 // root link with the mismatch's added point mass and inertia scale (apply_mismatch()). With
@@ -17,16 +17,16 @@
 
 #include "runtime/co_simulation_config.hpp"
 #include "runtime/task_sequence.hpp"
-#include "sim/arm_kinematics.hpp"
-#include "sim/grasp_monitor.hpp"
-#include "sim/gripper_drive.hpp"
-#include "sim/robot.hpp"
-#include "sim/rotor_model.hpp"
-#include "sim/scene_objects.hpp"
-#include "sim/servo_model.hpp"
-#include "sim/urdf_model.hpp"
-#include "sim/vehicle_config.hpp"
-#include "sim/world.hpp"
+#include "sim/actuators/gripper_drive.hpp"
+#include "sim/actuators/rotor_model.hpp"
+#include "sim/actuators/servo_model.hpp"
+#include "sim/model/arm_kinematics.hpp"
+#include "sim/model/robot.hpp"
+#include "sim/model/urdf_model.hpp"
+#include "sim/model/vehicle_config.hpp"
+#include "sim/objects/grasp_monitor.hpp"
+#include "sim/objects/scene_objects.hpp"
+#include "sim/world/world.hpp"
 
 namespace aerowrench::runtime {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "control/angle_wrap.hpp"
-#include "sim/ground_contact.hpp"
+#include "sim/world/ground_contact.hpp"
 
 namespace aerowrench::runtime {
 

@@ -46,7 +46,7 @@
 #include <vector>
 
 #include "runtime/joint_trajectory.hpp"
-#include "sim/arm_kinematics.hpp"
+#include "sim/model/arm_kinematics.hpp"
 
 namespace aerowrench::runtime {
 

@@ -1,5 +1,12 @@
 # The physical world: URDF -> btMultiBody, rotors, servos. Knows nothing of the controller.
-file(GLOB AEROWRENCH_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# One folder per concern: model/ (URDF and vehicle file -> Robot, kinematics), world/ (the Bullet
+# world, its settings, ground contact), actuators/ (rotors, servos, gripper), aero/ (wrench and
+# air-flow disturbances), objects/ (scene objects, grasps); random and parameter checks at the
+# top, shared by all.
+file(GLOB AEROWRENCH_SIM_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/world/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/actuators/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/aero/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/objects/*.cpp)
 # bullet/: the subclasses of Bullet 3.24's multibody solver and world (bullet/README.md); without
 # them World builds stock Bullet's only. The two files that choose see AEROWRENCH_BULLET_EXTENSIONS.
 if(AEROWRENCH_BULLET_EXTENSIONS)
@@ -11,7 +18,7 @@ else()
   set(AEROWRENCH_BULLET_EXTENSIONS_VALUE 0)
 endif()
 set_source_files_properties(
-  world.cpp world_settings.cpp
+  world/world.cpp world/world_settings.cpp
   PROPERTIES COMPILE_DEFINITIONS AEROWRENCH_BULLET_EXTENSIONS=${AEROWRENCH_BULLET_EXTENSIONS_VALUE})
 if(AEROWRENCH_SIM_SOURCES)
   add_library(aerowrench_sim STATIC ${AEROWRENCH_SIM_SOURCES})
@@ -20,7 +27,7 @@ else()
 endif()
 add_library(aerowrench::sim ALIAS aerowrench_sim)
 if(AEROWRENCH_SIM_SOURCES)
-  # Orocos KDL (liborocos-kdl-dev): the numeric inverse kinematics of arm_kinematics.cpp. Its
+  # Orocos KDL (liborocos-kdl-dev): the numeric inverse kinematics of model/arm_kinematics.cpp. Its
   # config defines no target, only orocos_kdl_INCLUDE_DIRS and orocos_kdl_LIBRARIES; kept out of
   # the public headers.
   find_package(orocos_kdl 1.4 REQUIRED)

@@ -16,7 +16,7 @@
 #include "experiment/manipulation_table.hpp"
 #include "experiment/runner.hpp"
 #include "experiment/scenario.hpp"
-#include "sim/world_settings.hpp"
+#include "sim/world/world_settings.hpp"
 
 namespace aerowrench::experiment {
 namespace {

@@ -15,8 +15,8 @@
 #include "experiment/runner.hpp"
 #include "experiment/scenario.hpp"
 #include "experiment/yaml_reader.hpp"
-#include "sim/disturbance_fan_jet.hpp"
-#include "sim/disturbance_wind.hpp"
+#include "sim/aero/disturbance_fan_jet.hpp"
+#include "sim/aero/disturbance_wind.hpp"
 #include "support/temp_files.hpp"
 
 namespace aerowrench::experiment {

@@ -8,8 +8,8 @@
 
 #include "runtime/co_simulation.hpp"
 #include "runtime/sensor_suite.hpp"
-#include "sim/disturbance_profiles.hpp"
-#include "sim/vehicle_config.hpp"
+#include "sim/aero/disturbance_profiles.hpp"
+#include "sim/model/vehicle_config.hpp"
 
 namespace aerowrench::runtime {
 namespace {

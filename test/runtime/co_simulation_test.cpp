@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "control/gain_presets.hpp"
-#include "sim/disturbance_profiles.hpp"
+#include "sim/aero/disturbance_profiles.hpp"
 
 namespace aerowrench::runtime {
 namespace {

@@ -21,11 +21,11 @@
 #include "control/rotor_mixer.hpp"
 #include "control/vehicle_params.hpp"
 #include "runtime/frame_adapter.hpp"
-#include "sim/model_kinematics.hpp"
-#include "sim/robot.hpp"
-#include "sim/rotor_model.hpp"
-#include "sim/vehicle_config.hpp"
-#include "sim/world.hpp"
+#include "sim/actuators/rotor_model.hpp"
+#include "sim/model/model_kinematics.hpp"
+#include "sim/model/robot.hpp"
+#include "sim/model/vehicle_config.hpp"
+#include "sim/world/world.hpp"
 
 namespace aerowrench::runtime {
 namespace {

@@ -16,12 +16,12 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "sim/grasp_monitor.hpp"
-#include "sim/gripper_drive.hpp"
-#include "sim/scene_objects.hpp"
-#include "sim/servo_model.hpp"
-#include "sim/vehicle_config.hpp"
-#include "sim/world.hpp"
+#include "sim/actuators/gripper_drive.hpp"
+#include "sim/actuators/servo_model.hpp"
+#include "sim/model/vehicle_config.hpp"
+#include "sim/objects/grasp_monitor.hpp"
+#include "sim/objects/scene_objects.hpp"
+#include "sim/world/world.hpp"
 #include "support/pelican_arm_gripper.hpp"
 
 namespace aerowrench::runtime {

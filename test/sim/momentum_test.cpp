@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/robot.hpp"
-#include "sim/urdf_model.hpp"
-#include "sim/world.hpp"
+#include "sim/model/robot.hpp"
+#include "sim/model/urdf_model.hpp"
+#include "sim/world/world.hpp"
 
 namespace aerowrench::sim {
 namespace {

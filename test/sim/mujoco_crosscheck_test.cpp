@@ -35,11 +35,11 @@
 #include <string>
 #include <vector>
 
-#include "sim/model_kinematics.hpp"
+#include "sim/model/model_kinematics.hpp"
+#include "sim/model/robot.hpp"
+#include "sim/model/urdf_model.hpp"
 #include "sim/mujoco_reference.hpp"
-#include "sim/robot.hpp"
-#include "sim/urdf_model.hpp"
-#include "sim/world.hpp"
+#include "sim/world/world.hpp"
 
 namespace aerowrench::sim {
 namespace {

@@ -23,15 +23,15 @@
 #include <vector>
 
 #include "control/rotor_allocation.hpp"
-#include "sim/arm_kinematics.hpp"
-#include "sim/ground_contact.hpp"
-#include "sim/model_kinematics.hpp"
-#include "sim/robot.hpp"
-#include "sim/rotor_mounts.hpp"
-#include "sim/urdf_model.hpp"
-#include "sim/vehicle_config.hpp"
-#include "sim/world.hpp"
-#include "sim/world_settings.hpp"
+#include "sim/model/arm_kinematics.hpp"
+#include "sim/model/model_kinematics.hpp"
+#include "sim/model/robot.hpp"
+#include "sim/model/rotor_mounts.hpp"
+#include "sim/model/urdf_model.hpp"
+#include "sim/model/vehicle_config.hpp"
+#include "sim/world/ground_contact.hpp"
+#include "sim/world/world.hpp"
+#include "sim/world/world_settings.hpp"
 
 namespace aerowrench::sim {
 namespace {

@@ -42,7 +42,7 @@ set(sim_h sim/random.hpp)
 set(runtime_h runtime/waitable_word.hpp)
 set(experiment_h experiment/sha256.hpp)
 aerowrench_structure_test(control_sees_control aerowrench_control compiles ${control_h})
-aerowrench_structure_test(control_not_sim aerowrench_control fails sim/world.hpp)
+aerowrench_structure_test(control_not_sim aerowrench_control fails sim/world/world.hpp)
 aerowrench_structure_test(control_not_runtime aerowrench_control fails runtime/co_simulation.hpp)
 aerowrench_structure_test(sim_sees_sim aerowrench_sim compiles ${sim_h})
 aerowrench_structure_test(sim_not_control aerowrench_sim fails control/types.hpp)
@@ -57,4 +57,4 @@ aerowrench_structure_test(experiment_not_cli aerowrench_experiment fails cli/com
 aerowrench_structure_test(cli_sees_all_below aerowrench compiles ${control_h} ${sim_h}
                           ${runtime_h} ${experiment_h})
 # Tests get what their layer gets.
-aerowrench_structure_test(control_tests_not_sim aerowrench_control_tests fails sim/world.hpp)
+aerowrench_structure_test(control_tests_not_sim aerowrench_control_tests fails sim/world/world.hpp)

@@ -35,7 +35,7 @@ elseif(EXPECT STREQUAL "fails")
                         "${command}")
   endif()
   string(REGEX REPLACE "([][+.*()^$?|\\\\])" "\\\\\\1" header_re "${header}")
-  # gcc: "sim/world.hpp: No such file or directory"; clang: "'sim/world.hpp' file not found".
+  # gcc: "sim/world/world.hpp: No such file or directory"; clang: "'sim/world/world.hpp' file not found".
   if(NOT out MATCHES "${header_re}'?:? (No such file or directory|file not found)")
     message(FATAL_ERROR "${header}: the compile failed, but not for the missing header:\n"
                         "${command}\n${out}")

@@ -1,11 +1,11 @@
 #pragma once
 // The gripper of urdf/pelican_arm.yaml's arm, as the co-simulation builds it
-// (sim/arm_setup.hpp): for tests that drive or watch it without a scenario.
+// (sim/model/arm_setup.hpp): for tests that drive or watch it without a scenario.
 
 #include <filesystem>
 
-#include "sim/arm_setup.hpp"
-#include "sim/vehicle_config.hpp"
+#include "sim/model/arm_setup.hpp"
+#include "sim/model/vehicle_config.hpp"
 
 namespace aerowrench::test {
 

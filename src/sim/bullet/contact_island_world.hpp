@@ -5,8 +5,8 @@
 // Bullet puts two bodies in one island when their fattened broadphase boxes overlap (each box
 // grown by 5 cm plus the predicted motion; btSimulationIslandManager::findUnions walks the pair
 // cache), and an island falls asleep only when every body in it wants to. A robot is never
-// allowed to sleep (world_settings.hpp), so an object at rest within a few centimetres of it —
-// a box on the table under a hovering manipulator — shared its island and never slept: its
+// allowed to sleep (sim/world/world_settings.hpp), so an object at rest within a few centimetres of
+// it — a box on the table under a hovering manipulator — shared its island and never slept: its
 // contact with the table was solved every step, 20–50 iterations of rows that applied nothing
 // new. Here an island joins two bodies through a contact manifold that holds at least one point
 // (the narrow phase runs first in each Bullet step, so a finger reaching a sleeping box joins

@@ -13,8 +13,8 @@
 
 #include <filesystem>
 
-#include "sim/scene_objects.hpp"
-#include "sim/world.hpp"
+#include "sim/objects/scene_objects.hpp"
+#include "sim/world/world.hpp"
 
 namespace aerowrench::sim {
 namespace {

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/robot.hpp"
-#include "sim/world.hpp"
+#include "sim/model/robot.hpp"
+#include "sim/world/world.hpp"
 
 namespace aerowrench::sim {
 namespace {

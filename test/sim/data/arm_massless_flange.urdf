@@ -2,7 +2,7 @@
 <!-- A two-joint arm written the way Franka- and UR-style files are: a root link with mass 0 (the
      robot is bolted down), a massless flange link (mass 0, zero inertia) on a fixed joint after
      the last revolute joint, and a hand with mass fixed to the flange. Test data of
-     test/sim/urdf_model_test.cpp and test/sim/robot_test.cpp; the numbers are made up. -->
+     test/sim/model/urdf_model_test.cpp and test/sim/model/robot_test.cpp; the numbers are made up. -->
 <robot name="arm_massless_flange">
   <link name="base_link">
     <inertial>

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!--
-  Inverse-kinematics test arm (test/sim/arm_kinematics_test.cpp): a six-joint industrial-style
+  Inverse-kinematics test arm (test/sim/model/arm_kinematics_test.cpp): a six-joint industrial-style
   arm (pan, lift, elbow, three wrist joints; proportions of a UR5, numbers made up) whose tool
   frame tool0 hangs from wrist_3_link through two fixed joints (flange, tool0), as URDFs of
   industrial arms commonly have it. Every joint but the elbow (+-pi) has +-2 pi limits.

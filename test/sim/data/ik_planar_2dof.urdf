@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!--
-  Inverse-kinematics test arm (test/sim/arm_kinematics_test.cpp): two parallel pitch joints, so
+  Inverse-kinematics test arm (test/sim/model/arm_kinematics_test.cpp): two parallel pitch joints, so
   the tool reaches a surface only, the plane y = 0.04 of the root frame. The shoulder (joint_1's
   origin) is at (0, 0.04, 0.2); the links are 0.25 and 0.2 long (the tool point (0.2, 0, 0) in
   link_2), so the tool reaches 0.05 .. 0.45 m from the shoulder with the limits ignored. Near the

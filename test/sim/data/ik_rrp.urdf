@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!--
-  Inverse-kinematics test arm (test/sim/arm_kinematics_test.cpp): yaw, pitch and a telescoping
+  Inverse-kinematics test arm (test/sim/model/arm_kinematics_test.cpp): yaw, pitch and a telescoping
   prismatic joint (a spherical R-R-P arm). The shoulder (pitch's origin) is on the yaw axis; the
   telescope slides along link_2's x axis, 0.1 .. 0.35 m, and the tool point is 0.05 m beyond the
   telescope link's origin, so the tool reaches 0.15 .. 0.4 m from the shoulder within the limits.

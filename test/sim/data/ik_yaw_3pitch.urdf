@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!--
-  Inverse-kinematics test arm (test/sim/arm_kinematics_test.cpp): a continuous yaw joint and
+  Inverse-kinematics test arm (test/sim/model/arm_kinematics_test.cpp): a continuous yaw joint and
   three parallel pitch joints (one redundant degree of freedom for a position goal), hung below
   the base on a tilted mount. Pointing along the mount's -z at q = 0: links of 0.3, 0.1 and 0.08
   (the tool point (0, 0, -0.08) in link_4) from pitch_1's origin (the shoulder, on the yaw axis),

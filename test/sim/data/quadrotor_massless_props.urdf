@@ -3,8 +3,8 @@
      the body carries all the mass; each propeller is a massless link (mass 0, zero inertia) on a
      fixed joint at the body origin, with the propeller's hub in its inertial origin; a massless
      centre-of-mass marker link; a <properties> element the simulator ignores; visual meshes
-     through package:// (visuals are not read). Test data of test/sim/urdf_model_test.cpp and
-     test/sim/robot_test.cpp; the numbers are made up for the test. -->
+     through package:// (visuals are not read). Test data of test/sim/model/urdf_model_test.cpp and
+     test/sim/model/robot_test.cpp; the numbers are made up for the test. -->
 <robot name="quadrotor_massless_props">
   <properties arm="0.044" kf="3.0e-10" km="7.5e-12" thrust2weight="2.5" max_speed_kmh="25"/>
 

@@ -1,0 +1,276 @@
+#include "sim/objects/scene_objects.hpp"
+
+#include <BulletCollision/BroadphaseCollision/btBroadphaseProxy.h>
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/model/collision_shapes.hpp"
+#include "sim/world/bullet_conversions.hpp"
+
+namespace aerowrench::sim {
+namespace {
+
+std::string field(std::string_view prefix, const SceneObjectSpec& spec, std::string_view name) {
+  std::ostringstream out;
+  out << prefix << "." << (spec.name.empty() ? "<unnamed>" : spec.name) << "." << name;
+  return out.str();
+}
+
+void require(bool ok, std::string_view prefix, const SceneObjectSpec& spec, std::string_view name,
+             double value, std::string_view expected) {
+  if (ok) return;
+  std::ostringstream out;
+  out << field(prefix, spec, name) << " = " << value << ": expected " << expected;
+  throw std::invalid_argument(out.str());
+}
+
+bool finite_pose(const Eigen::Isometry3d& X) {
+  return X.matrix().allFinite() &&
+         (X.linear().transpose() * X.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-9;
+}
+
+// Principal moments of the solid shape about its centre [kg m²]; zero for meshes.
+Eigen::Vector3d solid_inertia(const Geometry& g, double m) {
+  switch (g.type) {
+    case GeometryType::box: {
+      const Eigen::Vector3d s = g.box_size_m.cwiseProduct(g.box_size_m);
+      return m / 12.0 * Eigen::Vector3d(s.y() + s.z(), s.x() + s.z(), s.x() + s.y());
+    }
+    case GeometryType::cylinder: {
+      const double r2 = g.radius_m * g.radius_m, h2 = g.length_m * g.length_m;
+      const double lateral = m / 12.0 * (3.0 * r2 + h2);
+      return {lateral, lateral, 0.5 * m * r2};
+    }
+    case GeometryType::sphere:
+      return Eigen::Vector3d::Constant(0.4 * m * g.radius_m * g.radius_m);
+    case GeometryType::mesh:
+      break;
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+// Smallest half extent of the shape [m], for continuous collision detection.
+double smallest_half_extent(const Geometry& g, const btCollisionShape& shape) {
+  switch (g.type) {
+    case GeometryType::box:
+      return 0.5 * g.box_size_m.minCoeff();
+    case GeometryType::cylinder:
+      return std::min(g.radius_m, 0.5 * g.length_m);
+    case GeometryType::sphere:
+      return g.radius_m;
+    case GeometryType::mesh:
+      break;
+  }
+  btVector3 lo, hi;
+  shape.getAabb(btTransform::getIdentity(), lo, hi);
+  const btVector3 extent = hi - lo;
+  return 0.5 * extent[extent.minAxis()];
+}
+
+}  // namespace
+
+void SceneObjectSpec::validate(std::string_view prefix) const {
+  if (name.empty()) {
+    throw std::invalid_argument(std::string(prefix) + ".name: empty: expected a name");
+  }
+  const Geometry& g = geometry;
+  switch (g.type) {
+    case GeometryType::box:
+      for (int i = 0; i < 3; ++i) {
+        require(g.box_size_m[i] > 0.0 && std::isfinite(g.box_size_m[i]), prefix, *this,
+                "size[" + std::to_string(i) + "]", g.box_size_m[i], "a finite value > 0 [m]");
+      }
+      break;
+    case GeometryType::cylinder:
+      require(g.length_m > 0.0 && std::isfinite(g.length_m), prefix, *this, "length", g.length_m,
+              "a finite value > 0 [m]");
+      [[fallthrough]];
+    case GeometryType::sphere:
+      require(g.radius_m > 0.0 && std::isfinite(g.radius_m), prefix, *this, "radius", g.radius_m,
+              "a finite value > 0 [m]");
+      break;
+    case GeometryType::mesh:
+      if (g.mesh_path.empty()) {
+        throw std::invalid_argument(field(prefix, *this, "mesh") + ": empty: expected a file");
+      }
+      for (int i = 0; i < 3; ++i) {
+        require(g.mesh_scale[i] > 0.0 && std::isfinite(g.mesh_scale[i]), prefix, *this,
+                "scale[" + std::to_string(i) + "]", g.mesh_scale[i], "a finite value > 0");
+      }
+      break;
+  }
+  require(mass_kg >= 0.0 && std::isfinite(mass_kg), prefix, *this, "mass_kg", mass_kg,
+          "a finite value >= 0 [kg] (0: static fixture)");
+  if (!finite_pose(X_WO)) {
+    throw std::invalid_argument(field(prefix, *this, "pose") +
+                                ": not finite or not a rotation: expected a rigid transform");
+  }
+  require(v_WO_mps.allFinite(), prefix, *this, "velocity", v_WO_mps.norm(), "finite values");
+  require(w_WO_radps.allFinite(), prefix, *this, "angular_velocity", w_WO_radps.norm(),
+          "finite values");
+  require(std::isfinite(friction), prefix, *this, "friction", friction,
+          "a finite value >= 0 (< 0: the world's contact_friction)");
+  require(rolling_friction >= 0.0 && std::isfinite(rolling_friction), prefix, *this,
+          "rolling_friction", rolling_friction, "a finite value >= 0 [m]");
+  require(spinning_friction >= 0.0 && std::isfinite(spinning_friction), prefix, *this,
+          "spinning_friction", spinning_friction, "a finite value >= 0 [m]");
+  require(restitution <= 1.0 && std::isfinite(restitution), prefix, *this, "restitution",
+          restitution, "a value in [0, 1] (< 0: the world's contact_restitution)");
+}
+
+SceneObjectSpec table_spec(std::string name, const Eigen::Vector3d& size_m,
+                           const Eigen::Vector3d& top_center_W) {
+  SceneObjectSpec spec;
+  spec.name = std::move(name);
+  spec.geometry.type = GeometryType::box;
+  spec.geometry.box_size_m = size_m;
+  spec.mass_kg = 0.0;
+  spec.X_WO.translation() = top_center_W - Eigen::Vector3d(0.0, 0.0, 0.5 * size_m.z());
+  return spec;
+}
+
+SceneObjects::SceneObjects(World& world) : world_(world) {}
+
+SceneObjects::~SceneObjects() {
+  for (Object& o : objects_) world_.bullet_world().removeRigidBody(o.body.get());
+}
+
+int SceneObjects::add(const SceneObjectSpec& spec) {
+  spec.validate();
+  if (find(spec.name) >= 0) {
+    throw std::invalid_argument("object." + spec.name + ": the name is used twice");
+  }
+  const WorldSettings& settings = world_.settings();
+  const bool fixture = spec.mass_kg == 0.0;
+  Object o;
+  o.spec = spec;
+  o.shape = make_collision_shape(spec.geometry, fixture, settings.collision_margin_m);
+  btVector3 inertia(0, 0, 0);
+  if (!fixture) {
+    o.inertia_diag = solid_inertia(spec.geometry, spec.mass_kg);
+    if (spec.geometry.type == GeometryType::mesh) {
+      o.shape->calculateLocalInertia(spec.mass_kg, inertia);
+      o.inertia_diag = to_eigen(inertia);
+    }
+    inertia = to_bullet(o.inertia_diag);
+  }
+  btRigidBody::btRigidBodyConstructionInfo info(spec.mass_kg, nullptr, o.shape.get(), inertia);
+  info.m_startWorldTransform = to_bullet(spec.X_WO);
+  info.m_linearDamping = 0.0;
+  info.m_angularDamping = 0.0;
+  info.m_friction = spec.friction >= 0.0 ? spec.friction : settings.contact_friction;
+  info.m_rollingFriction = spec.rolling_friction;
+  info.m_spinningFriction = spec.spinning_friction;
+  info.m_restitution = spec.restitution >= 0.0 ? spec.restitution : settings.contact_restitution;
+  info.m_linearSleepingThreshold = settings.sleep_speed_mps;
+  info.m_angularSleepingThreshold = settings.sleep_angular_speed_radps;
+  o.body = std::make_unique<btRigidBody>(info);
+  // No DISABLE_DEACTIVATION: a fixture keeps the ISLAND_SLEEPING state addRigidBody gives it,
+  // so that a sleeping object on it is not tested against it, and a free object sleeps by the
+  // thresholds (a zero threshold is never undercut).
+  if (fixture) {
+    o.body->setCollisionFlags(o.body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    world_.bullet_world().addRigidBody(
+        o.body.get(), btBroadphaseProxy::StaticFilter,
+        btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  } else {
+    if (settings.friction_anchors) {
+      o.body->setCollisionFlags(o.body->getCollisionFlags() |
+                                btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    }
+    o.body->setLinearVelocity(to_bullet(spec.v_WO_mps));
+    o.body->setAngularVelocity(to_bullet(spec.w_WO_radps));
+    if (spec.continuous_collision) {
+      const double r = smallest_half_extent(spec.geometry, *o.shape);
+      o.body->setCcdMotionThreshold(r);
+      o.body->setCcdSweptSphereRadius(0.5 * r);
+    }
+    world_.bullet_world().addRigidBody(o.body.get(), btBroadphaseProxy::DefaultFilter,
+                                       btBroadphaseProxy::AllFilter);
+  }
+  objects_.push_back(std::move(o));
+  return size() - 1;
+}
+
+int SceneObjects::find(std::string_view name) const {
+  for (int i = 0; i < size(); ++i) {
+    if (objects_[static_cast<std::size_t>(i)].spec.name == name) return i;
+  }
+  return -1;
+}
+
+int SceneObjects::index(std::string_view name) const {
+  const int i = find(name);
+  if (i >= 0) return i;
+  std::string known;
+  for (const Object& o : objects_) known += (known.empty() ? "" : ", ") + o.spec.name;
+  throw std::invalid_argument("object '" + std::string(name) + "' is not in the scene (objects: " +
+                              (known.empty() ? "none" : known) + ")");
+}
+
+const SceneObjects::Object& SceneObjects::object(int i) const {
+  if (i < 0 || i >= size()) {
+    throw std::out_of_range("SceneObjects: object index " + std::to_string(i) + " outside [0, " +
+                            std::to_string(size()) + ")");
+  }
+  return objects_[static_cast<std::size_t>(i)];
+}
+
+SceneObjects::Object& SceneObjects::object(int i) {
+  return const_cast<Object&>(static_cast<const SceneObjects&>(*this).object(i));
+}
+
+Eigen::Isometry3d SceneObjects::pose_W(int i) const {
+  return to_eigen(object(i).body->getWorldTransform());
+}
+
+bool SceneObjects::is_asleep(int i) const {
+  return object(i).body->getActivationState() == ISLAND_SLEEPING && !is_static(i);
+}
+
+Eigen::Vector3d SceneObjects::linear_velocity_W(int i) const {
+  return to_eigen(object(i).body->getLinearVelocity());
+}
+
+Eigen::Vector3d SceneObjects::angular_velocity_W(int i) const {
+  return to_eigen(object(i).body->getAngularVelocity());
+}
+
+Eigen::Matrix3d SceneObjects::inertia_O(int i) const { return object(i).inertia_diag.asDiagonal(); }
+
+void SceneObjects::set_pose_W(int i, const Eigen::Isometry3d& X_WO) {
+  if (is_static(i)) {
+    throw std::invalid_argument("object '" + spec(i).name + "' is a static fixture: cannot move");
+  }
+  if (!finite_pose(X_WO)) {
+    throw std::invalid_argument("object '" + spec(i).name + "': pose not a rigid transform");
+  }
+  btRigidBody& b = body(i);
+  b.setWorldTransform(to_bullet(X_WO));
+  b.setInterpolationWorldTransform(b.getWorldTransform());
+  b.activate();  // a sleeping object is neither integrated nor solved
+}
+
+void SceneObjects::set_velocity_W(int i, const Eigen::Vector3d& v_WO, const Eigen::Vector3d& w_WO) {
+  if (is_static(i)) {
+    throw std::invalid_argument("object '" + spec(i).name + "' is a static fixture: cannot move");
+  }
+  body(i).setLinearVelocity(to_bullet(v_WO));
+  body(i).setAngularVelocity(to_bullet(w_WO));
+  body(i).activate();
+}
+
+int SceneObjects::find_body(const void* collision_object) const {
+  for (int i = 0; i < size(); ++i) {
+    if (objects_[static_cast<std::size_t>(i)].body.get() == collision_object) return i;
+  }
+  return -1;
+}
+
+}  // namespace aerowrench::sim

@@ -1,0 +1,122 @@
+#pragma once
+// Objects in the scene besides the robots: static fixtures (a table: a box of given size and
+// pose) and free rigid objects (box, cylinder, sphere, convex mesh) with mass, friction and an
+// initial pose and velocity, added to a World's Bullet world, with their pose and velocity
+// observable.
+//
+// Frames. An object's frame O is its geometry frame as in URDF: the centre of a box or sphere,
+// the centre of a cylinder along its z axis, the mesh's own frame. The centre of mass is at O
+// (uniform density; for meshes an assumption: O should be the mesh's centroid) and the inertia
+// is that of the solid shape: box m/12·(b²+c², ...), cylinder (m/12·(3r²+h²), ..., m r²/2),
+// sphere 2/5·m r²; for a mesh Bullet's estimate (the box of its bounding box).
+//
+// Why btRigidBody and not a 0-link btMultiBody: a free rigid body needs no generalized
+// coordinates; Bullet integrates a btRigidBody directly and its contacts with multibody links
+// are solved by the same btMultiBodyConstraintSolver (mixed rigid/multibody rows), and it is the
+// body that btMultiBodyFixedConstraint attaches to a link (grasp_monitor.hpp). It is also a
+// little cheaper. bench/scene_objects_bench.cpp (pelican_arm on a fixed base, arm servos,
+// 50 solver iterations, dt = 1 ms; median CPU time per step of 5 repetitions on the shared
+// 2-core VM at a load average of ~7): no object 7.4 µs; a 0.2 kg box resting on a table
+// 18.9 µs as btRigidBody, 21.6 µs as 0-link btMultiBody; the box held by the two fingers
+// 60.1 µs vs 66.5 µs. Contacts dominate: held with 10 solver iterations 23.6 µs (still held);
+// attached (fixed constraint, fingers open) 21.3 µs.
+//
+// Settings, against Bullet's defaults: damping 0 (Bullet 0), sleeping below
+// WorldSettings::sleep_speed_mps and sleep_angular_speed_radps for 2 s (Bullet 0.8 m/s and
+// 1 rad/s; a finger or another moving body touching a sleeping object wakes it in the step of
+// contact, sim/bullet/contact_island_world.hpp), friction anchors (WorldSettings::friction_anchors;
+// Bullet off: static friction creeps), friction from the spec (Bullet 0.5; default WorldSettings::
+// contact_friction, combined by product with the other side), rolling and spinning friction 0
+// unless given, restitution 0 unless given, collision margin WorldSettings::collision_margin_m
+// (Bullet 0.04 m), continuous collision detection optional (for small fast objects: motion
+// threshold and swept-sphere radius half the smallest extent).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/model/urdf_model.hpp"
+#include "sim/world/world.hpp"
+
+class btRigidBody;
+class btCollisionShape;
+
+namespace aerowrench::sim {
+
+struct SceneObjectSpec {
+  std::string name;  // unique in the scene, non-empty
+  Geometry
+      geometry;  // box, cylinder, sphere or mesh (URDF conventions, see sim/model/urdf_model.hpp)
+  // > 0: a free object [kg]; 0: a static fixture (never moves; velocity ignored).
+  double mass_kg = 0.0;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // initial pose of O in W
+  Eigen::Vector3d v_WO_mps = Eigen::Vector3d::Zero();      // initial velocity of O [m/s]
+  Eigen::Vector3d w_WO_radps = Eigen::Vector3d::Zero();    // initial angular velocity [rad/s]
+  double friction = -1.0;          // Coulomb coefficient, >= 0; < 0: contact_friction
+  double rolling_friction = 0.0;   // Bullet rolling friction [m], >= 0
+  double spinning_friction = 0.0;  // Bullet spinning friction [m], >= 0
+  double restitution = -1.0;       // in [0, 1]; < 0: contact_restitution
+  bool continuous_collision = false;
+
+  // Throws std::invalid_argument naming `prefix`.name.field, its value and the allowed range.
+  void validate(std::string_view prefix = "object") const;
+};
+
+// A table: a static box of full extents size_m [m] whose top face centre is at top_center_W.
+SceneObjectSpec table_spec(std::string name, const Eigen::Vector3d& size_m,
+                           const Eigen::Vector3d& top_center_W);
+
+class SceneObjects {
+ public:
+  explicit SceneObjects(World& world);
+  ~SceneObjects();  // removes every object from the Bullet world
+  SceneObjects(const SceneObjects&) = delete;
+  SceneObjects& operator=(const SceneObjects&) = delete;
+
+  // Validates the spec, builds the shape (meshes through MeshCache) and adds it; returns its
+  // index. Throws std::invalid_argument (bad spec, duplicate name) or ModelError (mesh).
+  int add(const SceneObjectSpec& spec);
+
+  int size() const { return static_cast<int>(objects_.size()); }
+  // Index of the named object, or -1.
+  int find(std::string_view name) const;
+  // Same, but throws std::invalid_argument listing the objects there are.
+  int index(std::string_view name) const;
+  const SceneObjectSpec& spec(int i) const { return object(i).spec; }
+  bool is_static(int i) const { return object(i).spec.mass_kg == 0.0; }
+  // A free object at rest that Bullet has stopped solving (WorldSettings::sleep_speed_mps).
+  bool is_asleep(int i) const;
+  double mass_kg(int i) const { return object(i).spec.mass_kg; }
+
+  Eigen::Isometry3d pose_W(int i) const;            // X_WO
+  Eigen::Vector3d linear_velocity_W(int i) const;   // of O [m/s]
+  Eigen::Vector3d angular_velocity_W(int i) const;  // [rad/s]
+  Eigen::Matrix3d inertia_O(int i) const;           // about O, in O [kg m²]
+  // Both wake a sleeping object. Free objects only.
+  void set_pose_W(int i, const Eigen::Isometry3d& X_WO);  // teleport
+  void set_velocity_W(int i, const Eigen::Vector3d& v_WO, const Eigen::Vector3d& w_WO);
+
+  // Bullet access (contact queries, attachment constraints).
+  btRigidBody& body(int i) { return *object(i).body; }
+  const btRigidBody& body(int i) const { return *object(i).body; }
+  // The object whose body is `collision_object`, or -1.
+  int find_body(const void* collision_object) const;
+
+ private:
+  struct Object {
+    SceneObjectSpec spec;
+    std::shared_ptr<btCollisionShape> shape;
+    std::unique_ptr<btRigidBody> body;
+    Eigen::Vector3d inertia_diag = Eigen::Vector3d::Zero();
+  };
+  const Object& object(int i) const;
+  Object& object(int i);
+
+  World& world_;
+  std::vector<Object> objects_;
+};
+
+}  // namespace aerowrench::sim

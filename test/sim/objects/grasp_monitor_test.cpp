@@ -1,0 +1,167 @@
+// Tests of the grasp monitor in a small Bullet world: the pelican_arm gripper (fixed base, arm
+// servos from urdf/pelican_arm.yaml, fingers driven by sim::GripperDrive) closes on a 4 cm box.
+// A 0.2 kg box is held by friction alone against gravity (μ·2F = 0.8 · 2 · 5 N ≫ m g =
+// 1.96 N); the finger forces the monitor reads from the manifolds equal the drive's forces;
+// opening the fingers drops it. A 2 kg box (m g = 19.6 N > μ·2·10 N = 16 N) slips out of even
+// the strongest friction grasp, and is held only by the attachment, which release() removes.
+
+#include "sim/objects/grasp_monitor.hpp"
+
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "sim/actuators/gripper_drive.hpp"
+#include "sim/actuators/servo_model.hpp"
+#include "sim/model/model_error.hpp"
+#include "sim/model/vehicle_config.hpp"
+#include "sim/world/bullet_conversions.hpp"
+#include "support/pelican_arm_gripper.hpp"
+
+namespace aerowrench::sim {
+namespace {
+
+constexpr double kDt = 1e-3;
+const std::filesystem::path kUrdfDir = std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "urdf";
+
+struct Rig {
+  std::unique_ptr<World> world;
+  Robot* robot = nullptr;
+  std::unique_ptr<SceneObjects> objects;
+  std::unique_ptr<ServoSet> servos;  // the arm joints
+  std::unique_ptr<GripperDrive> gripper;
+  std::unique_ptr<GraspMonitor> monitor;
+  int box = -1;
+
+  // A weightless box of side_m [m] between the open fingers of the arm hanging at z = 1 m.
+  Rig(double mass_kg, double side_m) {
+    world = std::make_unique<World>();
+    RobotOptions options;
+    options.fixed_base = true;
+    options.X_WB.translation() = Eigen::Vector3d(0, 0, 1);
+    robot = &world->load_robot(kUrdfDir / "pelican_arm.urdf", options);
+    robot->set_joint_position(robot->joint_index("finger_left_joint"), 0.03);
+    robot->set_joint_position(robot->joint_index("finger_right_joint"), 0.03);
+    std::vector<ServoParams> arm_servos;
+    for (const ServoParams& p : load_vehicle_config(kUrdfDir / "pelican_arm.yaml").servos) {
+      if (p.joint.rfind("arm_joint_", 0) == 0) arm_servos.push_back(p);
+    }
+    servos = std::make_unique<ServoSet>(arm_servos, *robot);
+    gripper =
+        std::make_unique<GripperDrive>(*robot, test::pelican_arm_gripper_drive(robot->model()));
+    objects = std::make_unique<SceneObjects>(*world);
+    SceneObjectSpec spec;
+    spec.name = "box";
+    spec.geometry.type = GeometryType::box;
+    spec.geometry.box_size_m = Eigen::Vector3d::Constant(side_m);
+    spec.mass_kg = mass_kg;
+    // The tool point: 0.323 m below the base (arm_kinematics: pelican_arm_chain_spec()).
+    spec.X_WO.translation() = Eigen::Vector3d(0, 0, 1.0 - 0.323);
+    box = objects->add(spec);
+    objects->body(box).setGravity(btVector3(0, 0, 0));
+    monitor = std::make_unique<GraspMonitor>(*world, *robot, *objects, box,
+                                             test::pelican_arm_grasp_monitor(robot->model()));
+  }
+
+  double finger(int f) const {
+    return robot->joint_position(f == 0 ? "finger_left_joint" : "finger_right_joint");
+  }
+  void gravity_on() { objects->body(box).setGravity(to_bullet(world->settings().gravity_W)); }
+  const GraspStatus& step() {
+    servos->apply(*robot, kDt);
+    gripper->apply(*robot, kDt);
+    world->step(kDt);
+    return monitor->update(kDt);
+  }
+  Eigen::Vector3d box_in_tool() const { return monitor->status().p_object_T_m; }
+};
+
+std::string describe(const Rig& rig) {
+  const GraspStatus& s = rig.monitor->status();
+  std::ostringstream out;
+  out << "forces " << s.finger_force_N[0] << ", " << s.finger_force_N[1] << " N; points "
+      << s.finger_points[0] << ", " << s.finger_points[1] << "; fingers " << rig.finger(0) << ", "
+      << rig.finger(1) << " m; drive " << rig.gripper->applied_forces().transpose()
+      << " N; box in tool " << s.p_object_T_m.transpose();
+  return out.str();
+}
+
+TEST(GraspMonitor, FrictionGraspHoldsALightBoxAndOpeningDropsIt) {
+  Rig rig(0.2, 0.04);
+  EXPECT_FALSE(rig.step().any_contact);
+  EXPECT_FALSE(rig.monitor->attach(kDt));  // refused: no grasp
+  rig.gripper->close(5.0);
+  for (int k = 0; k < 500; ++k) rig.step();
+  const GraspStatus& closed = rig.monitor->status();
+  ASSERT_TRUE(closed.grasped) << describe(rig);
+  // Finger pads' inner faces are 1 mm off the finger frames: each finger stops at 0.019 m and
+  // presses with the drive's 5 N; the manifold forces are the drive forces.
+  EXPECT_NEAR(rig.finger(0), 0.019, 5e-4);
+  EXPECT_NEAR(rig.finger(1), 0.019, 5e-4);
+  EXPECT_NEAR(closed.finger_force_N[0], 5.0, 0.05) << describe(rig);
+  EXPECT_NEAR(closed.finger_force_N[1], 5.0, 0.05) << describe(rig);
+
+  rig.gravity_on();
+  const Eigen::Vector3d held = rig.box_in_tool();
+  bool always_grasped = true;
+  for (int k = 0; k < 1000; ++k) always_grasped = rig.step().grasped && always_grasped;
+  EXPECT_TRUE(always_grasped);
+  EXPECT_LT((rig.box_in_tool() - held).norm(), 1e-3);
+  EXPECT_FALSE(rig.monitor->status().slipping);
+  EXPECT_FALSE(rig.monitor->status().dropped);
+
+  rig.gripper->open();
+  bool dropped = false;
+  for (int k = 0; k < 300; ++k) dropped = rig.step().dropped || dropped;
+  EXPECT_TRUE(dropped);
+  EXPECT_FALSE(rig.monitor->status().any_contact);
+  EXPECT_LT(rig.objects->pose_W(rig.box).translation().z(), 1.0 - 0.323 - 0.1);
+}
+
+TEST(GraspMonitor, HeavyBoxSlipsUnlessAttached) {
+  {
+    Rig rig(2.0, 0.04);
+    rig.gripper->close(10.0);
+    for (int k = 0; k < 500; ++k) rig.step();
+    ASSERT_TRUE(rig.monitor->status().grasped);
+    rig.gravity_on();
+    bool slipped = false;
+    for (int k = 0; k < 300; ++k) slipped = rig.step().slipping || slipped;
+    EXPECT_TRUE(slipped);
+    EXPECT_LT(rig.objects->pose_W(rig.box).translation().z(), 1.0 - 0.323 - 0.01);
+  }
+  Rig rig(2.0, 0.04);
+  rig.gripper->close(10.0);
+  for (int k = 0; k < 500; ++k) rig.step();
+  ASSERT_TRUE(rig.monitor->attach(kDt));
+  EXPECT_TRUE(rig.monitor->attached());
+  rig.gravity_on();
+  const Eigen::Vector3d held = rig.box_in_tool();
+  for (int k = 0; k < 1000; ++k) rig.step();
+  EXPECT_TRUE(rig.monitor->status().attached);
+  EXPECT_LT((rig.box_in_tool() - held).norm(), 1e-3);
+  rig.monitor->release();
+  rig.gripper->open();
+  bool dropped = false;
+  for (int k = 0; k < 300; ++k) dropped = rig.step().dropped || dropped;
+  EXPECT_TRUE(dropped);
+  EXPECT_FALSE(rig.monitor->attached());
+}
+
+TEST(GraspMonitor, RejectsBadParameters) {
+  Rig rig(0.2, 0.04);
+  const GraspMonitorParams good = test::pelican_arm_grasp_monitor(rig.robot->model());
+  GraspMonitorParams params = good;
+  params.grasp_force_N = 0.0;
+  EXPECT_THROW(GraspMonitor(*rig.world, *rig.robot, *rig.objects, rig.box, params),
+               std::invalid_argument);
+  params = good;
+  params.finger_links = {"finger_middle"};
+  EXPECT_THROW(GraspMonitor(*rig.world, *rig.robot, *rig.objects, rig.box, params), ModelError);
+}
+
+}  // namespace
+}  // namespace aerowrench::sim

@@ -1,0 +1,172 @@
+// Tests of scene objects: free fall against the semi-implicit Euler recursion and g·t, a box
+// dropped on a table and a sphere and a cylinder dropped on the ground coming to rest at the
+// heights the geometry gives (to the collision margin), static fixtures staying put, a sleeping
+// object woken by a new velocity or pose, the solid inertias by hand, and bad specs rejected
+// with the field named.
+
+#include "sim/objects/scene_objects.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace aerowrench::sim {
+namespace {
+
+constexpr double kG = 9.80665;
+constexpr double kDt = 1e-3;
+
+SceneObjectSpec box(const std::string& name, double side_m, double mass_kg,
+                    const Eigen::Vector3d& p_W) {
+  SceneObjectSpec spec;
+  spec.name = name;
+  spec.geometry.type = GeometryType::box;
+  spec.geometry.box_size_m = Eigen::Vector3d::Constant(side_m);
+  spec.mass_kg = mass_kg;
+  spec.X_WO.translation() = p_W;
+  return spec;
+}
+
+TEST(SceneObjects, FreeFallFollowsGravity) {
+  World world;
+  SceneObjects objects(world);
+  SceneObjectSpec spec = box("ball", 0.04, 0.2, Eigen::Vector3d(0.1, -0.2, 3.0));
+  spec.geometry.type = GeometryType::sphere;
+  spec.geometry.radius_m = 0.02;
+  spec.v_WO_mps = Eigen::Vector3d(0.5, 0.0, 1.0);
+  const int i = objects.add(spec);
+  const int n = 400;
+  for (int k = 0; k < n; ++k) world.step(kDt);
+  const double t = n * kDt;
+  // Semi-implicit Euler: v_n = v0 − g n dt, z_n = z0 + v0 t − g dt² n(n+1)/2.
+  const Eigen::Vector3d v = objects.linear_velocity_W(i);
+  const Eigen::Vector3d p = objects.pose_W(i).translation();
+  EXPECT_NEAR(v.z(), 1.0 - kG * t, 1e-9);
+  EXPECT_NEAR(v.x(), 0.5, 1e-12);
+  EXPECT_NEAR(p.z(), 3.0 + 1.0 * t - kG * kDt * kDt * n * (n + 1) / 2.0, 1e-9);
+  EXPECT_NEAR(p.x(), 0.1 + 0.5 * t, 1e-9);
+  // Against the exact parabola: within the Euler error g·t·dt/2.
+  EXPECT_NEAR(p.z(), 3.0 + t - 0.5 * kG * t * t, 0.5 * kG * t * kDt + 1e-9);
+  EXPECT_NEAR(objects.angular_velocity_W(i).norm(), 0.0, 1e-12);
+}
+
+TEST(SceneObjects, BoxDroppedOnTableRestsOnIt) {
+  World world;
+  SceneObjects objects(world);
+  const int table =
+      objects.add(table_spec("table", Eigen::Vector3d(0.6, 0.8, 0.5), Eigen::Vector3d(1, 0, 0.5)));
+  const int b = objects.add(box("box", 0.04, 0.2, Eigen::Vector3d(1.05, 0.1, 0.6)));
+  EXPECT_TRUE(objects.is_static(table));
+  EXPECT_FALSE(objects.is_static(b));
+  for (int k = 0; k < 1500; ++k) world.step(kDt);
+  const Eigen::Isometry3d X = objects.pose_W(b);
+  // Centre one half side above the table top, to the collision margin.
+  EXPECT_NEAR(X.translation().z(), 0.5 + 0.02, world.settings().collision_margin_m);
+  EXPECT_NEAR(X.translation().x(), 1.05, 1e-4);
+  EXPECT_NEAR(X.translation().y(), 0.1, 1e-4);
+  EXPECT_LT(objects.linear_velocity_W(b).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(X.linear()).angle(), 1e-3);
+  // The table has not moved.
+  EXPECT_NEAR((objects.pose_W(table).translation() - Eigen::Vector3d(1, 0, 0.25)).norm(), 0.0,
+              1e-15);
+}
+
+// An object asleep on a table (Bullet neither integrates nor solves it) is woken when it is given
+// a velocity or a pose: one thrown up at 0.5 m/s rises 0.5·t − g t²/2, one set 0.1 m above the
+// table falls g t²/2 (t = 0.05 s, to 1 mm: the Euler steps and the contact release).
+TEST(SceneObjects, SettingVelocityOrPoseWakesASleepingObject) {
+  World world;
+  SceneObjects objects(world);
+  objects.add(table_spec("table", Eigen::Vector3d(0.6, 0.8, 0.5), Eigen::Vector3d(1, 0, 0.5)));
+  const int a = objects.add(box("a", 0.04, 0.2, Eigen::Vector3d(1.05, 0.1, 0.5205)));
+  const int b = objects.add(box("b", 0.04, 0.2, Eigen::Vector3d(0.9, -0.1, 0.5205)));
+  for (int k = 0; k < 3000; ++k) world.step(kDt);
+  ASSERT_TRUE(objects.is_asleep(a));
+  ASSERT_TRUE(objects.is_asleep(b));
+  const double z_a0 = objects.pose_W(a).translation().z();
+  objects.set_velocity_W(a, Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d::Zero());
+  Eigen::Isometry3d X_b = objects.pose_W(b);
+  X_b.translation().z() += 0.1;
+  objects.set_pose_W(b, X_b);
+  const double t = 0.05;
+  for (int k = 0; k < 50; ++k) world.step(kDt);
+  EXPECT_FALSE(objects.is_asleep(a));
+  EXPECT_FALSE(objects.is_asleep(b));
+  EXPECT_NEAR(objects.pose_W(a).translation().z() - z_a0, 0.5 * t - 0.5 * kG * t * t, 1e-3);
+  EXPECT_NEAR(X_b.translation().z() - objects.pose_W(b).translation().z(), 0.5 * kG * t * t, 1e-3);
+}
+
+TEST(SceneObjects, SphereAndCylinderRestOnTheGround) {
+  World world;
+  SceneObjects objects(world);
+  SceneObjectSpec sphere = box("sphere", 0.0, 0.1, Eigen::Vector3d(0, 0, 0.2));
+  sphere.geometry.type = GeometryType::sphere;
+  sphere.geometry.radius_m = 0.03;
+  // Standing 1 mm above the ground (dropped from higher, a can lands on its rim and topples).
+  SceneObjectSpec cylinder = box("can", 0.0, 0.3, Eigen::Vector3d(0.5, 0, 0.061));
+  cylinder.geometry.type = GeometryType::cylinder;
+  cylinder.geometry.radius_m = 0.033;
+  cylinder.geometry.length_m = 0.12;
+  sphere.continuous_collision = true;
+  const int s = objects.add(sphere);
+  const int c = objects.add(cylinder);
+  for (int k = 0; k < 1500; ++k) world.step(kDt);
+  EXPECT_NEAR(objects.pose_W(s).translation().z(), 0.03, world.settings().collision_margin_m);
+  EXPECT_NEAR(objects.pose_W(c).translation().z(), 0.06, world.settings().collision_margin_m)
+      << "tilt " << Eigen::AngleAxisd(objects.pose_W(c).linear()).angle() << " rad";
+  EXPECT_LT(objects.linear_velocity_W(s).norm(), 1e-3);
+  EXPECT_LT(objects.linear_velocity_W(c).norm(), 1e-3);
+}
+
+TEST(SceneObjects, SolidInertiasByHand) {
+  World world;
+  SceneObjects objects(world);
+  SceneObjectSpec b = box("b", 0.0, 0.6, Eigen::Vector3d(0, 0, 1));
+  b.geometry.box_size_m = Eigen::Vector3d(0.1, 0.2, 0.3);
+  const int i = objects.add(b);
+  EXPECT_NEAR(objects.inertia_O(i)(0, 0), 0.6 / 12 * (0.04 + 0.09), 1e-15);
+  EXPECT_NEAR(objects.inertia_O(i)(2, 2), 0.6 / 12 * (0.01 + 0.04), 1e-15);
+  SceneObjectSpec c = box("c", 0.0, 2.0, Eigen::Vector3d(1, 0, 1));
+  c.geometry.type = GeometryType::cylinder;
+  c.geometry.radius_m = 0.1;
+  c.geometry.length_m = 0.4;
+  const int j = objects.add(c);
+  EXPECT_NEAR(objects.inertia_O(j)(0, 0), 2.0 / 12 * (3 * 0.01 + 0.16), 1e-15);
+  EXPECT_NEAR(objects.inertia_O(j)(2, 2), 0.5 * 2.0 * 0.01, 1e-15);
+  // Bullet integrates with them: a spin about the box's x axis is kept (torque-free, principal).
+  objects.set_velocity_W(i, Eigen::Vector3d::Zero(), Eigen::Vector3d(2.0, 0, 0));
+  world.step(kDt);
+  EXPECT_NEAR(objects.angular_velocity_W(i).x(), 2.0, 1e-12);
+}
+
+TEST(SceneObjects, RejectsBadSpecs) {
+  World world;
+  SceneObjects objects(world);
+  SceneObjectSpec bad = box("crate", 0.04, -1.0, Eigen::Vector3d::Zero());
+  try {
+    objects.add(bad);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("object.crate.mass_kg = -1"), std::string::npos)
+        << e.what();
+  }
+  bad = box("crate", 0.04, 0.2, Eigen::Vector3d::Zero());
+  bad.geometry.box_size_m.y() = 0.0;
+  EXPECT_THROW(objects.add(bad), std::invalid_argument);
+  bad = box("crate", 0.04, 0.2, Eigen::Vector3d::Zero());
+  bad.X_WO.linear() *= 2.0;
+  EXPECT_THROW(objects.add(bad), std::invalid_argument);
+  objects.add(box("crate", 0.04, 0.2, Eigen::Vector3d(0, 0, 1)));
+  EXPECT_THROW(objects.add(box("crate", 0.04, 0.2, Eigen::Vector3d(0, 0, 2))),
+               std::invalid_argument);
+  const int table =
+      objects.add(table_spec("t", Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(3, 0, 1)));
+  EXPECT_THROW(objects.set_pose_W(table, Eigen::Isometry3d::Identity()), std::invalid_argument);
+  EXPECT_THROW(objects.index("nothing"), std::invalid_argument);
+  EXPECT_EQ(objects.index("t"), table);
+}
+
+}  // namespace
+}  // namespace aerowrench::sim

@@ -1,0 +1,134 @@
+// Tests of the world: the ground plane still catches what falls on it although pairs with it are
+// skipped while a collider's box clears it (world.cpp near callback), contacts go away when the
+// body lifts off, settings are validated, and world.contact_solver picks the Bullet classes.
+
+#include "sim/world/world.hpp"
+
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <typeinfo>
+#include <vector>
+
+#include "sim/world/ground_contact.hpp"
+
+namespace aerowrench::sim {
+namespace {
+
+const std::filesystem::path kPelican =
+    std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "urdf/pelican.urdf";
+
+int ground_contact_points(World& world) {
+  int points = 0;
+  btDispatcher* dispatcher = world.bullet_world().getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    if (manifold->getBody0() == world.ground() || manifold->getBody1() == world.ground()) {
+      points += manifold->getNumContacts();
+    }
+  }
+  return points;
+}
+
+// Dropped from 0.5 m, the Pelican lands on its four feet (spheres of 1 cm radius whose centres
+// are 0.18 m below the base origin) and rests with the base origin 0.19 m up, within the 1 mm
+// collision margin and a few mm of solver sag.
+TEST(World, PelicanDroppedOnTheGroundRestsOnItsFeet) {
+  World world;
+  RobotOptions options;
+  options.X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
+  Robot& robot = world.load_robot(kPelican, options);
+  EXPECT_EQ(ground_contact_points(world), 0);
+  for (int k = 0; k < 2000; ++k) world.step(1e-3);
+  EXPECT_NEAR(robot.base_pose_W().translation().z(), 0.19, 5e-3);
+  EXPECT_LT(robot.base_linear_velocity_W().norm(), 1e-2);
+  EXPECT_GE(ground_contact_points(world), 4);
+
+  // Lifted 1 m, the contacts are dropped at once (not kept stale while the pair is skipped).
+  Eigen::Isometry3d X = robot.base_pose_W();
+  X.translation().z() += 1.0;
+  robot.set_base_pose_W(X);
+  robot.set_base_velocity_W(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  world.step(1e-3);
+  EXPECT_EQ(ground_contact_points(world), 0);
+}
+
+// Upside down, the Pelican comes to rest on its four rotor discs (at z = +0.05 m in the body,
+// below the hub box's top at +0.025 m). With the rotors merged into the base's Bullet body the
+// contacts are still reported per URDF link (from the compound child of each contact point),
+// exactly as with one Bullet link per rotor.
+TEST(World, ContactsOnMergedLinksNameTheUrdfLink) {
+  for (const bool merged : {true, false}) {
+    SCOPED_TRACE(merged ? "merged" : "separate");
+    World world;
+    RobotOptions options;
+    options.merge_fixed_links = merged;
+    options.X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.3);
+    options.X_WB.linear() = Eigen::AngleAxisd(3.141592653589793, Eigen::Vector3d::UnitX()).matrix();
+    Robot& robot = world.load_robot(kPelican, options);
+    for (int k = 0; k < 1000; ++k) world.step(1e-3);
+    std::vector<int> rotors;
+    for (const char* name : {"rotor_1", "rotor_2", "rotor_3", "rotor_4"}) {
+      rotors.push_back(robot.link_index(name));
+    }
+    EXPECT_EQ(links_touching_ground(world, robot), rotors);
+  }
+}
+
+TEST(World, RejectsBadSettingsAndSteps) {
+  WorldSettings settings;
+  settings.solver_iterations = 0;
+  EXPECT_THROW(World{settings}, std::invalid_argument);
+  settings = WorldSettings{};
+  settings.sleep_speed_mps = -0.01;
+  try {
+    World{settings};
+    ADD_FAILURE() << "a negative sleep_speed_mps was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sleep_speed_mps = -0.01"), std::string::npos) << e.what();
+  }
+  settings = WorldSettings{};
+  settings.contact_solver = "Bullet";
+  try {
+    World{settings};
+    ADD_FAILURE() << "contact_solver 'Bullet' was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("contact_solver = 'Bullet': expected project or bullet"),
+              std::string::npos)
+        << e.what();
+  }
+  World world;
+  EXPECT_THROW(world.step(0.0), std::invalid_argument);
+  EXPECT_THROW(world.step(-1e-3), std::invalid_argument);
+}
+
+// "bullet": stock Bullet's solver and world, not subclasses; "project" (the default): not stock.
+TEST(World, ContactSolverPicksStockOrProjectClasses) {
+  WorldSettings settings;
+  settings.contact_solver = "bullet";
+  World stock(settings);
+  EXPECT_EQ(typeid(stock.bullet_world()), typeid(btMultiBodyDynamicsWorld));
+  EXPECT_EQ(typeid(*stock.bullet_world().getConstraintSolver()),
+            typeid(btMultiBodyConstraintSolver));
+  if (!project_contact_solver_built()) {
+    EXPECT_EQ(WorldSettings{}.contact_solver, "bullet");
+    settings.contact_solver = "project";
+    EXPECT_THROW(World{settings}, std::invalid_argument);
+    GTEST_SKIP() << "built without src/sim/bullet/ (AEROWRENCH_BULLET_EXTENSIONS=OFF)";
+  }
+  World project;
+  EXPECT_EQ(project.settings().contact_solver, "project");
+  EXPECT_NE(typeid(project.bullet_world()), typeid(btMultiBodyDynamicsWorld));
+  EXPECT_NE(typeid(*project.bullet_world().getConstraintSolver()),
+            typeid(btMultiBodyConstraintSolver));
+}
+
+}  // namespace
+}  // namespace aerowrench::sim
