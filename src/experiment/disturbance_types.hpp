@@ -3,10 +3,10 @@
 // them (disturbance_types()).
 //
 // Adding a type takes: its physics, a sim::Disturbance or sim::AirFlow in a file pair of its own
-// under src/sim/aero/; the reader of its entry, experiment/disturbance_type_<name>.cpp (one function
-// returning its DisturbanceType: the `type:` name, how to read and validate an entry's keys and
-// what the entry adds to a run); one registration line in disturbance_types.cpp; its row in
-// docs/scenario.md ("disturbances"); a bad-input case under test/bad_input/scenario/.
+// under src/sim/aero/; the reader of its entry, experiment/disturbance_type_<name>.cpp (one
+// function returning its DisturbanceType: the `type:` name, how to read and validate an entry's
+// keys and what the entry adds to a run); one registration line in disturbance_types.cpp; its row
+// in docs/scenario.md ("disturbances"); a bad-input case under test/bad_input/scenario/.
 
 #include <cstddef>
 #include <functional>
