@@ -2,7 +2,7 @@
 #   bin/aerowrench
 #   lib/libaerowrench_{control,sim,runtime,experiment}.a
 #   lib/cmake/aerowrench/aerowrench{Config,ConfigVersion,Targets,Targets-<config>}.cmake
-#   include/aerowrench/{control,sim,runtime,experiment}/**.hpp
+#   include/aerowrench/{check,control,sim,runtime,experiment}/**.hpp
 #   include/aerowrench/aerowrench/version.hpp
 #   share/aerowrench/{urdf,meshes,experiments,scripts,docs}
 # A consumer writes find_package(aerowrench) and links aerowrench::experiment (or ::runtime,
@@ -13,7 +13,7 @@ include(CMakePackageConfigHelpers)
 set(AEROWRENCH_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/aerowrench)
 set(AEROWRENCH_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/aerowrench)
 
-set(aerowrench_layers control sim runtime experiment)
+set(aerowrench_layers check control sim runtime experiment)
 foreach(layer ${aerowrench_layers})
   set_target_properties(aerowrench_${layer} PROPERTIES EXPORT_NAME ${layer})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/${layer}/

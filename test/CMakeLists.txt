@@ -19,6 +19,7 @@ function(aerowrench_add_layer_tests layer)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
 endfunction()
 
+aerowrench_add_layer_tests(check aerowrench::check)
 aerowrench_add_layer_tests(control aerowrench::control)
 # MuJoCo (libmujoco-dev) is the independent reference engine of the sim tests only.
 find_package(mujoco REQUIRED)

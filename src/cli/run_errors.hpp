@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 #include "experiment/yaml_reader.hpp"
 #include "sim/model/model_error.hpp"
 #include "sim/model/vehicle_config.hpp"
@@ -23,7 +23,7 @@ int guarded(Body body) {
     std::cerr << "error: " << e.what() << "\n";
   } catch (const sim::VehicleConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
-  } catch (const std::invalid_argument& e) {  // ParameterError and validate() messages
+  } catch (const std::invalid_argument& e) {  // check::ParameterError and validate() messages
     std::cerr << "error: " << e.what() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "aerowrench: " << e.what() << "\n";

@@ -5,16 +5,16 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "control/angle_wrap.hpp"
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 
 AttitudeReferenceFilter::AttitudeReferenceFilter(const AttitudeReferenceFilterParams& params,
                                                  double period_s)
     : params_(params), period_s_(period_s) {
-  require_positive("reference_filter.natural_frequency_radps", params.natural_frequency_radps);
-  require_positive("reference_filter.damping_ratio", params.damping_ratio);
-  require_positive("reference_filter.period_s", period_s);
+  check::require_positive("reference_filter.natural_frequency_radps", params.natural_frequency_radps);
+  check::require_positive("reference_filter.damping_ratio", params.damping_ratio);
+  check::require_positive("reference_filter.period_s", period_s);
   const double wn = params.natural_frequency_radps, zeta = params.damping_ratio;
   // Augmented system [ż; ṙ] = [A B; 0 0][z; r]: its exponential over T holds A_d and B_d.
   Eigen::Matrix3d augmented = Eigen::Matrix3d::Zero();

@@ -55,7 +55,7 @@ struct ControllerParams {
   InversionLimits inversion;
   bool compensate_estimated_wrench = true;  // Remark 4: false drops τ̂_u in (15) and f̂_u in (16)
 
-  // Throws ParameterError naming `prefix`.field, its value and the allowed range.
+  // Throws check::ParameterError naming `prefix`.field, its value and the allowed range.
   void validate(std::string_view prefix = "controller") const;
 };
 

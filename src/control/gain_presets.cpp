@@ -1,6 +1,6 @@
 #include "control/gain_presets.hpp"
 
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 
@@ -25,7 +25,7 @@ NormalizedAttitudeGains damped_normalized_attitude_gains() {
 AttitudeGains attitude_gains_from_normalized(const NormalizedAttitudeGains& normalized,
                                              const Mat3& inertia_body_kgm2) {
   const Vec3 inertia = inertia_body_kgm2.diagonal();
-  require_positive("inertia_body_kgm2 diagonal", inertia);
+  check::require_positive("inertia_body_kgm2 diagonal", inertia);
   AttitudeGains gains;
   gains.stiffness_Nm_per_rad = normalized.stiffness_per_s2.cwiseProduct(inertia);
   gains.damping_Nms_per_rad = normalized.damping_per_s.cwiseProduct(inertia);
@@ -42,7 +42,7 @@ AttitudeGains damped_attitude_gains(const Mat3& inertia_body_kgm2) {
 }
 
 PositionGains paper_position_gains(double mass_kg) {
-  require_positive("mass_kg", mass_kg);
+  check::require_positive("mass_kg", mass_kg);
   const double per_paper_mass = mass_kg / 1.2;  // Section 7.1: m = 1.2 kg
   PositionGains gains;
   gains.stiffness_N_per_m = Vec3(25.0, 25.0, 100.0) * per_paper_mass;  // K_p, Section 7.1
@@ -51,7 +51,7 @@ PositionGains paper_position_gains(double mass_kg) {
 }
 
 ControllerParams slowed_gains(const ControllerParams& params, double kappa) {
-  require_in_open_range("time_scale", kappa, 0.0, 1.0 + 1e-12);
+  check::require_in_open_range("time_scale", kappa, 0.0, 1.0 + 1e-12);
   ControllerParams slowed = params;
   const double kappa2 = kappa * kappa;
   slowed.position.stiffness_N_per_m *= kappa2;

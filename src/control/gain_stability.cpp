@@ -7,7 +7,7 @@
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 namespace {
@@ -399,9 +399,9 @@ LoopStability evaluate(GainLoop loop, const MatrixXd& A, double period_s) {
 
 void LoopTiming::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_positive(p + ".control_period_s", control_period_s);
-  require_in_closed_range(p + ".motor_time_constant_s", motor_time_constant_s, 0.0, 10.0);
-  require_in_closed_range(p + ".delay_periods", delay_periods, 0.0, 100.0);
+  check::require_positive(p + ".control_period_s", control_period_s);
+  check::require_in_closed_range(p + ".motor_time_constant_s", motor_time_constant_s, 0.0, 10.0);
+  check::require_in_closed_range(p + ".delay_periods", delay_periods, 0.0, 100.0);
 }
 
 void GainCheckInput::validate(std::string_view prefix) const {

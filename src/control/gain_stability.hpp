@@ -54,7 +54,7 @@ struct LoopTiming {
   int delay_periods = 0;               // k >= 0: the command from t_j is applied over
                                        // [t_{j+k}, t_{j+k+1})
 
-  // Throws ParameterError naming `prefix`.field, its value and the allowed range.
+  // Throws check::ParameterError naming `prefix`.field, its value and the allowed range.
   void validate(std::string_view prefix = "timing") const;
 };
 
@@ -115,7 +115,7 @@ struct GainCheckReport {
   const LoopStability& loop(GainLoop which) const { return loops[static_cast<int>(which)]; }
 };
 
-// Validates the input (ParameterError) and evaluates every loop.
+// Validates the input (check::ParameterError) and evaluates every loop.
 GainCheckReport check_gain_stability(const GainCheckInput& input);
 
 // The closed-loop transition matrix of one loop, for tests. Its state starts with the plant:

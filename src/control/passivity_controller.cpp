@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "control/attitude_controller.hpp"
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 #include "control/position_controller.hpp"
 
 namespace aerowrench::control {
@@ -43,7 +43,7 @@ PassivityController::PassivityController(const VehicleParams& nominal,
       period_s_(period_s),
       filter_(make_filter(params, period_s)) {
   nominal.validate();
-  require_positive("controller.period_s", period_s);
+  check::require_positive("controller.period_s", period_s);
   reset(MeasuredState{});
 }
 

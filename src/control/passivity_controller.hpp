@@ -82,7 +82,7 @@ struct ControllerOutput {
 
 class PassivityController {
  public:
-  // Validates nominal, params and period_s (> 0, finite); throws ParameterError.
+  // Validates nominal, params and period_s (> 0, finite); throws check::ParameterError.
   // Starts as after reset(MeasuredState{}).
   PassivityController(const VehicleParams& nominal, const ControllerParams& params,
                       double period_s);

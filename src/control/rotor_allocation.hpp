@@ -24,7 +24,7 @@
 #include <string_view>
 #include <vector>
 
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 #include "control/rotor_mixer.hpp"
 #include "control/types.hpp"
 #include "control/vehicle_params.hpp"
@@ -50,15 +50,15 @@ struct RotorGeometry {
   double min_speed_radps = 0.0;         // w_min,i [rad/s], >= 0
   double max_speed_radps = 838.0;       // w_max,i [rad/s], > w_min,i, finite
 
-  // Throws ParameterError naming `prefix` (name).field: finite position, finite non-zero axis,
+  // Throws check::ParameterError naming `prefix` (name).field: finite position, finite non-zero axis,
   // σ = ±1, ρ > 0, c >= 0, 0 <= w_min < w_max < ∞.
   void validate(std::string_view prefix) const;
 };
 
 // A layout the allocation cannot use; the message names the rotors concerned.
-class RotorLayoutError : public ParameterError {
+class RotorLayoutError : public check::ParameterError {
  public:
-  using ParameterError::ParameterError;
+  using check::ParameterError::ParameterError;
 };
 
 // Wrench ordering as MixerReport: [u τφ τθ τψ] in [N, N m, N m, N m], Σb.
@@ -83,7 +83,7 @@ struct AllocationOutput {
 class RotorAllocation {
  public:
   // Validates each rotor (4 <= N <= kMaxRotors) and that B has rank 4 (see check_rotor_layout
-  // (a)); throws ParameterError / RotorLayoutError. Thrust axes are stored normalised.
+  // (a)); throws check::ParameterError / RotorLayoutError. Thrust axes are stored normalised.
   explicit RotorAllocation(std::vector<RotorGeometry> rotors,
                            MixerPriority priority = MixerPriority::thrust_roll_pitch_yaw);
 

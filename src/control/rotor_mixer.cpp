@@ -5,15 +5,15 @@
 #include <limits>
 #include <string>
 
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 
 void RotorLimits::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_in_closed_range(p + ".min_speed_radps", min_speed_radps, 0.0,
+  check::require_in_closed_range(p + ".min_speed_radps", min_speed_radps, 0.0,
                           std::numeric_limits<double>::max());
-  require_in_open_range(p + ".max_speed_radps", max_speed_radps, min_speed_radps,
+  check::require_in_open_range(p + ".max_speed_radps", max_speed_radps, min_speed_radps,
                         std::numeric_limits<double>::infinity());
 }
 

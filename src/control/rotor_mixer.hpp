@@ -36,7 +36,7 @@ struct RotorLimits {
   double min_speed_radps = 0.0;    // w_min [rad/s], >= 0
   double max_speed_radps = 838.0;  // w_max [rad/s], > w_min (RotorS Pelican maximum)
 
-  // Throws ParameterError naming `prefix`.field, its value and the allowed range.
+  // Throws check::ParameterError naming `prefix`.field, its value and the allowed range.
   void validate(std::string_view prefix = "rotor_limits") const;
 };
 

@@ -15,7 +15,7 @@ struct VehicleParams {
   double drag_coeff_Nms2 = 8.0e-7;   // c in (3) [N m s²/rad²]
   double gravity_mps2 = 9.81;        // g, along +z of the z-down inertial frame
 
-  // Throws ParameterError naming `prefix`.field, its value and the allowed range.
+  // Throws check::ParameterError naming `prefix`.field, its value and the allowed range.
   void validate(std::string_view prefix = "vehicle") const;
 };
 

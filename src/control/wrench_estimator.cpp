@@ -6,7 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "control/euler_kinematics.hpp"
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 namespace {
@@ -23,15 +23,15 @@ std::string indexed_field(std::string_view prefix, std::string_view name, int i)
   return field;
 }
 
-// Validates what the estimator is built from (ParameterError) and returns params.
+// Validates what the estimator is built from (check::ParameterError) and returns params.
 const EstimatorParams& validated(const VehicleParams& nominal, const EstimatorParams& params,
                                  double period_s) {
   nominal.validate();
   params.validate();
-  require_positive("estimator.period_s", period_s);
+  check::require_positive("estimator.period_s", period_s);
   for (int i = 0; i < 6; ++i) {
     // Above the Nyquist frequency the sampled estimator cannot have the bandwidth asked of it.
-    require_in_open_range(indexed_field("estimator", ".natural_frequency_radps", i),
+    check::require_in_open_range(indexed_field("estimator", ".natural_frequency_radps", i),
                           params.natural_frequency_radps[i], 0.0, std::numbers::pi / period_s);
   }
   return params;
@@ -41,9 +41,9 @@ const EstimatorParams& validated(const VehicleParams& nominal, const EstimatorPa
 
 void EstimatorParams::validate(std::string_view prefix) const {
   for (int i = 0; i < 6; ++i) {
-    require_positive(indexed_field(prefix, ".natural_frequency_radps", i),
+    check::require_positive(indexed_field(prefix, ".natural_frequency_radps", i),
                      natural_frequency_radps[i]);
-    require_positive(indexed_field(prefix, ".damping_ratio", i), damping_ratio[i]);
+    check::require_positive(indexed_field(prefix, ".damping_ratio", i), damping_ratio[i]);
   }
 }
 

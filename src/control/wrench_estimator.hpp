@@ -57,7 +57,7 @@ struct EstimatorParams {
   Vec6 natural_frequency_radps = Vec6::Constant(7.0);  // ω_n,i, Section 7.1 [rad/s]
   Vec6 damping_ratio = Vec6::Constant(1.0);            // ζ_i, Section 7.1
 
-  // Throws ParameterError naming `prefix`.field[i], its value and the allowed range (> 0).
+  // Throws check::ParameterError naming `prefix`.field[i], its value and the allowed range (> 0).
   void validate(std::string_view prefix = "estimator") const;
 
   // Gains of (12) from (11): k1 = 2ζω_n [1/s], k2 = ω_n²/k1 [1/s] (docs/design.md "Paper pitfalls",
@@ -113,7 +113,7 @@ class WrenchEstimator {
                                     const Mat3& inertia_body_kgm2);
 
   // Validates nominal and params and requires 0 < period_s and ω_n,i period_s < π (below the
-  // Nyquist frequency); throws ParameterError. Not reset: see the file comment.
+  // Nyquist frequency); throws check::ParameterError. Not reset: see the file comment.
   WrenchEstimator(const VehicleParams& nominal, const EstimatorParams& params, double period_s,
                   CoriolisMatrixFn coriolis = &euler_coriolis_matrix);
 

@@ -5,79 +5,48 @@
 #include <stdexcept>
 #include <string>
 
+#include "check/parameter_check.hpp"
+
 namespace aerowrench::runtime {
 
 void ModelMismatch::validate() const {
-  auto check = [](const char* field, double value, bool ok, const char* expected) {
-    if (!ok) {
-      throw std::invalid_argument(std::string("mismatch.") + field + " = " + std::to_string(value) +
-                                  ": expected " + expected);
-    }
-  };
-  check("added_mass_kg", added_mass_kg, std::isfinite(added_mass_kg) && added_mass_kg >= 0,
-        "a finite value >= 0");
-  check("inertia_scale", inertia_scale, std::isfinite(inertia_scale) && inertia_scale > 0,
-        "a finite value > 0");
-  check("thrust_coeff_scale", thrust_coeff_scale,
-        std::isfinite(thrust_coeff_scale) && thrust_coeff_scale > 0, "a finite value > 0");
-  check("drag_coeff_scale", drag_coeff_scale,
-        std::isfinite(drag_coeff_scale) && drag_coeff_scale > 0, "a finite value > 0");
-  if (!added_mass_position_B_m.allFinite()) {
-    throw std::invalid_argument("mismatch.added_mass_position_B_m: expected finite numbers");
-  }
+  check::require_non_negative("mismatch.added_mass_kg", added_mass_kg, "kg");
+  check::require_positive("mismatch.inertia_scale", inertia_scale);
+  check::require_positive("mismatch.thrust_coeff_scale", thrust_coeff_scale);
+  check::require_positive("mismatch.drag_coeff_scale", drag_coeff_scale);
+  check::require_finite("mismatch.added_mass_position_B_m", added_mass_position_B_m, "m");
 }
 
 void FailureLimits::validate() const {
-  auto positive = [](const char* field, double value) {
-    if (!(value > 0) || !std::isfinite(value)) {
-      throw std::invalid_argument(std::string("failure.") + field + " = " + std::to_string(value) +
-                                  ": expected a finite value > 0");
-    }
-  };
-  positive("max_position_error_m", max_position_error_m);
-  positive("max_tilt_rad", max_tilt_rad);
-  positive("max_saturation_s", max_saturation_s);
-  positive("airborne_reference_height_m", airborne_reference_height_m);
+  check::require_positive("failure.max_position_error_m", max_position_error_m, "m");
+  check::require_positive("failure.max_tilt_rad", max_tilt_rad, "rad");
+  check::require_positive("failure.max_saturation_s", max_saturation_s, "s");
+  check::require_positive("failure.airborne_reference_height_m", airborne_reference_height_m, "m");
 }
 
 void CoSimulationConfig::validate() const {
   mismatch.validate();
   failure.validate();
   world.validate();
-  if (!(physics_dt_s > 0) || !std::isfinite(physics_dt_s)) {
-    throw std::invalid_argument("runtime.physics_dt_s = " + std::to_string(physics_dt_s) +
-                                ": expected a finite value > 0");
-  }
+  check::require_positive("runtime.physics_dt_s", physics_dt_s, "s");
   const double ratio = controller.period_s / physics_dt_s;
   if (!(std::abs(ratio - std::round(ratio)) < 1e-9 * ratio) || std::round(ratio) < 1) {
-    throw std::invalid_argument(
-        "runtime.control_period_s = " + std::to_string(controller.period_s) +
-        ": expected an integer multiple of runtime.physics_dt_s = " + std::to_string(physics_dt_s));
+    check::fail("runtime.control_period_s", controller.period_s,
+                "an integer multiple of runtime.physics_dt_s = " + check::number(physics_dt_s));
   }
-  if (controller.delay_periods < 0) {
-    throw std::invalid_argument(
-        "runtime.delay_periods = " + std::to_string(controller.delay_periods) + ": expected >= 0");
-  }
+  check::require_at_least("runtime.delay_periods", controller.delay_periods, 0);
   if (servo_joint_targets_names.size() != servo_joint_targets.size()) {
-    throw std::invalid_argument("arm targets: names and values differ in number");
+    throw check::ParameterError("arm targets: names and values differ in number");
   }
-  auto positive = [](const char* field, double value) {
-    if (!(value > 0) || !std::isfinite(value)) {
-      throw std::invalid_argument(std::string(field) + " = " + std::to_string(value) +
-                                  ": expected a finite value > 0");
-    }
-  };
-  positive("arm_velocity_fraction", arm_velocity_fraction);
-  if (arm_velocity_fraction > 1.0) {
-    throw std::invalid_argument("arm_velocity_fraction = " + std::to_string(arm_velocity_fraction) +
-                                ": expected a value in (0, 1]");
+  if (!(arm_velocity_fraction > 0.0 && arm_velocity_fraction <= 1.0)) {
+    check::fail("arm_velocity_fraction", arm_velocity_fraction, "a value in (0, 1]");
   }
-  positive("arm_acceleration_radps2", arm_acceleration_radps2);
-  positive("arm_kp_scale", arm_kp_scale);
-  positive("arm_kd_scale", arm_kd_scale);
-  positive("vehicle_speed_mps", vehicle_speed_mps);
-  positive("vehicle_accel_mps2", vehicle_accel_mps2);
-  positive("vehicle_yaw_rate_radps", vehicle_yaw_rate_radps);
+  check::require_positive("arm_acceleration_radps2", arm_acceleration_radps2, "rad/s^2");
+  check::require_positive("arm_kp_scale", arm_kp_scale);
+  check::require_positive("arm_kd_scale", arm_kd_scale);
+  check::require_positive("vehicle_speed_mps", vehicle_speed_mps);
+  check::require_positive("vehicle_accel_mps2", vehicle_accel_mps2);
+  check::require_positive("vehicle_yaw_rate_radps", vehicle_yaw_rate_radps);
   for (std::size_t i = 0; i < tasks.size(); ++i)
     tasks[i].validate("tasks[" + std::to_string(i) + "]");
   for (std::size_t i = 0; i < objects.size(); ++i) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::runtime {
 namespace {
@@ -22,10 +23,7 @@ void at_least(std::string_view prefix, const char* name, int value, int lower) {
 }
 
 void positive(std::string_view prefix, const char* name, double value) {
-  if (!(value > 0) || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string(prefix) + "." + name + " = " + std::to_string(value) +
-                                ": expected a finite value > 0");
-  }
+  check::require_positive(check::field(prefix, name), value);
 }
 
 bool bit_identical(const Vec3& a, const Vec3& b) {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "runtime/sensor_noise.hpp"
-#include "sim/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::runtime {
 namespace {

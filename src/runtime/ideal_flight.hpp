@@ -27,7 +27,7 @@ struct IdealFlightConfig {
   IdealPlantParams plant;       // the true rigid body (default: the nominal Pelican)
   double duration_s = 10.0;     // flown time [s]; rounded to whole control periods
 
-  // Throws std::invalid_argument (or control::ParameterError) naming the field.
+  // Throws std::invalid_argument (check::ParameterError is one) naming the field.
   void validate(std::string_view prefix = "ideal_flight") const;
 };
 

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::runtime {
 namespace {
@@ -40,10 +41,7 @@ JointMotionLimits motion_limits_from_servos(const std::vector<sim::ServoParams>&
     throw std::invalid_argument("motion_limits_from_servos: velocity_fraction = " +
                                 std::to_string(velocity_fraction) + ": expected (0, 1]");
   }
-  if (!(acceleration_max > 0.0) || !std::isfinite(acceleration_max)) {
-    throw std::invalid_argument("motion_limits_from_servos: acceleration_max = " +
-                                std::to_string(acceleration_max) + ": expected a finite value > 0");
-  }
+  check::require_positive("motion_limits_from_servos: acceleration_max", acceleration_max);
   JointMotionLimits limits;
   const auto n = static_cast<Eigen::Index>(servos.size());
   limits.velocity_max.resize(n);

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "check/parameter_check.hpp"
+
 namespace aerowrench::runtime {
 namespace {
 
@@ -24,12 +26,10 @@ constexpr std::array<std::pair<TaskKind, std::string_view>, 11> kKindNames{{
     {TaskKind::hold, "hold"},
 }};
 
+// The checks check/parameter_check.hpp has no form for.
 void require(bool ok, std::string_view prefix, std::string_view field, double value,
              std::string_view expected) {
-  if (ok) return;
-  std::ostringstream out;
-  out << prefix << "." << field << " = " << value << ": expected " << expected;
-  throw std::invalid_argument(out.str());
+  if (!ok) check::fail(check::field(prefix, field), value, expected);
 }
 
 bool needs_grasp(TaskKind kind) {
@@ -77,14 +77,10 @@ std::string_view to_string(TaskStatus status) {
 void TaskSpec::validate(std::string_view prefix) const {
   require(position_m.allFinite(), prefix, "position_m", position_m.norm(), "finite values [m]");
   require(!std::isinf(yaw_rad), prefix, "yaw_rad", yaw_rad, "a finite value or NaN (keep)");
-  require(timeout_s > 0.0 && std::isfinite(timeout_s), prefix, "timeout_s", timeout_s,
-          "a finite value > 0 [s]");
-  require(tolerance_m > 0.0 && std::isfinite(tolerance_m), prefix, "tolerance_m", tolerance_m,
-          "a finite value > 0 [m]");
-  require(duration_s >= 0.0 && std::isfinite(duration_s), prefix, "duration_s", duration_s,
-          "a finite value >= 0 [s]");
-  require(grip_force_N > 0.0 && std::isfinite(grip_force_N), prefix, "grip_force_N", grip_force_N,
-          "a finite value > 0 [N]");
+  check::require_positive(check::field(prefix, "timeout_s"), timeout_s, "s");
+  check::require_positive(check::field(prefix, "tolerance_m"), tolerance_m, "m");
+  check::require_non_negative(check::field(prefix, "duration_s"), duration_s, "s");
+  check::require_positive(check::field(prefix, "grip_force_N"), grip_force_N, "N");
 }
 
 void SequencerConfig::validate(int arm_joints) const {
@@ -98,22 +94,15 @@ void SequencerConfig::validate(int arm_joints) const {
   require(arm_limits.velocity_max.size() == arm_joints, p, "arm_limits.size",
           static_cast<double>(arm_limits.velocity_max.size()),
           "one entry per arm joint (" + std::to_string(arm_joints) + ")");
-  require(control_period_s > 0.0 && std::isfinite(control_period_s), p, "control_period_s",
-          control_period_s, "a finite value > 0 [s]");
-  require(std::isfinite(open_m), p, "open_m", open_m, "a finite value [m]");
-  require(std::isfinite(closed_m), p, "closed_m", closed_m, "a finite value [m]");
-  require(speed_tolerance_mps > 0.0 && std::isfinite(speed_tolerance_mps), p, "speed_tolerance_mps",
-          speed_tolerance_mps, "a finite value > 0 [m/s]");
-  require(yaw_tolerance_rad > 0.0 && std::isfinite(yaw_tolerance_rad), p, "yaw_tolerance_rad",
-          yaw_tolerance_rad, "a finite value > 0 [rad]");
-  require(joint_tolerance_rad > 0.0 && std::isfinite(joint_tolerance_rad), p, "joint_tolerance_rad",
-          joint_tolerance_rad, "a finite value > 0 [rad]");
-  require(settle_s >= 0.0 && std::isfinite(settle_s), p, "settle_s", settle_s,
-          "a finite value >= 0 [s]");
-  require(slip_tolerance_m > 0.0 && std::isfinite(slip_tolerance_m), p, "slip_tolerance_m",
-          slip_tolerance_m, "a finite value > 0 [m]");
-  require(grasp_loss_s >= 0.0 && std::isfinite(grasp_loss_s), p, "grasp_loss_s", grasp_loss_s,
-          "a finite value >= 0 [s]");
+  check::require_positive(check::field(p, "control_period_s"), control_period_s, "s");
+  check::require_finite(check::field(p, "open_m"), open_m, "m");
+  check::require_finite(check::field(p, "closed_m"), closed_m, "m");
+  check::require_positive(check::field(p, "speed_tolerance_mps"), speed_tolerance_mps, "m/s");
+  check::require_positive(check::field(p, "yaw_tolerance_rad"), yaw_tolerance_rad, "rad");
+  check::require_positive(check::field(p, "joint_tolerance_rad"), joint_tolerance_rad, "rad");
+  check::require_non_negative(check::field(p, "settle_s"), settle_s, "s");
+  check::require_positive(check::field(p, "slip_tolerance_m"), slip_tolerance_m, "m");
+  check::require_non_negative(check::field(p, "grasp_loss_s"), grasp_loss_s, "s");
 }
 
 TaskSequencer::TaskSequencer(std::vector<TaskSpec> tasks, const sim::ArmKinematics& arm,

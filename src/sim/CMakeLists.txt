@@ -33,7 +33,7 @@ if(AEROWRENCH_SIM_SOURCES)
   find_package(orocos_kdl 1.4 REQUIRED)
   aerowrench_layer_includes(aerowrench_sim sim PUBLIC)  # sim only: not control
   target_include_directories(aerowrench_sim PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(aerowrench_sim PUBLIC PkgConfig::BULLET Eigen3::Eigen
+  target_link_libraries(aerowrench_sim PUBLIC aerowrench::check PkgConfig::BULLET Eigen3::Eigen
                         PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp yaml-cpp
                                 ${orocos_kdl_LIBRARIES})
 endif()

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "control/angle_wrap.hpp"
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 namespace {
@@ -195,9 +195,9 @@ TEST(AttitudeReferenceFilter, ResetStartsAtRest) {
 
 TEST(AttitudeReferenceFilter, RejectsInvalidParameters) {
   AttitudeReferenceFilterParams params = filter_params(true);
-  EXPECT_THROW(AttitudeReferenceFilter(params, 0.0), ParameterError);
+  EXPECT_THROW(AttitudeReferenceFilter(params, 0.0), check::ParameterError);
   params.damping_ratio = -1.0;
-  EXPECT_THROW(AttitudeReferenceFilter(params, 0.01), ParameterError);
+  EXPECT_THROW(AttitudeReferenceFilter(params, 0.01), check::ParameterError);
 }
 
 }  // namespace

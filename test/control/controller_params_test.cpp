@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 namespace {
@@ -44,7 +44,7 @@ TEST(ControllerParams, EachBadFieldIsNamed) {
     try {
       params.validate();
       ADD_FAILURE() << field << " accepted";
-    } catch (const ParameterError& e) {
+    } catch (const check::ParameterError& e) {
       EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
     }
   }

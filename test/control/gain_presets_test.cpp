@@ -8,7 +8,7 @@
 
 #include <complex>
 
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 #include "control/vehicle_params.hpp"
 
 namespace aerowrench::control {
@@ -33,7 +33,7 @@ TEST(GainPresets, RealizableSetScalesWithTheInertiaDiagonal) {
   EXPECT_EQ(g.coupling_per_s, n.coupling_per_s);
   Mat3 bad = inertia;
   bad(1, 1) = 0.0;
-  EXPECT_THROW(realizable_attitude_gains(bad), ParameterError);
+  EXPECT_THROW(realizable_attitude_gains(bad), check::ParameterError);
 }
 
 // Real hover poles of ë + (ν + D/I) ė + ((ν D + K)/I) e = 0 for axis i of a normalized set.
@@ -106,7 +106,7 @@ TEST(GainPresets, SlowedGainsScaleEveryRate) {
               1e-12);
   EXPECT_NEAR(s.reference_filter.natural_frequency_radps,
               kappa * p.reference_filter.natural_frequency_radps, 1e-12);
-  EXPECT_THROW(slowed_gains(p, 0.0), ParameterError);
+  EXPECT_THROW(slowed_gains(p, 0.0), check::ParameterError);
 }
 
 // The fit keeps a set that passes, slows one that does not until it passes with the margin

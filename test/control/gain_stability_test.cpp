@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "control/gain_presets.hpp"
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 #include "control/passivity_controller.hpp"
 #include "control/wrench_estimator.hpp"
 
@@ -266,15 +266,15 @@ TEST(GainStability, RejectsInvalidTimingNamingTheField) {
   try {
     check_gain_stability(in);
     FAIL() << "negative delay accepted";
-  } catch (const ParameterError& e) {
+  } catch (const check::ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("gain_check.timing.delay_periods"), std::string::npos);
   }
   in = GainCheckInput{};
   in.timing.control_period_s = 0.0;
-  EXPECT_THROW(check_gain_stability(in), ParameterError);
+  EXPECT_THROW(check_gain_stability(in), check::ParameterError);
   in = GainCheckInput{};
   in.timing.motor_time_constant_s = -0.01;
-  EXPECT_THROW(check_gain_stability(in), ParameterError);
+  EXPECT_THROW(check_gain_stability(in), check::ParameterError);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "control/euler_kinematics.hpp"
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 namespace {
@@ -240,13 +240,13 @@ TEST(PassivityController, OverflowingCommandGivesSafeCommandAndKeepsState) {
 }
 
 TEST(PassivityController, RejectsInvalidConstruction) {
-  EXPECT_THROW(PassivityController(VehicleParams{}, ControllerParams{}, 0.0), ParameterError);
+  EXPECT_THROW(PassivityController(VehicleParams{}, ControllerParams{}, 0.0), check::ParameterError);
   ControllerParams params;
   params.inversion.max_tilt_rad = 2.0;
-  EXPECT_THROW(PassivityController(VehicleParams{}, params, kPeriod), ParameterError);
+  EXPECT_THROW(PassivityController(VehicleParams{}, params, kPeriod), check::ParameterError);
   VehicleParams vehicle;
   vehicle.mass_kg = -1.0;
-  EXPECT_THROW(PassivityController(vehicle, ControllerParams{}, kPeriod), ParameterError);
+  EXPECT_THROW(PassivityController(vehicle, ControllerParams{}, kPeriod), check::ParameterError);
 }
 
 }  // namespace

@@ -572,20 +572,20 @@ TEST(RotorAllocation, NonFiniteRequestGivesMinimumSpeedAndFlag) {
 }
 
 TEST(RotorAllocation, ValidatesRotorsAndNormalisesAxes) {
-  EXPECT_THROW(RotorAllocation{ring(3, 0.2, 0)}, ParameterError);
-  EXPECT_THROW(RotorAllocation{ring(kMaxRotors + 2, 0.2, 0)}, ParameterError);
+  EXPECT_THROW(RotorAllocation{ring(3, 0.2, 0)}, check::ParameterError);
+  EXPECT_THROW(RotorAllocation{ring(kMaxRotors + 2, 0.2, 0)}, check::ParameterError);
   EXPECT_NO_THROW(RotorAllocation{ring(kMaxRotors, 0.2, 0)});
   std::vector<RotorGeometry> rotors = ring(4, 0.21, 45);
   rotors[2].thrust_axis_B = Vec3::Zero();
   try {
     RotorAllocation{rotors};
     FAIL() << "zero thrust axis accepted";
-  } catch (const ParameterError& e) {
+  } catch (const check::ParameterError& e) {
     expect_contains(e.what(), "rotor 3 (arm_3_link).thrust_axis_B");
   }
   rotors[2].thrust_axis_B = Vec3(0, 0, -2.5);
   rotors[1].spin_sign = 0.5;
-  EXPECT_THROW(RotorAllocation{rotors}, ParameterError);
+  EXPECT_THROW(RotorAllocation{rotors}, check::ParameterError);
   rotors[1].spin_sign = -1.0;
   const RotorAllocation allocation(rotors);
   EXPECT_EQ(allocation.rotors()[2].thrust_axis_B, Vec3(0, 0, -1));
@@ -594,7 +594,7 @@ TEST(RotorAllocation, ValidatesRotorsAndNormalisesAxes) {
                 .maxCoeff(),
             1e-20);
   EXPECT_THROW(allocation.wrench_from_speeds(RotorVector::Zero(5)), std::invalid_argument);
-  EXPECT_THROW(check_rotor_layout(rotors, -1.0), ParameterError);
+  EXPECT_THROW(check_rotor_layout(rotors, -1.0), check::ParameterError);
 }
 
 TEST(RotorAllocation, MixDoesNotAllocate) {

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <random>
 
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 namespace {
@@ -284,11 +284,11 @@ TEST(RotorLimits, ValidateNamesTheField) {
   try {
     limits.validate();
     FAIL() << "negative minimum speed accepted";
-  } catch (const ParameterError& e) {
+  } catch (const check::ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("rotor_limits.min_speed_radps"), std::string::npos);
   }
   limits = RotorLimits{500.0, 400.0};
-  EXPECT_THROW(limits.validate(), ParameterError);
+  EXPECT_THROW(limits.validate(), check::ParameterError);
   EXPECT_NO_THROW(RotorLimits{}.validate());
 }
 

@@ -8,16 +8,16 @@
 #include <limits>
 #include <string>
 
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 namespace {
 
-// Runs validate() and returns the ParameterError message, or "" if it did not throw.
+// Runs validate() and returns the check::ParameterError message, or "" if it did not throw.
 std::string rejection_of(const VehicleParams& params, std::string_view prefix = "vehicle") {
   try {
     params.validate(prefix);
-  } catch (const ParameterError& error) {
+  } catch (const check::ParameterError& error) {
     return error.what();
   }
   return "";

@@ -20,7 +20,7 @@
 
 #include "control/euler_kinematics.hpp"
 #include "control/nominal_model.hpp"
-#include "control/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 namespace {
@@ -406,7 +406,7 @@ TEST(EstimatorParams, GainsFollowDesignRule) {
 std::string rejection(const std::function<void()>& f) {
   try {
     f();
-  } catch (const ParameterError& e) {
+  } catch (const check::ParameterError& e) {
     return e.what();
   }
   return "";

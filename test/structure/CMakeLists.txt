@@ -56,5 +56,9 @@ aerowrench_structure_test(experiment_not_cli aerowrench_experiment fails cli/com
 # (No light header in src/cli: its own are seen by the build of the executable.)
 aerowrench_structure_test(cli_sees_all_below aerowrench compiles ${control_h} ${sim_h}
                           ${runtime_h} ${experiment_h})
+# Every layer sees the parameter checks (src/check/, header-only; test/check/ compiles them
+# with nothing else).
+aerowrench_structure_test(control_sees_check aerowrench_control compiles check/parameter_check.hpp)
+aerowrench_structure_test(sim_sees_check aerowrench_sim compiles check/parameter_check.hpp)
 # Tests get what their layer gets.
 aerowrench_structure_test(control_tests_not_sim aerowrench_control_tests fails sim/world/world.hpp)

@@ -2,20 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "check/parameter_check.hpp"
+
 namespace aerowrench::sim {
-namespace {
-
-void require_positive(std::string_view prefix, std::string_view field, double value) {
-  if (value > 0.0 && std::isfinite(value)) return;
-  std::ostringstream out;
-  out << prefix << "." << field << " = " << value << ": expected a finite value > 0";
-  throw std::invalid_argument(out.str());
-}
-
-}  // namespace
 
 void GripperDriveParams::validate(std::string_view prefix) const {
   if (finger_joints.size() != 2) {
@@ -23,17 +14,15 @@ void GripperDriveParams::validate(std::string_view prefix) const {
                                 ".finger_joints: " + std::to_string(finger_joints.size()) +
                                 " joints: expected 2 (the two fingers)");
   }
-  require_positive(prefix, "max_force_N", max_force_N);
-  require_positive(prefix, "closing_speed_mps", closing_speed_mps);
-  require_positive(prefix, "opening_speed_mps", opening_speed_mps);
-  require_positive(prefix, "open_gain_per_s", open_gain_per_s);
-  require_positive(prefix, "velocity_gain_Nspm", velocity_gain_Nspm);
-  require_positive(prefix, "integral_gain_Npm", integral_gain_Npm);
-  require_positive(prefix, "gear_stiffness_Npm", gear_stiffness_Npm);
-  require_positive(prefix, "gear_damping_Nspm", gear_damping_Nspm);
-  if (!std::isfinite(open_position_m)) {
-    throw std::invalid_argument(std::string(prefix) + ".open_position_m: not finite");
-  }
+  check::require_positive(check::field(prefix, "max_force_N"), max_force_N);
+  check::require_positive(check::field(prefix, "closing_speed_mps"), closing_speed_mps);
+  check::require_positive(check::field(prefix, "opening_speed_mps"), opening_speed_mps);
+  check::require_positive(check::field(prefix, "open_gain_per_s"), open_gain_per_s);
+  check::require_positive(check::field(prefix, "velocity_gain_Nspm"), velocity_gain_Nspm);
+  check::require_positive(check::field(prefix, "integral_gain_Npm"), integral_gain_Npm);
+  check::require_positive(check::field(prefix, "gear_stiffness_Npm"), gear_stiffness_Npm);
+  check::require_positive(check::field(prefix, "gear_damping_Nspm"), gear_damping_Nspm);
+  check::require_finite(check::field(prefix, "open_position_m"), open_position_m, "m");
 }
 
 GripperDrive::GripperDrive(const Robot& robot, const GripperDriveParams& params) : params_(params) {

@@ -7,7 +7,7 @@
 
 #include "sim/model/model_error.hpp"
 #include "sim/model/robot.hpp"
-#include "sim/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::sim {
 
@@ -28,13 +28,13 @@ void RotorParams::validate(std::string_view prefix) const {
   if (link.empty()) {
     throw std::invalid_argument(p + ".link is empty: expected the name of a URDF link");
   }
-  require_positive(p + ".thrust_coeff_Ns2", thrust_coeff_Ns2);
-  require_non_negative(p + ".drag_coeff_Nms2", drag_coeff_Nms2);
-  require_non_negative(p + ".min_speed_radps", min_speed_radps);
-  require_positive(p + ".max_speed_radps", max_speed_radps);
-  require_greater_than(p + ".max_speed_radps", max_speed_radps, min_speed_radps);
-  require_positive(p + ".time_constant_up_s", time_constant_up_s);
-  require_positive(p + ".time_constant_down_s", time_constant_down_s);
+  check::require_positive(p + ".thrust_coeff_Ns2", thrust_coeff_Ns2);
+  check::require_non_negative(p + ".drag_coeff_Nms2", drag_coeff_Nms2);
+  check::require_non_negative(p + ".min_speed_radps", min_speed_radps);
+  check::require_positive(p + ".max_speed_radps", max_speed_radps);
+  check::require_greater_than(p + ".max_speed_radps", max_speed_radps, min_speed_radps);
+  check::require_positive(p + ".time_constant_up_s", time_constant_up_s);
+  check::require_positive(p + ".time_constant_down_s", time_constant_down_s);
 }
 
 Rotor::Rotor(RotorParams params) : params_(std::move(params)) {
@@ -51,10 +51,7 @@ void Rotor::reset(double speed_radps) {
 }
 
 double Rotor::step(double command_radps, double dt_s) {
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
-    throw std::invalid_argument("rotor '" + params_.link + "': step dt_s = " +
-                                std::to_string(dt_s) + ": expected a finite value > 0");
-  }
+  check::require_positive("rotor '" + params_.link + "': step dt_s", dt_s, "s");
   command_radps_ = command_radps;
   const double command = std::isfinite(command_radps) ? command_radps : params_.min_speed_radps;
   const double wc = std::clamp(command, params_.min_speed_radps, params_.max_speed_radps);

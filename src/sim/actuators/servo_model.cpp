@@ -9,7 +9,7 @@
 #include <string>
 
 #include "sim/model/robot.hpp"
-#include "sim/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::sim {
 
@@ -18,14 +18,14 @@ void ServoParams::validate(std::string_view prefix) const {
   if (joint.empty()) {
     throw std::invalid_argument(p + ".joint is empty: expected the name of a URDF joint");
   }
-  require_non_negative(p + ".kp", kp);
-  require_non_negative(p + ".kd", kd);
-  require_positive(p + ".effort_limit", effort_limit);
-  require_positive(p + ".velocity_limit", velocity_limit);
+  check::require_non_negative(p + ".kp", kp);
+  check::require_non_negative(p + ".kd", kd);
+  check::require_positive(p + ".effort_limit", effort_limit);
+  check::require_positive(p + ".velocity_limit", velocity_limit);
 }
 
 void ServoSetOptions::validate() const {
-  require_in_closed_range("servo_options.inertia_refresh_steps", inertia_refresh_steps, 1.0,
+  check::require_in_closed_range("servo_options.inertia_refresh_steps", inertia_refresh_steps, 1.0,
                           std::numeric_limits<int>::max());
 }
 
@@ -116,10 +116,7 @@ void ServoSet::set_targets(const Eigen::VectorXd& targets) {
 }
 
 void ServoSet::apply(Robot& robot, double dt_s) {
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
-    throw std::invalid_argument("ServoSet::apply: dt_s = " + std::to_string(dt_s) +
-                                ": expected a finite value > 0");
-  }
+  check::require_positive("ServoSet::apply: dt_s", dt_s, "s");
   const bool implicit = options_.discretization == ServoDiscretization::implicit_velocity;
   if (implicit && ++steps_since_refresh_ >= options_.inertia_refresh_steps) {
     compute_effective_inertias(robot, false);

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -23,29 +23,29 @@ Eigen::Vector3d relative_air_velocity_W(const VehicleState& state, const AirFlow
 
 void BodyDragParams::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_positive(p + ".air_density_kgpm3", air_density_kgpm3);
-  require_non_negative(p + ".linear_coeff_Nspm", linear_coeff_Nspm);
-  require_non_negative(p + ".drag_area_m2", drag_area_m2);
+  check::require_positive(p + ".air_density_kgpm3", air_density_kgpm3);
+  check::require_non_negative(p + ".linear_coeff_Nspm", linear_coeff_Nspm);
+  check::require_non_negative(p + ".drag_area_m2", drag_area_m2);
   if (sample_points_B_m.empty()) {
     throw std::invalid_argument(p + ".sample_points_B_m = []: expected at least one point");
   }
   for (std::size_t i = 0; i < sample_points_B_m.size(); ++i) {
-    require_finite(indexed(p + ".sample_points_B_m", i), sample_points_B_m[i]);
+    check::require_finite(indexed(p + ".sample_points_B_m", i), sample_points_B_m[i]);
   }
 }
 
 void RotorDragParams::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_non_negative(p + ".drag_coeff", drag_coeff);
-  require_non_negative(p + ".disc_radius_m", disc_radius_m);
+  check::require_non_negative(p + ".drag_coeff", drag_coeff);
+  check::require_non_negative(p + ".disc_radius_m", disc_radius_m);
   if (axes_B.size() != hub_positions_B_m.size()) {
     throw std::invalid_argument(p + ".axes_B has " + std::to_string(axes_B.size()) +
                                 " entries: expected one per hub in " + p + ".hub_positions_B_m (" +
                                 std::to_string(hub_positions_B_m.size()) + ")");
   }
   for (std::size_t i = 0; i < hub_positions_B_m.size(); ++i) {
-    require_finite(indexed(p + ".hub_positions_B_m", i), hub_positions_B_m[i]);
-    require_nonzero(indexed(p + ".axes_B", i), axes_B[i]);
+    check::require_finite(indexed(p + ".hub_positions_B_m", i), hub_positions_B_m[i]);
+    check::require_nonzero(indexed(p + ".axes_B", i), axes_B[i]);
   }
 }
 

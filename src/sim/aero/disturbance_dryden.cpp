@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "sim/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -26,18 +26,18 @@ void draw_stationary(double& x1, double& x2, Rng& rng) {
 
 void DrydenParams::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_non_negative(p + ".sigma_mps", sigma_mps);
+  check::require_non_negative(p + ".sigma_mps", sigma_mps);
   for (int i = 0; i < 3; ++i) {
-    require_positive(p + ".length_m[" + std::to_string(i) + "]", length_m[i]);
+    check::require_positive(p + ".length_m[" + std::to_string(i) + "]", length_m[i]);
   }
-  require_positive(p + ".airspeed_mps", airspeed_mps);
+  check::require_positive(p + ".airspeed_mps", airspeed_mps);
 }
 
 DrydenParams dryden_low_altitude(double altitude_m, double wind_speed_20ft_mps,
                                  double airspeed_mps) {
-  require_in_closed_range("dryden_low_altitude altitude_m", altitude_m, 0.0, 1000.0 * kFoot_m);
-  require_non_negative("dryden_low_altitude wind_speed_20ft_mps", wind_speed_20ft_mps);
-  require_positive("dryden_low_altitude airspeed_mps", airspeed_mps);
+  check::require_in_closed_range("dryden_low_altitude altitude_m", altitude_m, 0.0, 1000.0 * kFoot_m);
+  check::require_non_negative("dryden_low_altitude wind_speed_20ft_mps", wind_speed_20ft_mps);
+  check::require_positive("dryden_low_altitude airspeed_mps", airspeed_mps);
   const double h_ft = std::max(altitude_m / kFoot_m, 10.0);
   const double k = 0.177 + 0.000823 * h_ft;
   const double sigma_w = 0.1 * wind_speed_20ft_mps;
@@ -53,14 +53,14 @@ DrydenParams dryden_low_altitude(double altitude_m, double wind_speed_20ft_mps,
 DrydenTurbulence::DrydenTurbulence(const DrydenParams& params, Rng rng, double t0_s)
     : params_(params), rng_(rng), t_s_(t0_s) {
   params_.validate();
-  require_finite("dryden t0_s", t0_s);
+  check::require_finite("dryden t0_s", t0_s);
   x_u_ = rng_.normal();
   draw_stationary(v_.x1, v_.x2, rng_);
   draw_stationary(w_.x1, w_.x2, rng_);
 }
 
 void DrydenTurbulence::advance_to(double t_s) {
-  require_at_least("dryden.advance_to t_s (time may not go back)", t_s, t_s_);
+  check::require_at_least("dryden.advance_to t_s (time may not go back)", t_s, t_s_);
   const double h = t_s - t_s_;
   if (h == 0.0) {
     return;

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <string>
 
-#include "sim/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -19,14 +19,14 @@ const FanJetParams& validated(const FanJetParams& p) {
 
 void FanJetParams::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_finite(p + ".exit_centre_W_m", exit_centre_W_m);
-  require_nonzero(p + ".direction_W", direction_W);
-  require_positive(p + ".nozzle_radius_m", nozzle_radius_m);
-  require_non_negative(p + ".exit_speed_mps", exit_speed_mps);
-  require_positive(p + ".decay_constant", decay_constant);
-  require_positive(p + ".spreading_rate", spreading_rate);
-  require_in_closed_range(p + ".turbulence_intensity", turbulence_intensity, 0.0, 1.0);
-  require_positive(p + ".turbulence_time_constant_s", turbulence_time_constant_s);
+  check::require_finite(p + ".exit_centre_W_m", exit_centre_W_m);
+  check::require_nonzero(p + ".direction_W", direction_W);
+  check::require_positive(p + ".nozzle_radius_m", nozzle_radius_m);
+  check::require_non_negative(p + ".exit_speed_mps", exit_speed_mps);
+  check::require_positive(p + ".decay_constant", decay_constant);
+  check::require_positive(p + ".spreading_rate", spreading_rate);
+  check::require_in_closed_range(p + ".turbulence_intensity", turbulence_intensity, 0.0, 1.0);
+  check::require_positive(p + ".turbulence_time_constant_s", turbulence_time_constant_s);
 }
 
 double round_jet_core_length_m(const FanJetParams& p) {
@@ -64,12 +64,12 @@ FanJet::FanJet(const FanJetParams& params, Rng rng, double t0_s)
       fluctuation_{GaussMarkovProcess(1.0, params.turbulence_time_constant_s, rng_),
                    GaussMarkovProcess(1.0, params.turbulence_time_constant_s, rng_),
                    GaussMarkovProcess(1.0, params.turbulence_time_constant_s, rng_)} {
-  require_finite("fan t0_s", t0_s);
+  check::require_finite("fan t0_s", t0_s);
   advance_to(t0_s);
 }
 
 void FanJet::advance_to(double t_s) {
-  require_at_least("fan.advance_to t_s (time may not go back)", t_s, t_s_);
+  check::require_at_least("fan.advance_to t_s (time may not go back)", t_s, t_s_);
   const double dt = t_s - t_s_;
   Eigen::Vector3d n;
   for (int i = 0; i < 3; ++i) {

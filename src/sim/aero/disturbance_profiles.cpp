@@ -4,7 +4,7 @@
 #include <numbers>
 #include <string>
 
-#include "sim/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -20,29 +20,29 @@ Wrench applied(const Eigen::Vector3d& f_W_N, const Eigen::Vector3d& tau_W_Nm,
 
 void ConstantWrenchParams::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_finite(p + ".force_W_N", force_W_N);
-  require_finite(p + ".torque_W_Nm", torque_W_Nm);
-  require_finite(p + ".point_B_m", point_B_m);
+  check::require_finite(p + ".force_W_N", force_W_N);
+  check::require_finite(p + ".torque_W_Nm", torque_W_Nm);
+  check::require_finite(p + ".point_B_m", point_B_m);
 }
 
 void StepWrenchParams::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_finite(p + ".force_W_N", force_W_N);
-  require_finite(p + ".torque_W_Nm", torque_W_Nm);
-  require_finite(p + ".point_B_m", point_B_m);
-  require_finite(p + ".start_s", start_s);
-  require_greater_than(p + ".end_s", end_s, start_s);
+  check::require_finite(p + ".force_W_N", force_W_N);
+  check::require_finite(p + ".torque_W_Nm", torque_W_Nm);
+  check::require_finite(p + ".point_B_m", point_B_m);
+  check::require_finite(p + ".start_s", start_s);
+  check::require_greater_than(p + ".end_s", end_s, start_s);
 }
 
 void SinusoidalWrenchParams::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_finite(p + ".force_offset_W_N", force_offset_W_N);
-  require_finite(p + ".force_amplitude_W_N", force_amplitude_W_N);
-  require_finite(p + ".torque_offset_W_Nm", torque_offset_W_Nm);
-  require_finite(p + ".torque_amplitude_W_Nm", torque_amplitude_W_Nm);
-  require_non_negative(p + ".frequency_hz", frequency_hz);
-  require_finite(p + ".phase_rad", phase_rad);
-  require_finite(p + ".point_B_m", point_B_m);
+  check::require_finite(p + ".force_offset_W_N", force_offset_W_N);
+  check::require_finite(p + ".force_amplitude_W_N", force_amplitude_W_N);
+  check::require_finite(p + ".torque_offset_W_Nm", torque_offset_W_Nm);
+  check::require_finite(p + ".torque_amplitude_W_Nm", torque_amplitude_W_Nm);
+  check::require_non_negative(p + ".frequency_hz", frequency_hz);
+  check::require_finite(p + ".phase_rad", phase_rad);
+  check::require_finite(p + ".point_B_m", point_B_m);
 }
 
 Wrench constant_wrench(const ConstantWrenchParams& p, const Eigen::Quaterniond& q_W_B) {

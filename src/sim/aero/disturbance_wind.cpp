@@ -2,13 +2,13 @@
 
 #include <string>
 
-#include "sim/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::sim {
 
 void WindParams::validate(std::string_view prefix) const {
   const std::string p(prefix);
-  require_finite(p + ".mean_velocity_W_mps", mean_velocity_W_mps);
+  check::require_finite(p + ".mean_velocity_W_mps", mean_velocity_W_mps);
   if (turbulence_enabled) {
     turbulence.validate(p + ".turbulence");
   }

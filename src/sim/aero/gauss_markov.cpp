@@ -2,19 +2,19 @@
 
 #include <cmath>
 
-#include "sim/parameter_check.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::sim {
 
 GaussMarkovProcess::GaussMarkovProcess(double sigma, double correlation_time_s, Rng& rng)
     : sigma_(sigma), tau_s_(correlation_time_s) {
-  require_non_negative("gauss_markov.sigma", sigma);
-  require_positive("gauss_markov.correlation_time_s", correlation_time_s);
+  check::require_non_negative("gauss_markov.sigma", sigma);
+  check::require_positive("gauss_markov.correlation_time_s", correlation_time_s);
   x_ = sigma_ * rng.normal();
 }
 
 void GaussMarkovProcess::advance(double dt_s, Rng& rng) {
-  require_non_negative("gauss_markov.advance dt_s", dt_s);
+  check::require_non_negative("gauss_markov.advance dt_s", dt_s);
   if (dt_s == 0.0) {
     return;
   }

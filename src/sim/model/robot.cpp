@@ -15,6 +15,7 @@
 #include "sim/model/collision_shapes.hpp"
 #include "sim/model/model_error.hpp"
 #include "sim/world/bullet_conversions.hpp"
+#include "check/parameter_check.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -258,12 +259,7 @@ void RobotOptions::validate() const {
   if (!(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-9) || R.determinant() < 0.0) {
     throw std::invalid_argument("robot.X_WB: the rotation part is not a rotation matrix");
   }
-  if (!(friction_smoothing_velocity > 0.0) || !std::isfinite(friction_smoothing_velocity)) {
-    std::ostringstream out;
-    out << "robot.friction_smoothing_velocity = " << friction_smoothing_velocity
-        << ": expected a finite value > 0";
-    throw std::invalid_argument(out.str());
-  }
+  check::require_positive("robot.friction_smoothing_velocity", friction_smoothing_velocity);
 }
 
 Robot::Robot(btMultiBodyDynamicsWorld& world, const WorldSettings& settings, UrdfModel model,

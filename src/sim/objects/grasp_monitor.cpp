@@ -9,38 +9,24 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "check/parameter_check.hpp"
 #include "sim/world/bullet_conversions.hpp"
 
 namespace aerowrench::sim {
-namespace {
-
-void require(bool ok, std::string_view prefix, std::string_view field, double value,
-             std::string_view expected) {
-  if (ok) return;
-  std::ostringstream out;
-  out << prefix << "." << field << " = " << value << ": expected " << expected;
-  throw std::invalid_argument(out.str());
-}
-
-}  // namespace
 
 void GraspMonitorParams::validate(std::string_view prefix) const {
   if (finger_links.empty()) {
     throw std::invalid_argument(std::string(prefix) + ".finger_links: empty: expected >= 1 link");
   }
-  require(contact_distance_m >= 0.0 && std::isfinite(contact_distance_m), prefix,
-          "contact_distance_m", contact_distance_m, "a finite value >= 0 [m]");
-  require(grasp_force_N > 0.0 && std::isfinite(grasp_force_N), prefix, "grasp_force_N",
-          grasp_force_N, "a finite value > 0 [N]");
-  require(slip_speed_mps > 0.0 && std::isfinite(slip_speed_mps), prefix, "slip_speed_mps",
-          slip_speed_mps, "a finite value > 0 [m/s]");
-  require(fall_speed_mps > 0.0 && std::isfinite(fall_speed_mps), prefix, "fall_speed_mps",
-          fall_speed_mps, "a finite value > 0 [m/s]");
-  require(attachment_max_force_N > 0.0 && std::isfinite(attachment_max_force_N), prefix,
-          "attachment_max_force_N", attachment_max_force_N, "a finite value > 0 [N]");
+  check::require_non_negative(check::field(prefix, "contact_distance_m"), contact_distance_m,
+                              "m");
+  check::require_positive(check::field(prefix, "grasp_force_N"), grasp_force_N, "N");
+  check::require_positive(check::field(prefix, "slip_speed_mps"), slip_speed_mps, "m/s");
+  check::require_positive(check::field(prefix, "fall_speed_mps"), fall_speed_mps, "m/s");
+  check::require_positive(check::field(prefix, "attachment_max_force_N"), attachment_max_force_N,
+                          "N");
 }
 
 GraspMonitor::GraspMonitor(World& world, Robot& robot, SceneObjects& objects, int object,
@@ -60,10 +46,7 @@ GraspMonitor::GraspMonitor(World& world, Robot& robot, SceneObjects& objects, in
 GraspMonitor::~GraspMonitor() { release(); }
 
 const GraspStatus& GraspMonitor::update(double dt_s) {
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
-    throw std::invalid_argument("GraspMonitor::update: dt_s = " + std::to_string(dt_s) +
-                                ": expected a finite value > 0");
-  }
+  check::require_positive("GraspMonitor::update: dt_s", dt_s, "s");
   std::fill(status_.finger_force_N.begin(), status_.finger_force_N.end(), 0.0);
   std::fill(status_.finger_points.begin(), status_.finger_points.end(), 0);
   const btCollisionObject* body = &objects_.body(object_);

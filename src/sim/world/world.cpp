@@ -21,6 +21,7 @@
 #if AEROWRENCH_BULLET_EXTENSIONS
 #include "sim/bullet/contact_island_world.hpp"
 #include "sim/bullet/contact_row_solver.hpp"
+#include "check/parameter_check.hpp"
 #endif
 
 namespace aerowrench::sim {
@@ -196,11 +197,7 @@ Robot& World::load_robot(const std::filesystem::path& urdf_path, const RobotOpti
 }
 
 void World::step(double dt_s) {
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
-    std::ostringstream out;
-    out << "World::step: dt_s = " << dt_s << ": expected a finite value > 0";
-    throw std::invalid_argument(out.str());
-  }
+  check::require_positive("World::step: dt_s", dt_s, "s");
   for (auto& robot : robots_) robot->apply_joint_dynamics();
   // maxSubSteps = 0: exactly one step of dt_s, no interpolation.
   dynamics_world_->stepSimulation(dt_s, 0, dt_s);
