@@ -200,12 +200,12 @@ void RotorGeometry::validate(std::string_view prefix) const {
   if (spin_sign != 1.0 && spin_sign != -1.0) {
     throw check::ParameterError(p + ".spin_sign = " + format_number(spin_sign) + ": expected +1 or -1");
   }
-  require_positive(p + ".thrust_coeff_Ns2", thrust_coeff_Ns2);
-  require_in_closed_range(p + ".drag_coeff_Nms2", drag_coeff_Nms2, 0.0,
+  check::require_positive(p + ".thrust_coeff_Ns2", thrust_coeff_Ns2);
+  check::require_in_closed_range(p + ".drag_coeff_Nms2", drag_coeff_Nms2, 0.0,
                           std::numeric_limits<double>::max());
-  require_in_closed_range(p + ".min_speed_radps", min_speed_radps, 0.0,
+  check::require_in_closed_range(p + ".min_speed_radps", min_speed_radps, 0.0,
                           std::numeric_limits<double>::max());
-  require_in_open_range(p + ".max_speed_radps", max_speed_radps, min_speed_radps, kInf);
+  check::require_in_open_range(p + ".max_speed_radps", max_speed_radps, min_speed_radps, kInf);
 }
 
 RotorAllocation::RotorAllocation(std::vector<RotorGeometry> rotors, MixerPriority priority)
@@ -302,7 +302,7 @@ AllocationOutput RotorAllocation::mix(double thrust_N, const Vec3& torque_B_Nm) 
 }
 
 void check_rotor_layout(const std::vector<RotorGeometry>& rotors, double hover_thrust_N) {
-  require_positive("hover_thrust_N", hover_thrust_N);
+  check::require_positive("hover_thrust_N", hover_thrust_N);
   const RotorAllocation allocation(rotors);  // validation and (a)
   const std::vector<RotorGeometry>& r = allocation.rotors();
   const int n = allocation.rotor_count();

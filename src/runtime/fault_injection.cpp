@@ -50,7 +50,7 @@ std::string FaultSpec::target() const {
 }
 
 void FaultSpec::validate(std::string_view prefix) const {
-  sim::require_non_negative(field_name(prefix, "start_s"), start_s);
+  check::require_non_negative(field_name(prefix, "start_s"), start_s);
   if (!(end_s > start_s)) {
     throw std::invalid_argument(field_name(prefix, "end_s") + " = " + std::to_string(end_s) +
                                 ": expected a time after start_s = " + std::to_string(start_s) +
@@ -61,12 +61,12 @@ void FaultSpec::validate(std::string_view prefix) const {
       throw std::invalid_argument(field_name(prefix, "rotor") + " = " + std::to_string(rotor) +
                                   ": expected a rotor number >= 1 (the vehicle file's order)");
     }
-    sim::require_in_closed_range(field_name(prefix, "remaining_fraction"), remaining_fraction, 0.0,
+    check::require_in_closed_range(field_name(prefix, "remaining_fraction"), remaining_fraction, 0.0,
                                  1.0);
   }
   if (kind == FaultKind::noise_burst) {
-    sim::require_greater_than(field_name(prefix, "noise_scale"), noise_scale, 1.0);
-    sim::require_finite(field_name(prefix, "noise_scale"), noise_scale);
+    check::require_greater_than(field_name(prefix, "noise_scale"), noise_scale, 1.0);
+    check::require_finite(field_name(prefix, "noise_scale"), noise_scale);
   }
   if (kind == FaultKind::servo_stall && joint.empty()) {
     throw std::invalid_argument(field_name(prefix, "joint") + ": expected a servo joint name");
