@@ -221,8 +221,12 @@ ARM_COMMENTS = {
                   "(57.2 g) at the elbow",
     "arm_link_3": "forearm: bracket (10 g, estimate), the gripper's XL430-W250 (57.2 g) and the "
                   "palm with the rack guides (12 g, estimate)",
-    "finger_left": "left finger with its rack (8 g, estimate); inner face at y = 0 when closed",
-    "finger_right": "right finger with its rack (8 g, estimate); inner face at y = 0 when closed",
+    "finger_left": "left finger with its rack and a rubber pad (8 g, estimate) with two 6 mm "
+                   "domes, at x = -4.5 and +4.5 mm, 25 mm below the palm, 2 mm proud of the pad; "
+                   "their apexes 1 mm from the middle when closed",
+    "finger_right": "right finger with its rack and a rubber pad (8 g, estimate) with one 6 mm "
+                    "dome, at x = 0, 25 mm below the palm, 2 mm proud of the pad; its apex 1 mm "
+                    "from the middle when closed",
 }
 
 
@@ -242,8 +246,13 @@ def arm_collisions(name):
                 collision(box_geom(mp.PALM["size"]), mp.PALM["center"])]
     side = 1.0 if name == "finger_left" else -1.0
     fx, fy, fz = mp.FINGER["size"]
-    # 1 mm thinner on the inner side, so that closed fingers sit 2 mm apart instead of touching
-    return [collision(box_geom((fx, fy - 0.001, fz)), (0.0, side * (0.5 * fy + 0.0005), -0.5 * fz))]
+    d, apex = mp.FINGER_DOME, mp.FINGER_DOME_APEX_M
+    face = apex + mp.FINGER_PAD_RECESS_M  # the pad's inner face, from the middle
+    pad = collision(box_geom((fx, fy - face, fz)), (0.0, side * 0.5 * (fy + face), -0.5 * fz))
+    dome_x = (-d["x"], d["x"]) if name == "finger_left" else (0.0,)
+    domes = [collision(sphere_geom(d["radius"]), (x, side * (apex + d["radius"]), d["z"]))
+             for x in dome_x]
+    return [pad] + domes
 
 
 def arm_xml():
@@ -394,14 +403,14 @@ servos:
   # (nor make Bullet contacts penetrate).
   - {{joint: finger_left_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: {fmt(f_v)}}}
   - {{joint: finger_right_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: {fmt(f_v)}}}
-# The arm that reach, grasp and place tasks use (src/sim/model/vehicle_config.hpp "arms"). Tool point:
-# the middle of the finger pads; the finger joints sit 0.0805 m below joint 3 and the pads'
-# boxes (0.045 m long) are centred 0.0225 m below the finger frames.
+# The arm that reach, grasp and place tasks use (src/sim/model/vehicle_config.hpp "arms"). Tool
+# point: between the finger domes; the finger joints sit {fmt(-mp.FINGER_JOINT_Z_M)} m below joint 3 and the domes
+# {fmt(-mp.FINGER_DOME["z"])} m below the finger frames.
 arms:
   - name: arm
     joints: [arm_joint_1, arm_joint_2, arm_joint_3]
     tool_link: arm_link_3
-    tool_point_m: [0.0, 0.0, -0.103]
+    tool_point_m: [0.0, 0.0, {fmt(mp.FINGER_JOINT_Z_M + mp.FINGER_DOME["z"])}]
     gripper:
       finger_joints: [finger_left_joint, finger_right_joint]
       finger_links: [finger_left, finger_right]

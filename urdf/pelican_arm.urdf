@@ -217,7 +217,7 @@
       <geometry><box size="0.03 0.08 0.006"/></geometry>
     </collision>
   </link>
-  <!-- left finger with its rack (8 g, estimate); inner face at y = 0 when closed; 0.008 kg in total -->
+  <!-- left finger with its rack and a rubber pad (8 g, estimate) with two 6 mm domes, at x = -4.5 and +4.5 mm, 25 mm below the palm, 2 mm proud of the pad; their apexes 1 mm from the middle when closed; 0.008 kg in total -->
   <link name="finger_left">
     <inertial>
       <origin xyz="0 0.003 -0.0225" rpy="0 0 0"/>
@@ -230,11 +230,19 @@
       <material name="rubber"/>
     </visual>
     <collision>
-      <origin xyz="0 0.0035 -0.0225" rpy="0 0 0"/>
-      <geometry><box size="0.015 0.005 0.045"/></geometry>
+      <origin xyz="0 0.0045 -0.0225" rpy="0 0 0"/>
+      <geometry><box size="0.015 0.003 0.045"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0045 0.004 -0.025" rpy="0 0 0"/>
+      <geometry><sphere radius="0.003"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0045 0.004 -0.025" rpy="0 0 0"/>
+      <geometry><sphere radius="0.003"/></geometry>
     </collision>
   </link>
-  <!-- right finger with its rack (8 g, estimate); inner face at y = 0 when closed; 0.008 kg in total -->
+  <!-- right finger with its rack and a rubber pad (8 g, estimate) with one 6 mm dome, at x = 0, 25 mm below the palm, 2 mm proud of the pad; its apex 1 mm from the middle when closed; 0.008 kg in total -->
   <link name="finger_right">
     <inertial>
       <origin xyz="0 -0.003 -0.0225" rpy="0 0 0"/>
@@ -247,8 +255,12 @@
       <material name="rubber"/>
     </visual>
     <collision>
-      <origin xyz="0 -0.0035 -0.0225" rpy="0 0 0"/>
-      <geometry><box size="0.015 0.005 0.045"/></geometry>
+      <origin xyz="0 -0.0045 -0.0225" rpy="0 0 0"/>
+      <geometry><box size="0.015 0.003 0.045"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.004 -0.025" rpy="0 0 0"/>
+      <geometry><sphere radius="0.003"/></geometry>
     </collision>
   </link>
   <joint name="arm_mount_joint" type="fixed">

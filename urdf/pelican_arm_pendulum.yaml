@@ -26,14 +26,14 @@ servos:
   # (nor make Bullet contacts penetrate).
   - {joint: finger_left_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: 0.119380520836412}
   - {joint: finger_right_joint, kp: 300.0, kd: 2.0, effort_limit: 10.0, velocity_limit: 0.119380520836412}
-# The arm that reach, grasp and place tasks use (src/sim/model/vehicle_config.hpp "arms"). Tool point:
-# the middle of the finger pads; the finger joints sit 0.0805 m below joint 3 and the pads'
-# boxes (0.045 m long) are centred 0.0225 m below the finger frames.
+# The arm that reach, grasp and place tasks use (src/sim/model/vehicle_config.hpp "arms"). Tool
+# point: between the finger domes; the finger joints sit 0.0805 m below joint 3 and the domes
+# 0.025 m below the finger frames.
 arms:
   - name: arm
     joints: [arm_joint_1, arm_joint_2, arm_joint_3]
     tool_link: arm_link_3
-    tool_point_m: [0.0, 0.0, -0.103]
+    tool_point_m: [0.0, 0.0, -0.1055]
     gripper:
       finger_joints: [finger_left_joint, finger_right_joint]
       finger_links: [finger_left, finger_right]

@@ -22,6 +22,7 @@
 #include "sim/objects/grasp_monitor.hpp"
 #include "sim/objects/scene_objects.hpp"
 #include "sim/world/world.hpp"
+#include "support/pelican_arm_chain.hpp"
 #include "support/pelican_arm_gripper.hpp"
 
 namespace aerowrench::runtime {
@@ -33,7 +34,7 @@ constexpr double kLandedZ = 0.19;  // base height with the feet on the ground [m
 const sim::ArmKinematics& arm() {
   static const sim::UrdfModel model =
       sim::parse_urdf_file(std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "urdf/pelican_arm.urdf");
-  static const sim::ArmKinematics kinematics(model, sim::pelican_arm_chain_spec());
+  static const sim::ArmKinematics kinematics(model, test::pelican_arm_chain_spec());
   return kinematics;
 }
 
@@ -395,7 +396,7 @@ TEST(TaskSequencerBullet, ArmPicksLiftsAndPutsBackABox) {
   const int b = objects.add(box);
   sim::GraspMonitor monitor(world, robot, objects, b,
                             test::pelican_arm_grasp_monitor(robot.model()));
-  const sim::ArmKinematics arm(robot.model(), sim::pelican_arm_chain_spec());
+  const sim::ArmKinematics arm(robot.model(), test::pelican_arm_chain_spec());
   ASSERT_EQ(servos.size(), arm.size());
 
   auto reach = [](TaskKind kind, const Eigen::Vector3d& p_W) {

@@ -579,7 +579,7 @@ TEST(ShippedVehicles, PelicanArmReachesBelowTheBase) {
   for (const char* name : {"pelican_arm", "pelican_arm_pendulum"}) {
     expect_reaches({name,
                     {{0.0, 0.0, -0.25}, {0.1, 0.05, -0.28}, {-0.08, 0.1, -0.2}},
-                    z(-0.12 - 0.203 - 0.03)});  // joint 2 at −0.12, 0.1 + 0.103 m to the tool
+                    z(-0.12 - 0.2055 - 0.03)});  // joint 2 at −0.12, 0.1 + 0.1055 m to the tool
   }
 }
 

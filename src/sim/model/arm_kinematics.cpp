@@ -37,13 +37,6 @@ std::string vec_str(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-ArmChainSpec pelican_arm_chain_spec() {
-  ArmChainSpec spec;
-  spec.joints = {"arm_joint_1", "arm_joint_2", "arm_joint_3"};
-  spec.p_tool_L_m = Eigen::Vector3d(0.0, 0.0, -(0.0805 + 0.0225));
-  return spec;
-}
-
 ArmKinematics::ArmKinematics(const UrdfModel& model, ArmChainSpec spec)
     : source_(model.source_path.string()), spec_(std::move(spec)) {
   if (spec_.joints.empty()) throw ModelError(source_ + ": arm chain: no joints given");

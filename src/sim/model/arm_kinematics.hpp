@@ -50,12 +50,6 @@ struct ArmChainSpec {
   Eigen::Vector3d p_tool_L_m = Eigen::Vector3d::Zero();
 };
 
-// urdf/pelican_arm*.urdf: arm_joint_1 (yaw), arm_joint_2, arm_joint_3 (pitch); the tool point is
-// the middle of the finger pads: the finger joints sit 0.0805 m below joint 3 and the pads'
-// boxes (0.045 m long) are centred 0.0225 m below the finger frames, so p_tool = (0, 0, −0.103)
-// in arm_link_3.
-ArmChainSpec pelican_arm_chain_spec();
-
 enum class IkStatus { ok, out_of_reach, beyond_joint_limits, not_finite, numerical_failure };
 
 enum class IkSolver { closed_form, numeric };

@@ -20,6 +20,7 @@
 
 #include "sim/model/model_error.hpp"
 #include "sim/model/model_kinematics.hpp"
+#include "support/pelican_arm_chain.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -135,21 +136,23 @@ void expect_reason_mentions(const IkResult& ik, const std::string& text) {
 }
 
 TEST(ArmKinematics, ShippedArmHasTheClosedFormStructure) {
-  const ArmKinematics arm(arm_model(), pelican_arm_chain_spec());
+  const ArmKinematics arm(arm_model(), test::pelican_arm_chain_spec());
   ASSERT_TRUE(arm.has_closed_form_ik()) << arm.closed_form_problem();
-  // URDF by hand: mount 0.05, joint 1 0.04, joint 2 0.03 below; links 0.1 and 0.0805 + 0.0225.
+  // URDF by hand: mount 0.05, joint 1 0.04, joint 2 0.03 below; links 0.1 and 0.0805 + 0.025
+  // (the finger joints, then the domes).
   EXPECT_NEAR((arm.shoulder_B() - Eigen::Vector3d(0, 0, -0.12)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(arm.max_reach_m(), 0.1 + 0.103, 1e-12);
-  EXPECT_NEAR(arm.min_reach_m(), 0.003, 1e-12);
-  EXPECT_NEAR((arm.tool_position_B(Eigen::Vector3d::Zero()) - Eigen::Vector3d(0, 0, -0.323)).norm(),
-              0.0, 1e-12);
+  EXPECT_NEAR(arm.max_reach_m(), 0.1 + 0.1055, 1e-12);
+  EXPECT_NEAR(arm.min_reach_m(), 0.0055, 1e-12);
+  EXPECT_NEAR(
+      (arm.tool_position_B(Eigen::Vector3d::Zero()) - Eigen::Vector3d(0, 0, -0.3255)).norm(), 0.0,
+      1e-12);
   EXPECT_DOUBLE_EQ(arm.lower_limit(1), -1.75);
   EXPECT_DOUBLE_EQ(arm.upper_limit(2), 2.0);
 }
 
 TEST(ArmKinematics, ForwardKinematicsMatchesTheModelTree) {
   const UrdfModel& model = arm_model();
-  const ArmKinematics arm(model, pelican_arm_chain_spec());
+  const ArmKinematics arm(model, test::pelican_arm_chain_spec());
   std::mt19937_64 rng(7);
   for (int n = 0; n < 100; ++n) {
     const Eigen::VectorXd q = random_within_limits(arm, rng);
@@ -164,7 +167,7 @@ TEST(ArmKinematics, ForwardKinematicsMatchesTheModelTree) {
 }
 
 TEST(ArmKinematics, JacobianMatchesCentralDifferences) {
-  const ArmKinematics arm(arm_model(), pelican_arm_chain_spec());
+  const ArmKinematics arm(arm_model(), test::pelican_arm_chain_spec());
   std::mt19937_64 rng(11);
   const double h = 1e-6;
   for (int n = 0; n < 20; ++n) {
@@ -181,7 +184,7 @@ TEST(ArmKinematics, JacobianMatchesCentralDifferences) {
 }
 
 TEST(ArmKinematics, InverseKinematicsRoundTripWithinLimits) {
-  const ArmKinematics arm(arm_model(), pelican_arm_chain_spec());
+  const ArmKinematics arm(arm_model(), test::pelican_arm_chain_spec());
   std::mt19937_64 rng(2026);
   for (int n = 0; n < 2000; ++n) {
     const Eigen::VectorXd q_true = random_within_limits(arm, rng);
@@ -200,7 +203,7 @@ TEST(ArmKinematics, InverseKinematicsRoundTripWithinLimits) {
 }
 
 TEST(ArmKinematics, SeedPicksTheNearestSolution) {
-  const ArmKinematics arm(arm_model(), pelican_arm_chain_spec());
+  const ArmKinematics arm(arm_model(), test::pelican_arm_chain_spec());
   const Eigen::Vector3d q_true(0.3, 0.6, -0.9);
   const IkResult ik = arm.inverse_kinematics(arm.tool_position_B(q_true), q_true);
   ASSERT_TRUE(ik.ok()) << ik.reason;
@@ -214,7 +217,7 @@ TEST(ArmKinematics, SeedPicksTheNearestSolution) {
 }
 
 TEST(ArmKinematics, GoalOnTheYawAxisKeepsTheSeedYaw) {
-  const ArmKinematics arm(arm_model(), pelican_arm_chain_spec());
+  const ArmKinematics arm(arm_model(), test::pelican_arm_chain_spec());
   const Eigen::Vector3d p(0, 0, -0.25);
   const IkResult ik = arm.inverse_kinematics(p, Eigen::Vector3d(0.7, 0.2, -0.2));
   ASSERT_TRUE(ik.ok()) << ik.reason;
@@ -223,7 +226,7 @@ TEST(ArmKinematics, GoalOnTheYawAxisKeepsTheSeedYaw) {
 }
 
 TEST(ArmKinematics, ReportsUnreachableGoals) {
-  const ArmKinematics arm(arm_model(), pelican_arm_chain_spec());
+  const ArmKinematics arm(arm_model(), test::pelican_arm_chain_spec());
   const Eigen::Vector3d seed = Eigen::Vector3d::Zero();
   const Eigen::Vector3d dir = Eigen::Vector3d(0.6, -0.3, -0.5).normalized();
   // Just beyond full stretch, and inside the minimum reach.
@@ -246,7 +249,7 @@ TEST(ArmKinematics, ReportsUnreachableGoals) {
 }
 
 TEST(ArmKinematics, RejectsBadChains) {
-  ArmChainSpec spec = pelican_arm_chain_spec();
+  ArmChainSpec spec = test::pelican_arm_chain_spec();
   spec.joints = {"arm_mount_joint", "arm_joint_1"};
   EXPECT_THROW(ArmKinematics(arm_model(), spec), ModelError);
   spec.joints = {"arm_joint_2", "arm_joint_1", "arm_joint_3"};
@@ -277,7 +280,8 @@ TEST(ArmKinematics, RejectsBadChains) {
 }
 
 TEST(ArmKinematics, ToolLinkFoldsTheFixedJointsBehindTheLastJoint) {
-  EXPECT_EQ(ArmKinematics(arm_model(), pelican_arm_chain_spec()).spec().tool_link, "arm_link_3");
+  EXPECT_EQ(ArmKinematics(arm_model(), test::pelican_arm_chain_spec()).spec().tool_link,
+            "arm_link_3");
   const UrdfModel& model = six_dof_model();
   const ArmKinematics arm(model, six_dof_spec());
   EXPECT_EQ(arm.spec().tool_link, "tool0");
@@ -304,7 +308,7 @@ TEST(ArmKinematics, ToolLinkFoldsTheFixedJointsBehindTheLastJoint) {
     EXPECT_NEAR((wrist.tool_position_B(q) - X_BT.translation()).norm(), 0.0, 1e-14);
   }
   // Errors name the file, the link and the joint in the way.
-  ArmChainSpec spec = pelican_arm_chain_spec();
+  ArmChainSpec spec = test::pelican_arm_chain_spec();
   const auto expect_model_error = [&](const std::string& tool_link, const std::string& text) {
     spec.tool_link = tool_link;
     try {
@@ -357,7 +361,7 @@ TEST(ArmKinematics, ForwardKinematicsAndJacobianOfTheTestArms) {
 // (the one nearest the seed of the up to four) for nearly every goal, and never one nearer the
 // seed; unreachable goals get the same status from both.
 TEST(ArmKinematics, NumericSolverAgreesWithTheClosedFormOnTheShippedArm) {
-  const ArmKinematics arm(arm_model(), pelican_arm_chain_spec());
+  const ArmKinematics arm(arm_model(), test::pelican_arm_chain_spec());
   IkOptions numeric;
   numeric.force_numeric = true;
   expect_round_trips(arm, 300, 41, IkSolver::numeric, numeric);

@@ -296,8 +296,8 @@ TEST(VehicleConfig, ShippedArmFilesDeclareTheArmAndItsGripper) {
     const ArmConfig& arm = config.arms[0];
     EXPECT_EQ(arm.joints, (std::vector<std::string>{"arm_joint_1", "arm_joint_2", "arm_joint_3"}));
     EXPECT_EQ(arm.tool_link, "arm_link_3");
-    // Finger joints 0.0805 m below joint 3, pads' centres 0.0225 m below the finger frames.
-    EXPECT_NEAR(arm.tool_point_m.z(), -(0.0805 + 0.0225), 1e-12);
+    // Finger joints 0.0805 m below joint 3, the finger domes 0.025 m below the finger frames.
+    EXPECT_NEAR(arm.tool_point_m.z(), -(0.0805 + 0.025), 1e-12);
     ASSERT_TRUE(arm.gripper.has_value());
     EXPECT_EQ(arm.gripper->finger_joints,
               (std::vector<std::string>{"finger_left_joint", "finger_right_joint"}));
