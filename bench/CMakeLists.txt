@@ -8,3 +8,15 @@ foreach(source ${bench_sources})
                                                    benchmark::benchmark)
   target_compile_definitions(aerowrench_${name} PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# Smoke test per bench binary (ctest -L bench): every benchmark once, one iteration
+# (min time 0 s). It fails when the binary exits non-zero (an abort, an exception) or a
+# benchmark reports an error (SkipWithError: a failed run or a failed physical check).
+if(AEROWRENCH_BUILD_TESTS)
+  foreach(source ${bench_sources})
+    get_filename_component(name ${source} NAME_WE)
+    add_test(NAME bench.${name} COMMAND aerowrench_${name} --benchmark_min_time=0)
+    set_tests_properties(bench.${name} PROPERTIES LABELS bench
+                                                  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+  endforeach()
+endif()
