@@ -30,6 +30,11 @@ const std::vector<std::string> kScalarMetrics = {
     "estimator_fidelity_rms",
     "estimator_fidelity_rel_rms",
     "saturation_fraction",
+    // Scenarios with tasks (null, an empty field, without): whether every task ended ok, and
+    // how far and when the grasped object moved in the gripper.
+    "tasks_ok",
+    "max_grasp_drift_m",
+    "grasp_slip_s",
 };
 // summary.json keys that are [x, y, z] and become three columns key_x, key_y, key_z (the unit
 // suffix "_N" stays last: hold_mean_f_hat_x_N).
