@@ -40,7 +40,7 @@ world:
 objects:
   - {name: table_a, shape: box, size_m: [0.3, 0.3, 0.7], mass_kg: 0.0, position_m: [0.22, 0.0, 0.35]}
   - {name: table_b, shape: box, size_m: [0.3, 0.3, 0.7], mass_kg: 0.0, position_m: [1.22, 0.0, 0.35]}
-  - {name: box, shape: box, size_m: [0.04, 0.04, 0.04], mass_kg: 0.2, position_m: [0.10, 0.0, 0.72], friction: 0.8}
+  - {name: box, shape: box, size_m: [0.04, 0.04, 0.04], mass_kg: 0.2, position_m: [0.10, 0.0, 0.72], rpy_rad: [0.0, 0.0, 0.0], friction: 0.8}
 
 grasp:
   object: box
@@ -59,7 +59,10 @@ tasks:
   - {type: reach, name: pre_grasp, frame: vehicle, position_m: [0.10, 0.0, -0.22], tolerance_m: 0.015, timeout_s: 6.0}
   - {type: reach, name: approach, frame: vehicle, position_m: [0.10, 0.0, -0.27], tolerance_m: 0.01, timeout_s: 6.0}
   - {type: hold, name: before_grasp, duration_s: 3.0}
-  - {type: grasp, name: grasp, grip_force_N: 5.0, timeout_s: 3.0}
+  # 8 N per finger of the servos' 10 N: the domes' friction must also hold the box against
+  # turning about the pinch axis when it is grasped off its centre (with 5 N a box 4.6 mm off
+  # along x moved 8.3 mm in the gripper, with 8 N 0.6 mm; experiments/sweeps/grasp_robustness.yaml)
+  - {type: grasp, name: grasp, grip_force_N: 8.0, timeout_s: 3.0}
   - {type: lift, name: lift, position_m: [0.0, 0.0, 0.15], tolerance_m: 0.03, timeout_s: 8.0}
   - {type: hold, name: loaded, duration_s: 3.0}
   - {type: carry, name: carry, position_m: [1.0, 0.0, 1.15], tolerance_m: 0.03, timeout_s: 10.0}
