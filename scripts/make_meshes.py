@@ -190,13 +190,17 @@ def arm_link_3():
 
 
 def finger(side):
-    """side = +1: left finger (moves along +y), -1: right finger. Inner face at y = 0 when q = 0."""
+    """side = +1: left finger (moves along +y), -1: right finger: the pad with its rubber domes
+    where the URDF's collision spheres are (two on the left, one on the right)."""
     m = Mesh()
     fx, fy, fz = mp.FINGER["size"]
-    m.add(box((0, side * 0.5 * fy, -0.5 * fz), (fx, fy, fz)))
-    # a rack block on top and a rubber pad near the tip, both on the outer side of the inner face
+    d, apex = mp.FINGER_DOME, mp.FINGER_DOME_APEX_M
+    face = apex + mp.FINGER_PAD_RECESS_M
+    m.add(box((0, side * 0.5 * (fy + face), -0.5 * fz), (fx, fy - face, fz)))
+    # a rack block on top, on the outer side
     m.add(box((0, side * (fy + 0.004), -0.004), (fx, 0.008, 0.008)))
-    m.add(box((0, side * 0.0015, -fz + 0.010), (fx * 0.9, 0.003, 0.016)))
+    for x in ((-d["x"], d["x"]) if side > 0 else (0.0,)):
+        m.add(sphere((x, side * (apex + d["radius"]), d["z"]), d["radius"]))
     return m
 
 

@@ -221,10 +221,10 @@ ARM_COMMENTS = {
                   "(57.2 g) at the elbow",
     "arm_link_3": "forearm: bracket (10 g, estimate), the gripper's XL430-W250 (57.2 g) and the "
                   "palm with the rack guides (12 g, estimate)",
-    "finger_left": "left finger with its rack and a rubber pad (8 g, estimate) with two 6 mm "
-                   "domes, at x = -4.5 and +4.5 mm, 25 mm below the palm, 2 mm proud of the pad; "
+    "finger_left": "left finger with its rack and a 20 mm wide rubber pad (8 g, estimate) with two 6 mm "
+                   "domes, at x = -7 and +7 mm, 25 mm below the palm, 2 mm proud of the pad; "
                    "their apexes 1 mm from the middle when closed",
-    "finger_right": "right finger with its rack and a rubber pad (8 g, estimate) with one 6 mm "
+    "finger_right": "right finger with its rack and a 20 mm wide rubber pad (8 g, estimate) with one 6 mm "
                     "dome, at x = 0, 25 mm below the palm, 2 mm proud of the pad; its apex 1 mm "
                     "from the middle when closed",
 }

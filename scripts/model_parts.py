@@ -105,17 +105,19 @@ FOREARM_TUBE = dict(size=(0.012, 0.020, 0.040), center=(0.0, 0.0, -0.020), mass=
 GRIPPER_SERVO_CENTER_M = (0.0, 0.0, -0.057)
 PALM = dict(size=(0.030, 0.080, 0.006), center=(0.0, 0.0, -0.0775), mass=0.012)
 FINGER_JOINT_Z_M = -0.0805  # in arm_link_3: palm underside
-FINGER = dict(size=(0.015, 0.006, 0.045), mass=0.008)
+FINGER = dict(size=(0.020, 0.006, 0.045), mass=0.008)
 # Rubber domes on the pads' inner faces, the only points that touch a held object (collision
-# geometry; their mass is within the finger's 8 g estimate): two on the left finger, 9 mm apart
+# geometry; their mass is within the finger's 8 g estimate): two on the left finger, 14 mm apart
 # along x, one on the right finger midway between them, all 25 mm below the palm. Flat pads
 # pressed on a box leave the rigid contact solver free to put each pad's whole force on one
 # corner of its contact patch; when both land on the same corner nothing holds the box from
 # turning about the pinch axis, and it pivots out of the grip as it lifts off the table
-# (pick_and_place with flat pads: 3.4 cm at 20 solver iterations). With the domes the right
-# finger's force acts 4.5 mm from each of the left's, wherever the solver puts them, and
-# friction holds the box against turning (as hexa_arm's, scripts/make_vehicles.py).
-FINGER_DOME = dict(radius=0.003, x=0.0045, z=-0.025)
+# (pick_and_place with flat 15 mm pads: 3.4 cm at 20 solver iterations). With the domes the
+# right finger's force acts 7 mm from each of the left's, wherever the solver puts them, and
+# friction holds the box against turning (as hexa_arm's, scripts/make_vehicles.py): the wider
+# the domes, the further off its centre a box may be gripped (pick_and_place, box 5 mm off along
+# x: 6.3 mm of drift with the domes 9 mm apart, 3.4 mm 14 mm apart).
+FINGER_DOME = dict(radius=0.003, x=0.007, z=-0.025)
 FINGER_DOME_APEX_M = 0.001  # closed, the apexes sit 1 mm from the middle: 2 mm apart
 FINGER_PAD_RECESS_M = 0.002  # the domes stand 2 mm proud of the pad's face
 FINGER_STROKE_M = 0.03  # each finger: 0 (touching) .. 0.03 m (60 mm opening)

@@ -217,12 +217,12 @@
       <geometry><box size="0.03 0.08 0.006"/></geometry>
     </collision>
   </link>
-  <!-- left finger with its rack and a rubber pad (8 g, estimate) with two 6 mm domes, at x = -4.5 and +4.5 mm, 25 mm below the palm, 2 mm proud of the pad; their apexes 1 mm from the middle when closed; 0.008 kg in total -->
+  <!-- left finger with its rack and a 20 mm wide rubber pad (8 g, estimate) with two 6 mm domes, at x = -7 and +7 mm, 25 mm below the palm, 2 mm proud of the pad; their apexes 1 mm from the middle when closed; 0.008 kg in total -->
   <link name="finger_left">
     <inertial>
       <origin xyz="0 0.003 -0.0225" rpy="0 0 0"/>
       <mass value="0.008"/>
-      <inertia ixx="1.374e-06" ixy="0" ixz="0" iyy="1.5e-06" iyz="0" izz="1.74e-07"/>
+      <inertia ixx="1.374e-06" ixy="0" ixz="0" iyy="1.61666666666667e-06" iyz="0" izz="2.90666666666667e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -231,23 +231,23 @@
     </visual>
     <collision>
       <origin xyz="0 0.0045 -0.0225" rpy="0 0 0"/>
-      <geometry><box size="0.015 0.003 0.045"/></geometry>
+      <geometry><box size="0.02 0.003 0.045"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0045 0.004 -0.025" rpy="0 0 0"/>
+      <origin xyz="-0.007 0.004 -0.025" rpy="0 0 0"/>
       <geometry><sphere radius="0.003"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0045 0.004 -0.025" rpy="0 0 0"/>
+      <origin xyz="0.007 0.004 -0.025" rpy="0 0 0"/>
       <geometry><sphere radius="0.003"/></geometry>
     </collision>
   </link>
-  <!-- right finger with its rack and a rubber pad (8 g, estimate) with one 6 mm dome, at x = 0, 25 mm below the palm, 2 mm proud of the pad; its apex 1 mm from the middle when closed; 0.008 kg in total -->
+  <!-- right finger with its rack and a 20 mm wide rubber pad (8 g, estimate) with one 6 mm dome, at x = 0, 25 mm below the palm, 2 mm proud of the pad; its apex 1 mm from the middle when closed; 0.008 kg in total -->
   <link name="finger_right">
     <inertial>
       <origin xyz="0 -0.003 -0.0225" rpy="0 0 0"/>
       <mass value="0.008"/>
-      <inertia ixx="1.374e-06" ixy="0" ixz="0" iyy="1.5e-06" iyz="0" izz="1.74e-07"/>
+      <inertia ixx="1.374e-06" ixy="0" ixz="0" iyy="1.61666666666667e-06" iyz="0" izz="2.90666666666667e-07"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -256,7 +256,7 @@
     </visual>
     <collision>
       <origin xyz="0 -0.0045 -0.0225" rpy="0 0 0"/>
-      <geometry><box size="0.015 0.003 0.045"/></geometry>
+      <geometry><box size="0.02 0.003 0.045"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 -0.004 -0.025" rpy="0 0 0"/>
