@@ -18,10 +18,10 @@
 // centre in the tool link's frame moves by at most 0.5 mm). Counters: box_offset_m, that
 // distance at the end; box_drift_m, that motion.
 // Run: build/<dir>/bench/aerowrench_scene_objects_bench --benchmark_repetitions=5
-// Measured (median CPU time per step of 3 repetitions, 2-core VM, 2026-12-23): resting_none
-// 3.3 µs, resting_rigid_body 11.5, resting_multibody 11.4, held_rigid_body 19.5 (sag 1.7 mm,
-// drift 7 nm), held_multibody 26.2 (5.3 mm, 67 µm), held_rigid_body_10_iterations 12.5 (0.9 mm,
-// 23 nm), attached_rigid_body 12.5 (1.7 mm, 12 nm).
+// Measured (median CPU time per step of 5 repetitions, 2-core VM, 2026-12-23, the domed finger
+// pads): resting_none 3.3 µs, resting_rigid_body 11.6, resting_multibody 11.5, held_rigid_body
+// 14.1 (offset 0.25 mm, drift 0.2 nm), held_multibody 15.2 (0.60 mm, 0.22 mm),
+// held_rigid_body_10_iterations 8.8 (0.51 mm, 1.7 nm), attached_rigid_body 12.6 (0.30 mm, 2 nm).
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>

@@ -24,17 +24,12 @@ nominal:
   drag_coeff_Nms2: 8.0e-7
 
 world:
-  # 10 contact-solver iterations instead of 50: with friction anchors (world.friction_anchors,
-  # on by default) the friction grasp holds for six box positions within 2 mm of this one at 5,
-  # 7, 10, 20 and 50 (box drift in the palm ≤ 4.4 mm; `aerowrench manipulation` and
-  # test/experiment/manipulation_test.cpp check it at 10), at 1.1x the speed of 20 and 1.7x that
-  # of 50. With little margin: versions of the contact solver that differ from this one only in
-  # rounding made one or two of the six slip 1.5–3.5 cm at 7, 20 or 50, and once x − 2 mm 1.5 cm
-  # at 10 — one finger's contact thinning as the palm, which rests on the box's top edge, comes
-  # off it at lift-off. The palm's press is part of the grasp: with the approach 4–8 mm higher,
-  # 1–3 of the six slipped at most counts (measured with Bullet's own contact rows, before
-  # sim/bullet/contact_row_solver.hpp). The box sleeps while it rests on a table (sleep_speed_mps), and
-  # the fingers wake it.
+  # 10 contact-solver iterations instead of 50, at 1.25x the speed (real-time factor 161 vs
+  # 129): the grasp (the pelican_arm's domed pads, 8 N per finger) holds as well at 10 as at 20
+  # and 50, with either contact solver and dt 1 or 0.5 ms — in 2398 of 2400 random variations of
+  # the box's pose, mass and friction and of the approach height
+  # (experiments/sweeps/grasp_robustness.yaml; the margins of each parameter: docs/grasping.md).
+  # The box sleeps while it rests on a table (sleep_speed_mps), and the fingers wake it.
   solver_iterations: 10
 
 objects:

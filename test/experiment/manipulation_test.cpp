@@ -144,10 +144,8 @@ TEST(Manipulation, GraspHoldsThroughTheCarryAndTheEstimateSeesTheWeight) {
 
 // The friction grasp does not hinge on where exactly the box stands: offsets of up to 2 mm
 // from the scenario's position (the fingers close on other points of its faces) all hold
-// through lift, hold and carry within 1 cm. Without friction anchors three of these five (and
-// the scenario's own position) slip 2.4–3.4 cm (sim/world/world_settings.hpp). The margin is thin:
-// a rounding-level change of the contact solver once made x − 2 mm slip 1.2 cm here
-// (pick_and_place.yaml).
+// through lift, hold and carry within 1 cm (the wider random sweep:
+// grasp_robustness_test.cpp; the margins: docs/grasping.md).
 TEST(Manipulation, GraspHoldsForBoxPositionsWithin2mm) {
   for (const Eigen::Vector2d& offset_m :
        {Eigen::Vector2d(-0.002, 0.0), Eigen::Vector2d(0.002, 0.0), Eigen::Vector2d(0.0, 0.002),

@@ -15,11 +15,11 @@
 // are solved by the same btMultiBodyConstraintSolver (mixed rigid/multibody rows), and it is the
 // body that btMultiBodyFixedConstraint attaches to a link (grasp_monitor.hpp). It is also a
 // little cheaper. bench/scene_objects_bench.cpp (pelican_arm on a fixed base, arm servos,
-// 50 solver iterations, dt = 1 ms; median CPU time per step of 5 repetitions on the shared
-// 2-core VM at a load average of ~7): no object 7.4 µs; a 0.2 kg box resting on a table
-// 18.9 µs as btRigidBody, 21.6 µs as 0-link btMultiBody; the box held by the two fingers
-// 60.1 µs vs 66.5 µs. Contacts dominate: held with 10 solver iterations 23.6 µs (still held);
-// attached (fixed constraint, fingers open) 21.3 µs.
+// 50 solver iterations, dt = 1 ms; median CPU time per step of 5 repetitions on the 2-core VM,
+// 2026-12-23): no object 3.3 µs; a 0.2 kg box resting on a table 11.6 µs as btRigidBody,
+// 11.5 µs as 0-link btMultiBody; the box held by the two fingers' domes 14.1 µs vs 15.2 µs.
+// Contacts dominate: held with 10 solver iterations 8.8 µs (still held); attached (fixed
+// constraint, fingers open) 12.6 µs.
 //
 // Settings, against Bullet's defaults: damping 0 (Bullet 0), sleeping below
 // WorldSettings::sleep_speed_mps and sleep_angular_speed_radps for 2 s (Bullet 0.8 m/s and

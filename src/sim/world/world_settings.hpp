@@ -87,7 +87,8 @@ struct WorldSettings {
   // creeps ~0.2 mm/s in the palm, its four face contacts thin to an edge and it slips: of six
   // box positions within ±2 mm of pick_and_place's (its own among them), 4 slip 2.4–3.5 cm at 10
   // solver iterations and 3 slip 3.2–3.6 cm at 20; with anchors none moves more than 4.4 mm at 5
-  // to 50 (with little margin: docs/scenario.md, solver_iterations).
+  // to 50 (measured with the flat finger pads that urdf/pelican_arm.urdf had before its domes;
+  // docs/grasping.md for the grasp as it is).
   bool friction_anchors = true;
   // The constraint solver and the dynamics world (src/sim/bullet/README.md):
   //  "project": src/sim/bullet/'s subclasses of Bullet's (written against Bullet 3.24): a
