@@ -41,7 +41,15 @@ void BM_Manipulation(benchmark::State& state) {
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (outcome.status.status != "ok" || !outcome.status.tasks_ok) {
-      state.SkipWithError(("run not ok: " + outcome.status.status).c_str());
+      std::string why = "run not ok: status " + outcome.status.status + " " + outcome.status.reason;
+      for (const runtime::TaskRecord& t : outcome.status.tasks) {
+        if (t.status != runtime::TaskStatus::ok) {
+          why += "; task " + t.name + " " + std::string(runtime::to_string(t.status)) + " " +
+                 t.message;
+          break;
+        }
+      }
+      state.SkipWithError(why.c_str());
       break;
     }
     rtf_sum += outcome.status.sim_time_s / wall_s;
