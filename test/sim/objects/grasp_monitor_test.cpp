@@ -1,15 +1,22 @@
 // Tests of the grasp monitor in a small Bullet world: the pelican_arm gripper (fixed base, arm
-// servos from urdf/pelican_arm.yaml, fingers driven by sim::GripperDrive) closes on a 4 cm box.
-// A 0.2 kg box is held by friction alone against gravity (μ·2F = 0.8 · 2 · 5 N ≫ m g =
-// 1.96 N); the finger forces the monitor reads from the manifolds equal the drive's forces;
-// opening the fingers drops it. A 2 kg box (m g = 19.6 N > μ·2·10 N = 16 N) slips out of even
-// the strongest friction grasp, and is held only by the attachment, which release() removes.
+// servos from urdf/pelican_arm.yaml, fingers driven by sim::GripperDrive) closes on a 4 cm box
+// or a 4 cm upright cylinder at its tool point. A 0.2 kg object is held by friction alone
+// against gravity (μ·2F = 0.8 · 2 · 5 N ≫ m g = 1.96 N); opening the fingers drops it. The
+// finger forces the monitor reads from the manifolds are the drive's forces on a box's flat
+// faces; on the cylinder the left finger's two domes (±7 mm from the right's) touch along
+// normals tilted by asin(7 / 23) from the pinch axis, where friction may carry part of the
+// drive's force, so their normal forces sum to between F and F / cos of that; the fingers stop
+// where the domes (r = 3 mm) touch it. A 2 kg object (m g = 19.6 N > μ·2·10 N = 16 N) slips
+// out of even the strongest friction grasp, and a box is held only by the attachment, which
+// release() removes. (A 4 cm ball is not held this way: the left finger touched it with one
+// dome only, and under gravity it moved 7 mm in the gripper and lost the grasp.)
 
 #include "sim/objects/grasp_monitor.hpp"
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -36,8 +43,9 @@ struct Rig {
   std::unique_ptr<GraspMonitor> monitor;
   int box = -1;
 
-  // A weightless box of side_m [m] between the open fingers of the arm hanging at z = 1 m.
-  Rig(double mass_kg, double side_m) {
+  // A weightless box of side_m [m] (or a cylinder or sphere of diameter side_m) centred at the
+  // tool point, between the open fingers of the arm hanging at z = 1 m.
+  Rig(double mass_kg, double side_m, GeometryType shape = GeometryType::box) {
     world = std::make_unique<World>();
     RobotOptions options;
     options.fixed_base = true;
@@ -54,18 +62,24 @@ struct Rig {
         std::make_unique<GripperDrive>(*robot, test::pelican_arm_gripper_drive(robot->model()));
     objects = std::make_unique<SceneObjects>(*world);
     SceneObjectSpec spec;
-    spec.name = "box";
-    spec.geometry.type = GeometryType::box;
+    spec.name = "object";
+    spec.geometry.type = shape;
     spec.geometry.box_size_m = Eigen::Vector3d::Constant(side_m);
+    spec.geometry.radius_m = 0.5 * side_m;
+    spec.geometry.length_m = 1.25 * side_m;  // upright: its axis along the hanging arm
     spec.mass_kg = mass_kg;
-    // The tool point: 0.323 m below the base (arm_kinematics: pelican_arm_chain_spec()).
-    spec.X_WO.translation() = Eigen::Vector3d(0, 0, 1.0 - 0.323);
+    spec.X_WO.translation() = tool_point_W();
     box = objects->add(spec);
     objects->body(box).setGravity(btVector3(0, 0, 0));
     monitor = std::make_unique<GraspMonitor>(*world, *robot, *objects, box,
                                              test::pelican_arm_grasp_monitor(robot->model()));
   }
 
+  // The arm's tool point (urdf/pelican_arm.yaml: between the finger domes) [m].
+  Eigen::Vector3d tool_point_W() const {
+    const ArmConfig arm = load_vehicle_config(kUrdfDir / "pelican_arm.yaml").arms.at(0);
+    return robot->link_pose_W(arm.tool_link) * arm.tool_point_m;
+  }
   double finger(int f) const {
     return robot->joint_position(f == 0 ? "finger_left_joint" : "finger_right_joint");
   }
@@ -97,8 +111,8 @@ TEST(GraspMonitor, FrictionGraspHoldsALightBoxAndOpeningDropsIt) {
   for (int k = 0; k < 500; ++k) rig.step();
   const GraspStatus& closed = rig.monitor->status();
   ASSERT_TRUE(closed.grasped) << describe(rig);
-  // Finger pads' inner faces are 1 mm off the finger frames: each finger stops at 0.019 m and
-  // presses with the drive's 5 N; the manifold forces are the drive forces.
+  // The domes' apexes are 1 mm off the finger frames: each finger stops at 0.019 m and presses
+  // with the drive's 5 N; the manifold forces are the drive forces.
   EXPECT_NEAR(rig.finger(0), 0.019, 5e-4);
   EXPECT_NEAR(rig.finger(1), 0.019, 5e-4);
   EXPECT_NEAR(closed.finger_force_N[0], 5.0, 0.05) << describe(rig);
@@ -118,7 +132,7 @@ TEST(GraspMonitor, FrictionGraspHoldsALightBoxAndOpeningDropsIt) {
   for (int k = 0; k < 300; ++k) dropped = rig.step().dropped || dropped;
   EXPECT_TRUE(dropped);
   EXPECT_FALSE(rig.monitor->status().any_contact);
-  EXPECT_LT(rig.objects->pose_W(rig.box).translation().z(), 1.0 - 0.323 - 0.1);
+  EXPECT_LT(rig.objects->pose_W(rig.box).translation().z(), rig.tool_point_W().z() - 0.1);
 }
 
 TEST(GraspMonitor, HeavyBoxSlipsUnlessAttached) {
@@ -131,7 +145,7 @@ TEST(GraspMonitor, HeavyBoxSlipsUnlessAttached) {
     bool slipped = false;
     for (int k = 0; k < 300; ++k) slipped = rig.step().slipping || slipped;
     EXPECT_TRUE(slipped);
-    EXPECT_LT(rig.objects->pose_W(rig.box).translation().z(), 1.0 - 0.323 - 0.01);
+    EXPECT_LT(rig.objects->pose_W(rig.box).translation().z(), rig.tool_point_W().z() - 0.01);
   }
   Rig rig(2.0, 0.04);
   rig.gripper->close(10.0);
@@ -149,6 +163,49 @@ TEST(GraspMonitor, HeavyBoxSlipsUnlessAttached) {
   for (int k = 0; k < 300; ++k) dropped = rig.step().dropped || dropped;
   EXPECT_TRUE(dropped);
   EXPECT_FALSE(rig.monitor->attached());
+}
+
+// An upright cylinder of 4 cm diameter: the left domes touch where the distance from its axis
+// to a dome's centre is R + r_dome, 7 mm off the pinch axis.
+TEST(GraspMonitor, CylinderHeldLightDroppedWhenOpenedAndSlipsWhenHeavy) {
+  constexpr double kR = 0.02, kDome = 0.003, kApex = 0.001, kDomeX = 0.007;
+  const double tilt = std::asin(kDomeX / (kR + kDome));
+  // Dome centre at y = q + apex + r_dome from the middle.
+  const double left_q = std::sqrt((kR + kDome) * (kR + kDome) - kDomeX * kDomeX) - kDome - kApex;
+  const double right_q = kR - kApex;
+  Rig rig(0.2, 2.0 * kR, GeometryType::cylinder);
+  rig.gripper->close(5.0);
+  for (int k = 0; k < 500; ++k) rig.step();
+  const GraspStatus& closed = rig.monitor->status();
+  ASSERT_TRUE(closed.grasped) << describe(rig);
+  // The object may sit off the middle along the pinch axis; the fingers' sum is fixed.
+  EXPECT_NEAR(rig.finger(0) + rig.finger(1), left_q + right_q, 5e-4) << describe(rig);
+  EXPECT_GE(closed.finger_force_N[0], 5.0 - 0.05) << describe(rig);
+  EXPECT_LE(closed.finger_force_N[0], 5.0 / std::cos(tilt) + 0.05) << describe(rig);
+  EXPECT_NEAR(closed.finger_force_N[1], 5.0, 0.05) << describe(rig);
+  EXPECT_EQ(closed.finger_points[0], 2) << describe(rig);
+  EXPECT_EQ(closed.finger_points[1], 1) << describe(rig);
+
+  rig.gravity_on();
+  const Eigen::Vector3d held = rig.box_in_tool();
+  bool always_grasped = true;
+  for (int k = 0; k < 1000; ++k) always_grasped = rig.step().grasped && always_grasped;
+  EXPECT_TRUE(always_grasped) << describe(rig);
+  EXPECT_LT((rig.box_in_tool() - held).norm(), 1e-3) << describe(rig);
+  rig.gripper->open();
+  bool dropped = false;
+  for (int k = 0; k < 300; ++k) dropped = rig.step().dropped || dropped;
+  EXPECT_TRUE(dropped);
+
+  Rig heavy(2.0, 2.0 * kR, GeometryType::cylinder);
+  heavy.gripper->close(10.0);
+  for (int k = 0; k < 500; ++k) heavy.step();
+  ASSERT_TRUE(heavy.monitor->status().grasped) << describe(heavy);
+  heavy.gravity_on();
+  bool slipped = false;
+  for (int k = 0; k < 300; ++k) slipped = heavy.step().slipping || slipped;
+  EXPECT_TRUE(slipped);
+  EXPECT_LT(heavy.objects->pose_W(heavy.box).translation().z(), heavy.tool_point_W().z() - 0.01);
 }
 
 TEST(GraspMonitor, RejectsBadParameters) {
