@@ -6,6 +6,14 @@
 #   tsan  ThreadSanitizer (preset tsan): the tests labelled runtime, which run the controller
 #         thread against the physics in lockstep (spin, futex and hybrid hand-offs, random
 #         stalls). The other layers are single-threaded, so TSan would only repeat ASan there.
+#   Two settings of the asan preset (CMakePresets.json) make the reports ours alone:
+#   - -DEIGEN_MALLOC_ALREADY_ALIGNED=1: Eigen 3.4 turns its glibc "malloc is already aligned"
+#     shortcut off under __SANITIZE_ADDRESS__ and pads and offsets every heap block itself, while
+#     liborocos-kdl (built without ASan) frees with plain free(); the inline allocator of our
+#     binary serves KDL's ChainIkSolverPos_LMA, so its blocks came back to free() offset: "bad
+#     free" in every numeric inverse kinematics. glibc's and ASan's malloc align to 16 bytes,
+#     Eigen's alignment here (x86-64 without AVX), so the shortcut is sound.
+#   - scripts/lsan_suppressions.txt: leaks inside libassimp while it rejects a malformed mesh.
 #   scripts/sanitize.sh [asan|tsan]...   (default: both)
 # Clean-clone timings on this 2-core machine are in .ci/run.
 set -euo pipefail

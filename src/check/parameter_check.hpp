@@ -52,8 +52,7 @@ inline void require_positive(std::string_view field, double value, std::string_v
   if (!(value > 0.0) || !std::isfinite(value)) fail(field, value, "a finite value > 0", unit);
 }
 // Throws unless value is finite and >= 0.
-inline void require_non_negative(std::string_view field, double value,
-                                 std::string_view unit = {}) {
+inline void require_non_negative(std::string_view field, double value, std::string_view unit = {}) {
   if (!(value >= 0.0) || !std::isfinite(value)) fail(field, value, "a finite value >= 0", unit);
 }
 // Throws unless value is finite.
@@ -100,8 +99,7 @@ void require_positive(std::string_view field, const Vector& value, std::string_v
 }
 // Every component finite and >= 0.
 template <IndexableVector Vector>
-void require_non_negative(std::string_view field, const Vector& value,
-                          std::string_view unit = {}) {
+void require_non_negative(std::string_view field, const Vector& value, std::string_view unit = {}) {
   for (std::size_t i = 0; i < static_cast<std::size_t>(value.size()); ++i) {
     require_non_negative(component(field, i), static_cast<double>(value[i]), unit);
   }

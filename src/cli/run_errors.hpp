@@ -5,8 +5,8 @@
 #include <exception>
 #include <iostream>
 
-#include "cli/commands.hpp"
 #include "check/parameter_check.hpp"
+#include "cli/commands.hpp"
 #include "experiment/yaml_reader.hpp"
 #include "sim/model/model_error.hpp"
 #include "sim/model/vehicle_config.hpp"

@@ -4,15 +4,16 @@
 #include <numbers>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "control/angle_wrap.hpp"
 #include "check/parameter_check.hpp"
+#include "control/angle_wrap.hpp"
 
 namespace aerowrench::control {
 
 AttitudeReferenceFilter::AttitudeReferenceFilter(const AttitudeReferenceFilterParams& params,
                                                  double period_s)
     : params_(params), period_s_(period_s) {
-  check::require_positive("reference_filter.natural_frequency_radps", params.natural_frequency_radps);
+  check::require_positive("reference_filter.natural_frequency_radps",
+                          params.natural_frequency_radps);
   check::require_positive("reference_filter.damping_ratio", params.damping_ratio);
   check::require_positive("reference_filter.period_s", period_s);
   const double wn = params.natural_frequency_radps, zeta = params.damping_ratio;

@@ -35,7 +35,8 @@ struct AttitudeReference {
 
 class AttitudeReferenceFilter {
  public:
-  // Throws check::ParameterError if params or period_s (> 0, finite) are invalid. Starts at rest at 0.
+  // Throws check::ParameterError if params or period_s (> 0, finite) are invalid. Starts at
+  // rest at 0.
   AttitudeReferenceFilter(const AttitudeReferenceFilterParams& params, double period_s);
 
   // Start at rest at eta_rad (ψ wrapped into (−π, π]).

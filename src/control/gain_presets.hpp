@@ -47,7 +47,8 @@ NormalizedAttitudeGains realizable_normalized_attitude_gains();
 NormalizedAttitudeGains damped_normalized_attitude_gains();
 
 // Scales normalized gains by the diagonal of I_b (products of inertia are ignored, as in the
-// hover linearization of gain_stability.hpp). Throws check::ParameterError if a diagonal entry is not > 0.
+// hover linearization of gain_stability.hpp). Throws check::ParameterError if a diagonal entry
+// is not > 0.
 AttitudeGains attitude_gains_from_normalized(const NormalizedAttitudeGains& normalized,
                                              const Mat3& inertia_body_kgm2);
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "control/attitude_controller.hpp"
 #include "check/parameter_check.hpp"
+#include "control/attitude_controller.hpp"
 #include "control/position_controller.hpp"
 
 namespace aerowrench::control {

@@ -190,21 +190,23 @@ AllocationMatrix rank_checked_pseudo_inverse(const EffectivenessMatrix& B,
 void RotorGeometry::validate(std::string_view prefix) const {
   const std::string p = std::string(prefix) + " (" + name + ")";
   if (!position_B_m.allFinite()) {
-    throw check::ParameterError(p + ".position_B_m = " + format_vec(position_B_m) + ": expected finite");
+    throw check::ParameterError(p + ".position_B_m = " + format_vec(position_B_m) +
+                                ": expected finite");
   }
   const double axis_norm = thrust_axis_B.norm();
   if (!(axis_norm > 0.0) || !std::isfinite(axis_norm)) {
     throw check::ParameterError(p + ".thrust_axis_B = " + format_vec(thrust_axis_B) +
-                         ": expected a finite non-zero direction");
+                                ": expected a finite non-zero direction");
   }
   if (spin_sign != 1.0 && spin_sign != -1.0) {
-    throw check::ParameterError(p + ".spin_sign = " + format_number(spin_sign) + ": expected +1 or -1");
+    throw check::ParameterError(p + ".spin_sign = " + format_number(spin_sign) +
+                                ": expected +1 or -1");
   }
   check::require_positive(p + ".thrust_coeff_Ns2", thrust_coeff_Ns2);
   check::require_in_closed_range(p + ".drag_coeff_Nms2", drag_coeff_Nms2, 0.0,
-                          std::numeric_limits<double>::max());
+                                 std::numeric_limits<double>::max());
   check::require_in_closed_range(p + ".min_speed_radps", min_speed_radps, 0.0,
-                          std::numeric_limits<double>::max());
+                                 std::numeric_limits<double>::max());
   check::require_in_open_range(p + ".max_speed_radps", max_speed_radps, min_speed_radps, kInf);
 }
 
@@ -212,8 +214,8 @@ RotorAllocation::RotorAllocation(std::vector<RotorGeometry> rotors, MixerPriorit
     : rotors_(std::move(rotors)), priority_(priority) {
   const int n = rotor_count();
   if (n < 4 || n > kMaxRotors) {
-    throw check::ParameterError("RotorAllocation: " + std::to_string(n) + " rotors: expected 4 to " +
-                         std::to_string(kMaxRotors));
+    throw check::ParameterError("RotorAllocation: " + std::to_string(n) +
+                                " rotors: expected 4 to " + std::to_string(kMaxRotors));
   }
   B_full_.resize(6, n);
   s_min_.resize(n);

@@ -50,8 +50,8 @@ struct RotorGeometry {
   double min_speed_radps = 0.0;         // w_min,i [rad/s], >= 0
   double max_speed_radps = 838.0;       // w_max,i [rad/s], > w_min,i, finite
 
-  // Throws check::ParameterError naming `prefix` (name).field: finite position, finite non-zero axis,
-  // σ = ±1, ρ > 0, c >= 0, 0 <= w_min < w_max < ∞.
+  // Throws check::ParameterError naming `prefix` (name).field: finite position, finite non-zero
+  // axis, σ = ±1, ρ > 0, c >= 0, 0 <= w_min < w_max < ∞.
   void validate(std::string_view prefix) const;
 };
 

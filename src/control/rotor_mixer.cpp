@@ -12,9 +12,9 @@ namespace aerowrench::control {
 void RotorLimits::validate(std::string_view prefix) const {
   const std::string p(prefix);
   check::require_in_closed_range(p + ".min_speed_radps", min_speed_radps, 0.0,
-                          std::numeric_limits<double>::max());
+                                 std::numeric_limits<double>::max());
   check::require_in_open_range(p + ".max_speed_radps", max_speed_radps, min_speed_radps,
-                        std::numeric_limits<double>::infinity());
+                               std::numeric_limits<double>::infinity());
 }
 
 RotorMixer::RotorMixer(const VehicleParams& vehicle, const RotorLimits& limits,

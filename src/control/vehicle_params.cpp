@@ -17,7 +17,8 @@ void VehicleParams::validate(std::string_view prefix) const {
   check::require_positive(p + ".gravity_mps2", gravity_mps2);
   const double asymmetry = (inertia_body_kgm2 - inertia_body_kgm2.transpose()).norm();
   if (!(asymmetry <= 1e-12 * inertia_body_kgm2.norm())) {
-    check::require_in_closed_range(p + ".inertia_body_kgm2 asymmetry |I - Iᵀ|", asymmetry, 0.0, 0.0);
+    check::require_in_closed_range(p + ".inertia_body_kgm2 asymmetry |I - Iᵀ|", asymmetry, 0.0,
+                                   0.0);
   }
   const Vec3 principal = Eigen::SelfAdjointEigenSolver<Mat3>(inertia_body_kgm2).eigenvalues();
   check::require_positive(p + ".inertia_body_kgm2 principal moments", principal);

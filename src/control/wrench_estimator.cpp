@@ -5,8 +5,8 @@
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "control/euler_kinematics.hpp"
 #include "check/parameter_check.hpp"
+#include "control/euler_kinematics.hpp"
 
 namespace aerowrench::control {
 namespace {
@@ -32,7 +32,8 @@ const EstimatorParams& validated(const VehicleParams& nominal, const EstimatorPa
   for (int i = 0; i < 6; ++i) {
     // Above the Nyquist frequency the sampled estimator cannot have the bandwidth asked of it.
     check::require_in_open_range(indexed_field("estimator", ".natural_frequency_radps", i),
-                          params.natural_frequency_radps[i], 0.0, std::numbers::pi / period_s);
+                                 params.natural_frequency_radps[i], 0.0,
+                                 std::numbers::pi / period_s);
   }
   return params;
 }
@@ -42,7 +43,7 @@ const EstimatorParams& validated(const VehicleParams& nominal, const EstimatorPa
 void EstimatorParams::validate(std::string_view prefix) const {
   for (int i = 0; i < 6; ++i) {
     check::require_positive(indexed_field(prefix, ".natural_frequency_radps", i),
-                     natural_frequency_radps[i]);
+                            natural_frequency_radps[i]);
     check::require_positive(indexed_field(prefix, ".damping_ratio", i), damping_ratio[i]);
   }
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+
 #include "check/parameter_check.hpp"
 
 namespace aerowrench::runtime {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "runtime/sensor_noise.hpp"
 #include "check/parameter_check.hpp"
+#include "runtime/sensor_noise.hpp"
 
 namespace aerowrench::runtime {
 namespace {
@@ -61,8 +61,8 @@ void FaultSpec::validate(std::string_view prefix) const {
       throw std::invalid_argument(field_name(prefix, "rotor") + " = " + std::to_string(rotor) +
                                   ": expected a rotor number >= 1 (the vehicle file's order)");
     }
-    check::require_in_closed_range(field_name(prefix, "remaining_fraction"), remaining_fraction, 0.0,
-                                 1.0);
+    check::require_in_closed_range(field_name(prefix, "remaining_fraction"), remaining_fraction,
+                                   0.0, 1.0);
   }
   if (kind == FaultKind::noise_burst) {
     check::require_greater_than(field_name(prefix, "noise_scale"), noise_scale, 1.0);

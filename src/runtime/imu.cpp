@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "runtime/sensor_noise.hpp"
 #include "check/parameter_check.hpp"
+#include "runtime/sensor_noise.hpp"
 
 namespace aerowrench::runtime {
 void ImuParams::validate(std::string_view prefix) const {
@@ -13,9 +13,9 @@ void ImuParams::validate(std::string_view prefix) const {
   check::require_non_negative(field_name(prefix, "rate_noise_std_radps"), rate_noise_std_radps);
   check::require_finite(field_name(prefix, "gyro_bias_radps"), gyro_bias_radps);
   check::require_non_negative(field_name(prefix, "gyro_turn_on_bias_std_radps"),
-                            gyro_turn_on_bias_std_radps);
+                              gyro_turn_on_bias_std_radps);
   check::require_non_negative(field_name(prefix, "gyro_bias_random_walk_radps_per_sqrt_s"),
-                            gyro_bias_random_walk_radps_per_sqrt_s);
+                              gyro_bias_random_walk_radps_per_sqrt_s);
 }
 
 Imu::Imu(const ImuParams& params, sim::Rng rng) : params_(params), rng_(rng) {

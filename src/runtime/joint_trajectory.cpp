@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
 #include "check/parameter_check.hpp"
 
 namespace aerowrench::runtime {

@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "runtime/sensor_noise.hpp"
 #include "check/parameter_check.hpp"
+#include "runtime/sensor_noise.hpp"
 
 namespace aerowrench::runtime {
 namespace {

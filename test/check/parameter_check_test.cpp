@@ -34,8 +34,10 @@ TEST(ParameterCheck, PositiveRefusesZeroNegativeNanAndInfinity) {
             "vehicle.mass_kg = 0: expected a finite value > 0");
   EXPECT_EQ(message_of([] { require_positive("vehicle.mass_kg", -1.5); }),
             "vehicle.mass_kg = -1.5: expected a finite value > 0");
-  EXPECT_EQ(message_of([] { require_positive("m", kNan); }), "m = nan: expected a finite value > 0");
-  EXPECT_EQ(message_of([] { require_positive("m", kInf); }), "m = inf: expected a finite value > 0");
+  EXPECT_EQ(message_of([] { require_positive("m", kNan); }),
+            "m = nan: expected a finite value > 0");
+  EXPECT_EQ(message_of([] { require_positive("m", kInf); }),
+            "m = inf: expected a finite value > 0");
 }
 
 TEST(ParameterCheck, MessagesKeepSmallValuesAndNameTheUnit) {
@@ -73,8 +75,7 @@ TEST(ParameterCheck, RangesAtTheirBounds) {
   EXPECT_EQ(message_of([] { require_at_least("n", 2.0, 2.0); }), "");
   EXPECT_EQ(message_of([] { require_at_least("n", kInf, 2.0); }), "");
   EXPECT_EQ(message_of([] { require_at_least("n", 1.5, 2.0); }), "n = 1.5: expected a value >= 2");
-  EXPECT_EQ(message_of([] { require_greater_than("k", 2.0, 2.0); }),
-            "k = 2: expected a value > 2");
+  EXPECT_EQ(message_of([] { require_greater_than("k", 2.0, 2.0); }), "k = 2: expected a value > 2");
   EXPECT_EQ(message_of([] { require_greater_than("k", kInf, 2.0); }), "");
 }
 
@@ -85,13 +86,21 @@ TEST(ParameterCheck, VectorFormsNameTheFailingComponent) {
   const std::vector<double> offsets{0.0, kNan};
   EXPECT_EQ(message_of([&] { require_finite("offset_m", offsets); }),
             "offset_m[1] = nan: expected a finite value");
-  EXPECT_EQ(message_of([&] { require_non_negative("size_m", std::vector<double>{0.0, -2.0}); }),
+  EXPECT_EQ(message_of([&] {
+              require_non_negative("size_m", std::vector<double>{0.0, -2.0});
+            }),
             "size_m[1] = -2: expected a finite value >= 0");
-  EXPECT_EQ(message_of([] { require_nonzero("axis", std::array<double, 3>{0.0, 0.0, 1e-200}); }),
+  EXPECT_EQ(message_of([] {
+              require_nonzero("axis", std::array<double, 3>{0.0, 0.0, 1e-200});
+            }),
             "");
-  EXPECT_EQ(message_of([] { require_nonzero("axis", std::array<double, 3>{0.0, 0.0, 0.0}); }),
+  EXPECT_EQ(message_of([] {
+              require_nonzero("axis", std::array<double, 3>{0.0, 0.0, 0.0});
+            }),
             "axis norm = 0: expected a value > 0");
-  EXPECT_EQ(message_of([] { require_nonzero("axis", std::array<double, 3>{kInf, 0.0, 0.0}); }),
+  EXPECT_EQ(message_of([] {
+              require_nonzero("axis", std::array<double, 3>{kInf, 0.0, 0.0});
+            }),
             "axis[0] = inf: expected a finite value");
 }
 

@@ -11,8 +11,8 @@
 #include <numbers>
 #include <vector>
 
-#include "control/angle_wrap.hpp"
 #include "check/parameter_check.hpp"
+#include "control/angle_wrap.hpp"
 
 namespace aerowrench::control {
 namespace {

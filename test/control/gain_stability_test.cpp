@@ -14,8 +14,8 @@
 #include <unsupported/Eigen/Polynomials>
 #include <vector>
 
-#include "control/gain_presets.hpp"
 #include "check/parameter_check.hpp"
+#include "control/gain_presets.hpp"
 #include "control/passivity_controller.hpp"
 #include "control/wrench_estimator.hpp"
 

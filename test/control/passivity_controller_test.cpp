@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "control/euler_kinematics.hpp"
 #include "check/parameter_check.hpp"
+#include "control/euler_kinematics.hpp"
 
 namespace aerowrench::control {
 namespace {
@@ -240,7 +240,8 @@ TEST(PassivityController, OverflowingCommandGivesSafeCommandAndKeepsState) {
 }
 
 TEST(PassivityController, RejectsInvalidConstruction) {
-  EXPECT_THROW(PassivityController(VehicleParams{}, ControllerParams{}, 0.0), check::ParameterError);
+  EXPECT_THROW(PassivityController(VehicleParams{}, ControllerParams{}, 0.0),
+               check::ParameterError);
   ControllerParams params;
   params.inversion.max_tilt_rad = 2.0;
   EXPECT_THROW(PassivityController(VehicleParams{}, params, kPeriod), check::ParameterError);

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
+#include "check/parameter_check.hpp"
 #include "control/euler_kinematics.hpp"
 #include "control/nominal_model.hpp"
-#include "check/parameter_check.hpp"
 
 namespace aerowrench::control {
 namespace {

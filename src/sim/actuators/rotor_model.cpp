@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "check/parameter_check.hpp"
 #include "sim/model/model_error.hpp"
 #include "sim/model/robot.hpp"
-#include "check/parameter_check.hpp"
 
 namespace aerowrench::sim {
 

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/model/robot.hpp"
 #include "check/parameter_check.hpp"
+#include "sim/model/robot.hpp"
 
 namespace aerowrench::sim {
 
@@ -26,7 +26,7 @@ void ServoParams::validate(std::string_view prefix) const {
 
 void ServoSetOptions::validate() const {
   check::require_in_closed_range("servo_options.inertia_refresh_steps", inertia_refresh_steps, 1.0,
-                          std::numeric_limits<int>::max());
+                                 std::numeric_limits<int>::max());
 }
 
 double servo_torque_upper_limit(const ServoParams& p, double velocity) {

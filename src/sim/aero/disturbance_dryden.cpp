@@ -35,7 +35,8 @@ void DrydenParams::validate(std::string_view prefix) const {
 
 DrydenParams dryden_low_altitude(double altitude_m, double wind_speed_20ft_mps,
                                  double airspeed_mps) {
-  check::require_in_closed_range("dryden_low_altitude altitude_m", altitude_m, 0.0, 1000.0 * kFoot_m);
+  check::require_in_closed_range("dryden_low_altitude altitude_m", altitude_m, 0.0,
+                                 1000.0 * kFoot_m);
   check::require_non_negative("dryden_low_altitude wind_speed_20ft_mps", wind_speed_20ft_mps);
   check::require_positive("dryden_low_altitude airspeed_mps", airspeed_mps);
   const double h_ft = std::max(altitude_m / kFoot_m, 10.0);

@@ -12,10 +12,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "check/parameter_check.hpp"
 #include "sim/model/collision_shapes.hpp"
 #include "sim/model/model_error.hpp"
 #include "sim/world/bullet_conversions.hpp"
-#include "check/parameter_check.hpp"
 
 namespace aerowrench::sim {
 namespace {

@@ -20,8 +20,7 @@ void GraspMonitorParams::validate(std::string_view prefix) const {
   if (finger_links.empty()) {
     throw std::invalid_argument(std::string(prefix) + ".finger_links: empty: expected >= 1 link");
   }
-  check::require_non_negative(check::field(prefix, "contact_distance_m"), contact_distance_m,
-                              "m");
+  check::require_non_negative(check::field(prefix, "contact_distance_m"), contact_distance_m, "m");
   check::require_positive(check::field(prefix, "grasp_force_N"), grasp_force_N, "N");
   check::require_positive(check::field(prefix, "slip_speed_mps"), slip_speed_mps, "m/s");
   check::require_positive(check::field(prefix, "fall_speed_mps"), fall_speed_mps, "m/s");

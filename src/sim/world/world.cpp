@@ -19,9 +19,9 @@
 
 #include "sim/world/bullet_conversions.hpp"
 #if AEROWRENCH_BULLET_EXTENSIONS
+#include "check/parameter_check.hpp"
 #include "sim/bullet/contact_island_world.hpp"
 #include "sim/bullet/contact_row_solver.hpp"
-#include "check/parameter_check.hpp"
 #endif
 
 namespace aerowrench::sim {
