@@ -50,26 +50,26 @@ std::string FaultSpec::target() const {
 }
 
 void FaultSpec::validate(std::string_view prefix) const {
-  check::require_non_negative(field_name(prefix, "start_s"), start_s);
+  check::require_non_negative(check::field(prefix, "start_s"), start_s);
   if (!(end_s > start_s)) {
-    throw std::invalid_argument(field_name(prefix, "end_s") + " = " + std::to_string(end_s) +
+    throw std::invalid_argument(check::field(prefix, "end_s") + " = " + std::to_string(end_s) +
                                 ": expected a time after start_s = " + std::to_string(start_s) +
                                 " s (for duration_s: a value > 0)");
   }
   if (kind == FaultKind::rotor_thrust_loss) {
     if (rotor < 1) {
-      throw std::invalid_argument(field_name(prefix, "rotor") + " = " + std::to_string(rotor) +
+      throw std::invalid_argument(check::field(prefix, "rotor") + " = " + std::to_string(rotor) +
                                   ": expected a rotor number >= 1 (the vehicle file's order)");
     }
-    check::require_in_closed_range(field_name(prefix, "remaining_fraction"), remaining_fraction,
+    check::require_in_closed_range(check::field(prefix, "remaining_fraction"), remaining_fraction,
                                    0.0, 1.0);
   }
   if (kind == FaultKind::noise_burst) {
-    check::require_greater_than(field_name(prefix, "noise_scale"), noise_scale, 1.0);
-    check::require_finite(field_name(prefix, "noise_scale"), noise_scale);
+    check::require_greater_than(check::field(prefix, "noise_scale"), noise_scale, 1.0);
+    check::require_finite(check::field(prefix, "noise_scale"), noise_scale);
   }
   if (kind == FaultKind::servo_stall && joint.empty()) {
-    throw std::invalid_argument(field_name(prefix, "joint") + ": expected a servo joint name");
+    throw std::invalid_argument(check::field(prefix, "joint") + ": expected a servo joint name");
   }
 }
 

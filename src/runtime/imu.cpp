@@ -9,12 +9,13 @@
 
 namespace aerowrench::runtime {
 void ImuParams::validate(std::string_view prefix) const {
-  check::require_non_negative(field_name(prefix, "attitude_noise_std_rad"), attitude_noise_std_rad);
-  check::require_non_negative(field_name(prefix, "rate_noise_std_radps"), rate_noise_std_radps);
-  check::require_finite(field_name(prefix, "gyro_bias_radps"), gyro_bias_radps);
-  check::require_non_negative(field_name(prefix, "gyro_turn_on_bias_std_radps"),
+  check::require_non_negative(check::field(prefix, "attitude_noise_std_rad"),
+                              attitude_noise_std_rad);
+  check::require_non_negative(check::field(prefix, "rate_noise_std_radps"), rate_noise_std_radps);
+  check::require_finite(check::field(prefix, "gyro_bias_radps"), gyro_bias_radps);
+  check::require_non_negative(check::field(prefix, "gyro_turn_on_bias_std_radps"),
                               gyro_turn_on_bias_std_radps);
-  check::require_non_negative(field_name(prefix, "gyro_bias_random_walk_radps_per_sqrt_s"),
+  check::require_non_negative(check::field(prefix, "gyro_bias_random_walk_radps_per_sqrt_s"),
                               gyro_bias_random_walk_radps_per_sqrt_s);
 }
 

@@ -16,10 +16,11 @@ constexpr double kSameInstant_s = 1e-9;
 }  // namespace
 
 void MotionCaptureParams::validate(std::string_view prefix) const {
-  check::require_non_negative(field_name(prefix, "position_noise_std_m"), position_noise_std_m);
-  check::require_non_negative(field_name(prefix, "velocity_noise_std_mps"), velocity_noise_std_mps);
-  check::require_positive(field_name(prefix, "update_rate_hz"), update_rate_hz);
-  check::require_non_negative(field_name(prefix, "latency_s"), latency_s);
+  check::require_non_negative(check::field(prefix, "position_noise_std_m"), position_noise_std_m);
+  check::require_non_negative(check::field(prefix, "velocity_noise_std_mps"),
+                              velocity_noise_std_mps);
+  check::require_positive(check::field(prefix, "update_rate_hz"), update_rate_hz);
+  check::require_non_negative(check::field(prefix, "latency_s"), latency_s);
 }
 
 MotionCapture::MotionCapture(const MotionCaptureParams& params, sim::Rng rng)

@@ -2,18 +2,11 @@
 // Small pieces the sensor models (motion_capture, imu) and the fault injector share.
 
 #include <Eigen/Geometry>
-#include <string>
-#include <string_view>
 
 #include "runtime/state_sensor.hpp"
 #include "sim/random.hpp"
 
 namespace aerowrench::runtime {
-
-// "prefix.name": the field named in a validation error.
-inline std::string field_name(std::string_view prefix, std::string_view name) {
-  return std::string(prefix).append(".").append(name);
-}
 
 // Independent zero-mean Gaussian noise with the standard deviation of each component.
 inline Vec3 gaussian_noise(sim::Rng& rng, const Vec3& std_dev) {

@@ -51,7 +51,10 @@ void Rotor::reset(double speed_radps) {
 }
 
 double Rotor::step(double command_radps, double dt_s) {
-  check::require_positive("rotor '" + params_.link + "': step dt_s", dt_s, "s");
+  // The field name is built only on failure: this runs every physics step.
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
+    check::fail("rotor '" + params_.link + "': step dt_s", dt_s, "a finite value > 0", "s");
+  }
   command_radps_ = command_radps;
   const double command = std::isfinite(command_radps) ? command_radps : params_.min_speed_radps;
   const double wc = std::clamp(command, params_.min_speed_radps, params_.max_speed_radps);
