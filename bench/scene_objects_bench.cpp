@@ -3,9 +3,9 @@
 //   - resting: a 0.2 kg, 4 cm box resting on a static table (the pelican_arm hanging at 1 m,
 //     fixed base, finger servos holding open);
 //   - held: the same box squeezed by the two fingers (sim::GripperDrive, 5 N each), gravity on,
-//     its centre placed at the arm's tool point (urdf/pelican_arm.yaml's tool_point_m, the
-//     middle of the finger pads) with the pads touching its sides (the pad's inner face from
-//     the finger link's collision box in the URDF);
+//     its centre placed at the arm's tool point (urdf/pelican_arm.yaml's tool_point_m, between
+//     the finger domes) with the fingers' innermost points (the domes, from the finger link's
+//     collision shapes in the URDF) touching its sides;
 //   - held_10_iterations: held, with 10 solver iterations instead of WorldSettings' 50;
 //   - attached: grasped, attached (GraspMonitor::attach), fingers opened: the fixed constraint
 //     alone holds it;
@@ -13,15 +13,15 @@
 // (settling with the timer paused). time_per_step: time per step.
 // Physical checks (a failed one is reported as an error, so the smoke test in the suite fails):
 // a resting box stays on the table (centre within 1 mm of 2 cm above its top); a held or
-// attached box is between the pads (centre within 1 cm of the tool point: it sags a few mm
-// while the grip force builds) and does not move in the gripper over the timed steps (its
+// attached box is between the fingers (centre within 1 cm of the tool point: it may sag while
+// the grip force builds) and does not move in the gripper over the timed steps (its
 // centre in the tool link's frame moves by at most 0.5 mm). Counters: box_offset_m, that
 // distance at the end; box_drift_m, that motion.
 // Run: build/<dir>/bench/aerowrench_scene_objects_bench --benchmark_repetitions=5
 // Measured (median CPU time per step of 5 repetitions, 2-core VM, 2026-12-23, the domed finger
-// pads): resting_none 3.3 µs, resting_rigid_body 11.6, resting_multibody 11.5, held_rigid_body
-// 14.1 (offset 0.25 mm, drift 0.2 nm), held_multibody 15.2 (0.60 mm, 0.22 mm),
-// held_rigid_body_10_iterations 8.8 (0.51 mm, 1.7 nm), attached_rigid_body 12.6 (0.30 mm, 2 nm).
+// pads): resting_none 3.3 µs, resting_rigid_body 11.5, resting_multibody 11.3, held_rigid_body
+// 14.2 (offset 0.59 mm, drift 0.06 nm), held_multibody 14.9 (1.11 mm, 0.23 mm),
+// held_rigid_body_10_iterations 8.7 (0.53 mm, 0.1 nm), attached_rigid_body 12.4 (0.64 mm, 0.7 nm).
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
@@ -30,7 +30,9 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -63,13 +65,19 @@ const sim::ArmConfig& pelican_arm() {
 }
 sim::GripperConfig pelican_arm_gripper() { return *pelican_arm().gripper; }
 
-// How far the left pad's inner face is from the finger joint's axis at q = 0 [m]: the near side
-// of the finger link's first collision box (the pad), along the joint axis (+y).
-double pad_inner_face_m(const sim::Robot& robot) {
+// How far the left finger's innermost point is from the middle at q = 0, along the joint axis
+// (+y) [m]: the nearest side of its collision boxes and spheres (the pad and its domes).
+double finger_inner_face_m(const sim::Robot& robot) {
   const sim::Link& finger = robot.model().links.at(
       static_cast<std::size_t>(robot.link_index(pelican_arm_gripper().finger_links.at(0))));
-  const sim::Collision& pad = finger.collisions.at(0);
-  return pad.X_LG.translation().y() - 0.5 * pad.geometry.box_size_m.y();
+  double inner_m = std::numeric_limits<double>::infinity();
+  for (const sim::Collision& c : finger.collisions) {
+    const double half_m = c.geometry.type == sim::GeometryType::sphere
+                              ? c.geometry.radius_m
+                              : 0.5 * c.geometry.box_size_m.y();
+    inner_m = std::min(inner_m, c.X_LG.translation().y() - half_m);
+  }
+  return inner_m;
 }
 
 enum class Body { none, rigid_body, multibody };
@@ -95,9 +103,9 @@ struct Scene {
     options.X_WB.translation() = Eigen::Vector3d(0, 0, 1);
     robot = &world->load_robot(kUrdfDir / "pelican_arm.urdf", options);
     held = situation != Situation::resting;
-    // Held: the pads start on the box's sides, so that the box is caught before it falls (an
+    // Held: the fingers start on the box's sides, so that the box is caught before it falls (an
     // open gap of 1.5 mm let it drop 1.5 cm before the fingers closed on it).
-    const double finger = held ? 0.5 * kBoxSide_m - pad_inner_face_m(*robot) : 0.03;
+    const double finger = held ? 0.5 * kBoxSide_m - finger_inner_face_m(*robot) : 0.03;
     robot->set_joint_position(robot->joint_index("finger_left_joint"), finger);
     robot->set_joint_position(robot->joint_index("finger_right_joint"), finger);
     std::vector<sim::ServoParams> arm_servos;

@@ -16,10 +16,10 @@
 // body that btMultiBodyFixedConstraint attaches to a link (grasp_monitor.hpp). It is also a
 // little cheaper. bench/scene_objects_bench.cpp (pelican_arm on a fixed base, arm servos,
 // 50 solver iterations, dt = 1 ms; median CPU time per step of 5 repetitions on the 2-core VM,
-// 2026-12-23): no object 3.3 µs; a 0.2 kg box resting on a table 11.6 µs as btRigidBody,
-// 11.5 µs as 0-link btMultiBody; the box held by the two fingers' domes 14.1 µs vs 15.2 µs.
-// Contacts dominate: held with 10 solver iterations 8.8 µs (still held); attached (fixed
-// constraint, fingers open) 12.6 µs.
+// 2026-12-23): no object 3.3 µs; a 0.2 kg box resting on a table 11.5 µs as btRigidBody,
+// 11.3 µs as 0-link btMultiBody; the box held by the two fingers' domes 14.2 µs vs 14.9 µs.
+// Contacts dominate: held with 10 solver iterations 8.7 µs (still held); attached (fixed
+// constraint, fingers open) 12.4 µs.
 //
 // Settings, against Bullet's defaults: damping 0 (Bullet 0), sleeping below
 // WorldSettings::sleep_speed_mps and sleep_angular_speed_radps for 2 s (Bullet 0.8 m/s and
@@ -47,9 +47,8 @@ class btCollisionShape;
 namespace aerowrench::sim {
 
 struct SceneObjectSpec {
-  std::string name;  // unique in the scene, non-empty
-  Geometry
-      geometry;  // box, cylinder, sphere or mesh (URDF conventions, see sim/model/urdf_model.hpp)
+  std::string name;   // unique in the scene, non-empty
+  Geometry geometry;  // box, cylinder, sphere or mesh (URDF conventions: sim/model/urdf_model.hpp)
   // > 0: a free object [kg]; 0: a static fixture (never moves; velocity ignored).
   double mass_kg = 0.0;
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // initial pose of O in W
