@@ -5,7 +5,8 @@
 # layer gets its own root in the build tree, <build>/layer_include/<layer>/, holding one symbolic
 # link <layer> -> src/<layer>. aerowrench_sim, say, is given only layer_include/sim, so
 # "sim/world/world.hpp" resolves and "control/types.hpp" or "runtime/co_simulation.hpp" does
-# not. The installed targets see include/aerowrench instead, where every layer's headers sit together.
+# not. The installed targets see include/aerowrench instead, where every layer's headers sit
+# together.
 # test/structure/ proves it by compiling probes with each layer's own flags.
 
 # aerowrench_layer_include_root(<layer> <out-var>): makes the root and returns its path.

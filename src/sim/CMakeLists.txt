@@ -1,8 +1,8 @@
 # The physical world: URDF -> btMultiBody, rotors, servos. Knows nothing of the controller.
 # One folder per concern: model/ (URDF and vehicle file -> Robot, kinematics), world/ (the Bullet
 # world, its settings, ground contact), actuators/ (rotors, servos, gripper), aero/ (wrench and
-# air-flow disturbances), objects/ (scene objects, grasps); random and parameter checks at the
-# top, shared by all.
+# air-flow disturbances), objects/ (scene objects, grasps); random at the top, shared by all
+# (the parameter checks are src/check/'s).
 file(GLOB AEROWRENCH_SIM_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/world/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/actuators/*.cpp
