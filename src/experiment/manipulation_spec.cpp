@@ -6,7 +6,7 @@
 namespace aerowrench::experiment {
 namespace {
 
-sim::SceneObjectSpec read_object(YamlReader& r) {
+sim::SceneObjectSpec read_object(YamlReader& r, const std::filesystem::path& scenario_file) {
   sim::SceneObjectSpec o;
   r.require("name", o.name);
   std::string shape;
@@ -21,10 +21,24 @@ sim::SceneObjectSpec read_object(YamlReader& r) {
   } else if (shape == "sphere") {
     o.geometry.type = sim::GeometryType::sphere;
     r.require("radius_m", o.geometry.radius_m);
+  } else if (shape == "mesh") {
+    o.geometry.type = sim::GeometryType::mesh;
+    std::string mesh;
+    r.require("mesh", mesh);
+    o.geometry.mesh_path = resolve_relative_to(scenario_file, mesh);
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(o.geometry.mesh_path, error)) {
+      r.fail("mesh", "'" + o.geometry.mesh_path.string() +
+                         "': no such file (expected an STL, OBJ or DAE mesh, relative to the "
+                         "scenario file)");
+    }
+    o.geometry.mesh_path = std::filesystem::absolute(o.geometry.mesh_path).lexically_normal();
+    r.read("scale", o.geometry.mesh_scale);
   } else {
-    r.fail("shape", "'" + shape + "': expected box, cylinder or sphere");
+    r.fail("shape", "'" + shape + "': expected box, cylinder, sphere or mesh");
   }
   r.read("mass_kg", o.mass_kg);
+  r.read("density_kg_m3", o.density_kg_m3);
   Eigen::Vector3d p = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
   r.require("position_m", p);
   r.read("rpy_rad", rpy);
@@ -82,8 +96,10 @@ runtime::TaskSpec read_task(YamlReader& r) {
 
 }  // namespace
 
-void read_manipulation(YamlReader& root, runtime::CoSimulationConfig& sim) {
-  for (YamlReader& entry : root.children("objects")) sim.objects.push_back(read_object(entry));
+void read_manipulation(YamlReader& root, const std::filesystem::path& scenario_file,
+                       runtime::CoSimulationConfig& sim) {
+  for (YamlReader& entry : root.children("objects"))
+    sim.objects.push_back(read_object(entry, scenario_file));
   for (YamlReader& entry : root.children("tasks")) sim.tasks.push_back(read_task(entry));
   YamlReader grasp = root.child("grasp");
   grasp.read("object", sim.grasp_object);

@@ -22,19 +22,13 @@ constexpr double kMinThrustFractionOfWeight = 0.05;
 // The default gains are slowed until the gain check passes with at least this margin 1 − ρ.
 constexpr double kFittedGainMargin = 0.02;
 
-std::filesystem::path resolve(const std::filesystem::path& scenario_file, const std::string& p) {
-  const std::filesystem::path path(p);
-  if (path.is_absolute() || scenario_file.empty()) return path;
-  return scenario_file.parent_path() / path;
-}
-
 void read_robot(YamlReader r, const std::filesystem::path& file, Scenario& s) {
   std::string urdf, vehicle;
   r.require("urdf", urdf);
-  s.sim.urdf_path = resolve(file, urdf);
+  s.sim.urdf_path = resolve_relative_to(file, urdf);
   if (r.has("vehicle")) {
     r.read("vehicle", vehicle);
-    s.sim.vehicle_path = resolve(file, vehicle);
+    s.sim.vehicle_path = resolve_relative_to(file, vehicle);
   } else {
     s.sim.vehicle_path = std::filesystem::path(s.sim.urdf_path).replace_extension(".yaml");
   }
@@ -308,7 +302,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   YamlReader trajectory = r.child("trajectory");
   if (!r.has("trajectory")) r.fail("trajectory", "is required but missing");
   s.trajectory = read_trajectory(trajectory, s.sim.initial_position_W_m, s.sim.initial_yaw_rad);
-  read_manipulation(r, s.sim);
+  read_manipulation(r, file, s.sim);
   read_metrics(r.child("metrics"), s);
   YamlReader log = r.child("log");
   log.read("csv", s.write_log);

@@ -6,6 +6,13 @@
 #include <sstream>
 
 namespace aerowrench::experiment {
+
+std::filesystem::path resolve_relative_to(const std::filesystem::path& yaml_file,
+                                          const std::string& path) {
+  const std::filesystem::path given(path);
+  if (given.is_absolute() || yaml_file.empty()) return given;
+  return yaml_file.parent_path() / given;
+}
 namespace {
 
 std::string location(const std::string& file, const YAML::Mark& mark) {

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <filesystem>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,11 @@ class ScenarioError : public std::runtime_error {
 std::size_t edit_distance(const std::string& a, const std::string& b);
 // The candidate nearest to `word`, or "" when none is close (distance > max(2, |word|/3)).
 std::string nearest_key(const std::string& word, const std::vector<std::string>& candidates);
+
+// A path given in a YAML file: absolute as it is, else relative to the file's folder (as it is
+// when `yaml_file` is empty).
+std::filesystem::path resolve_relative_to(const std::filesystem::path& yaml_file,
+                                          const std::string& path);
 
 class YamlReader {
  public:

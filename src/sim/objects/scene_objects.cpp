@@ -2,6 +2,7 @@
 
 #include <BulletCollision/BroadphaseCollision/btBroadphaseProxy.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
@@ -33,26 +34,6 @@ void require(bool ok, std::string_view prefix, const SceneObjectSpec& spec, std:
 bool finite_pose(const Eigen::Isometry3d& X) {
   return X.matrix().allFinite() &&
          (X.linear().transpose() * X.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-9;
-}
-
-// Principal moments of the solid shape about its centre [kg m²]; zero for meshes.
-Eigen::Vector3d solid_inertia(const Geometry& g, double m) {
-  switch (g.type) {
-    case GeometryType::box: {
-      const Eigen::Vector3d s = g.box_size_m.cwiseProduct(g.box_size_m);
-      return m / 12.0 * Eigen::Vector3d(s.y() + s.z(), s.x() + s.z(), s.x() + s.y());
-    }
-    case GeometryType::cylinder: {
-      const double r2 = g.radius_m * g.radius_m, h2 = g.length_m * g.length_m;
-      const double lateral = m / 12.0 * (3.0 * r2 + h2);
-      return {lateral, lateral, 0.5 * m * r2};
-    }
-    case GeometryType::sphere:
-      return Eigen::Vector3d::Constant(0.4 * m * g.radius_m * g.radius_m);
-    case GeometryType::mesh:
-      break;
-  }
-  return Eigen::Vector3d::Zero();
 }
 
 // Smallest half extent of the shape [m], for continuous collision detection.
@@ -107,6 +88,10 @@ void SceneObjectSpec::validate(std::string_view prefix) const {
   }
   require(mass_kg >= 0.0 && std::isfinite(mass_kg), prefix, *this, "mass_kg", mass_kg,
           "a finite value >= 0 [kg] (0: static fixture)");
+  require(density_kg_m3 >= 0.0 && std::isfinite(density_kg_m3), prefix, *this, "density_kg_m3",
+          density_kg_m3, "a finite value >= 0 [kg/m^3] (0: mass_kg gives the mass)");
+  require(!(mass_kg > 0.0 && density_kg_m3 > 0.0), prefix, *this, "density_kg_m3", density_kg_m3,
+          "0 when mass_kg is given (give the mass or the density, not both)");
   if (!finite_pose(X_WO)) {
     throw std::invalid_argument(field(prefix, *this, "pose") +
                                 ": not finite or not a rotation: expected a rigid transform");
@@ -147,21 +132,24 @@ int SceneObjects::add(const SceneObjectSpec& spec) {
     throw std::invalid_argument("object." + spec.name + ": the name is used twice");
   }
   const WorldSettings& settings = world_.settings();
-  const bool fixture = spec.mass_kg == 0.0;
+  const bool fixture = spec.mass_kg == 0.0 && spec.density_kg_m3 == 0.0;
   Object o;
   o.spec = spec;
-  o.shape = make_collision_shape(spec.geometry, fixture, settings.collision_margin_m);
-  btVector3 inertia(0, 0, 0);
+  o.geometry_shape = make_collision_shape(spec.geometry, fixture, settings.collision_margin_m);
+  o.shape = o.geometry_shape;
   if (!fixture) {
-    o.inertia_diag = solid_inertia(spec.geometry, spec.mass_kg);
-    if (spec.geometry.type == GeometryType::mesh) {
-      o.shape->calculateLocalInertia(spec.mass_kg, inertia);
-      o.inertia_diag = to_eigen(inertia);
-    }
-    inertia = to_bullet(o.inertia_diag);
+    o.mass = object_mass_properties(spec.geometry, spec.mass_kg, spec.density_kg_m3);
+    o.offset = spec.geometry.type == GeometryType::mesh;
   }
-  btRigidBody::btRigidBodyConstructionInfo info(spec.mass_kg, nullptr, o.shape.get(), inertia);
-  info.m_startWorldTransform = to_bullet(spec.X_WO);
+  if (o.offset) {
+    o.X_OC = o.mass.X_OC();
+    auto compound = std::make_shared<btCompoundShape>(false, 1);
+    compound->addChildShape(to_bullet(Eigen::Isometry3d(o.X_OC.inverse())), o.shape.get());
+    o.shape = std::move(compound);
+  }
+  const btVector3 inertia = to_bullet(o.mass.inertia_C_kgm2);
+  btRigidBody::btRigidBodyConstructionInfo info(o.mass.mass_kg, nullptr, o.shape.get(), inertia);
+  info.m_startWorldTransform = to_bullet(Eigen::Isometry3d(spec.X_WO * o.X_OC));
   info.m_linearDamping = 0.0;
   info.m_angularDamping = 0.0;
   info.m_friction = spec.friction >= 0.0 ? spec.friction : settings.contact_friction;
@@ -184,10 +172,12 @@ int SceneObjects::add(const SceneObjectSpec& spec) {
       o.body->setCollisionFlags(o.body->getCollisionFlags() |
                                 btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     }
-    o.body->setLinearVelocity(to_bullet(spec.v_WO_mps));
+    const Eigen::Vector3d p_OC_W = spec.X_WO.linear() * o.X_OC.translation();
+    o.body->setLinearVelocity(
+        to_bullet(Eigen::Vector3d(spec.v_WO_mps + spec.w_WO_radps.cross(p_OC_W))));
     o.body->setAngularVelocity(to_bullet(spec.w_WO_radps));
     if (spec.continuous_collision) {
-      const double r = smallest_half_extent(spec.geometry, *o.shape);
+      const double r = smallest_half_extent(spec.geometry, *o.geometry_shape);
       o.body->setCcdMotionThreshold(r);
       o.body->setCcdSweptSphereRadius(0.5 * r);
     }
@@ -227,7 +217,13 @@ SceneObjects::Object& SceneObjects::object(int i) {
 }
 
 Eigen::Isometry3d SceneObjects::pose_W(int i) const {
-  return to_eigen(object(i).body->getWorldTransform());
+  const Object& o = object(i);
+  const Eigen::Isometry3d X_WC = to_eigen(o.body->getWorldTransform());
+  return o.offset ? Eigen::Isometry3d(X_WC * o.X_OC.inverse()) : X_WC;
+}
+
+Eigen::Vector3d SceneObjects::center_of_mass_W(int i) const {
+  return to_eigen(object(i).body->getWorldTransform().getOrigin());
 }
 
 bool SceneObjects::is_asleep(int i) const {
@@ -235,14 +231,18 @@ bool SceneObjects::is_asleep(int i) const {
 }
 
 Eigen::Vector3d SceneObjects::linear_velocity_W(int i) const {
-  return to_eigen(object(i).body->getLinearVelocity());
+  const Object& o = object(i);
+  const Eigen::Vector3d v_WC = to_eigen(o.body->getLinearVelocity());
+  if (!o.offset) return v_WC;
+  const Eigen::Vector3d p_CO_W = pose_W(i).linear() * -o.X_OC.translation();
+  return v_WC + to_eigen(o.body->getAngularVelocity()).cross(p_CO_W);
 }
 
 Eigen::Vector3d SceneObjects::angular_velocity_W(int i) const {
   return to_eigen(object(i).body->getAngularVelocity());
 }
 
-Eigen::Matrix3d SceneObjects::inertia_O(int i) const { return object(i).inertia_diag.asDiagonal(); }
+Eigen::Matrix3d SceneObjects::inertia_O(int i) const { return object(i).mass.inertia_O_kgm2(); }
 
 void SceneObjects::set_pose_W(int i, const Eigen::Isometry3d& X_WO) {
   if (is_static(i)) {
@@ -252,7 +252,7 @@ void SceneObjects::set_pose_W(int i, const Eigen::Isometry3d& X_WO) {
     throw std::invalid_argument("object '" + spec(i).name + "': pose not a rigid transform");
   }
   btRigidBody& b = body(i);
-  b.setWorldTransform(to_bullet(X_WO));
+  b.setWorldTransform(to_bullet(Eigen::Isometry3d(X_WO * object(i).X_OC)));
   b.setInterpolationWorldTransform(b.getWorldTransform());
   b.activate();  // a sleeping object is neither integrated nor solved
 }
@@ -261,7 +261,8 @@ void SceneObjects::set_velocity_W(int i, const Eigen::Vector3d& v_WO, const Eige
   if (is_static(i)) {
     throw std::invalid_argument("object '" + spec(i).name + "' is a static fixture: cannot move");
   }
-  body(i).setLinearVelocity(to_bullet(v_WO));
+  const Eigen::Vector3d p_OC_W = pose_W(i).linear() * object(i).X_OC.translation();
+  body(i).setLinearVelocity(to_bullet(Eigen::Vector3d(v_WO + w_WO.cross(p_OC_W))));
   body(i).setAngularVelocity(to_bullet(w_WO));
   body(i).activate();
 }

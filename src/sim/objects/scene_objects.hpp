@@ -5,10 +5,12 @@
 // observable.
 //
 // Frames. An object's frame O is its geometry frame as in URDF: the centre of a box or sphere,
-// the centre of a cylinder along its z axis, the mesh's own frame. The centre of mass is at O
-// (uniform density; for meshes an assumption: O should be the mesh's centroid) and the inertia
-// is that of the solid shape: box m/12·(b²+c², ...), cylinder (m/12·(3r²+h²), ..., m r²/2),
-// sphere 2/5·m r²; for a mesh Bullet's estimate (the box of its bounding box).
+// the centre of a cylinder along its z axis, the mesh's own frame. Mass properties are those of
+// the solid of uniform density (sim/objects/object_mass_properties.hpp): for a box, cylinder or
+// sphere the centre of mass is at O and the principal axes are O's; a mesh's (the solid of its
+// convex hull) follow from the mesh, so its origin need not be its centroid. Bullet's body frame
+// is the principal frame C: for a mesh the hull sits in a btCompoundShape at X_CO, and poses and
+// velocities here are converted to O's.
 //
 // Why btRigidBody and not a 0-link btMultiBody: a free rigid body needs no generalized
 // coordinates; Bullet integrates a btRigidBody directly and its contacts with multibody links
@@ -39,6 +41,7 @@
 #include <vector>
 
 #include "sim/model/urdf_model.hpp"
+#include "sim/objects/object_mass_properties.hpp"
 #include "sim/world/world.hpp"
 
 class btRigidBody;
@@ -49,8 +52,10 @@ namespace aerowrench::sim {
 struct SceneObjectSpec {
   std::string name;   // unique in the scene, non-empty
   Geometry geometry;  // box, cylinder, sphere or mesh (URDF conventions: sim/model/urdf_model.hpp)
-  // > 0: a free object [kg]; 0: a static fixture (never moves; velocity ignored).
+  // > 0: a free object [kg]; 0 (and no density): a static fixture (never moves; velocity ignored).
   double mass_kg = 0.0;
+  // > 0 (with mass_kg 0): a free object of mass density · volume [kg/m³].
+  double density_kg_m3 = 0.0;
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // initial pose of O in W
   Eigen::Vector3d v_WO_mps = Eigen::Vector3d::Zero();      // initial velocity of O [m/s]
   Eigen::Vector3d w_WO_radps = Eigen::Vector3d::Zero();    // initial angular velocity [rad/s]
@@ -85,12 +90,15 @@ class SceneObjects {
   // Same, but throws std::invalid_argument listing the objects there are.
   int index(std::string_view name) const;
   const SceneObjectSpec& spec(int i) const { return object(i).spec; }
-  bool is_static(int i) const { return object(i).spec.mass_kg == 0.0; }
+  bool is_static(int i) const { return object(i).mass.mass_kg == 0.0; }
   // A free object at rest that Bullet has stopped solving (WorldSettings::sleep_speed_mps).
   bool is_asleep(int i) const;
-  double mass_kg(int i) const { return object(i).spec.mass_kg; }
+  double mass_kg(int i) const { return object(i).mass.mass_kg; }
+  // Volume, mass, centre of mass and principal inertia in O (all zero for a fixture).
+  const ObjectMassProperties& mass_properties(int i) const { return object(i).mass; }
 
   Eigen::Isometry3d pose_W(int i) const;            // X_WO
+  Eigen::Vector3d center_of_mass_W(int i) const;    // C in W [m]
   Eigen::Vector3d linear_velocity_W(int i) const;   // of O [m/s]
   Eigen::Vector3d angular_velocity_W(int i) const;  // [rad/s]
   Eigen::Matrix3d inertia_O(int i) const;           // about O, in O [kg m²]
@@ -98,7 +106,7 @@ class SceneObjects {
   void set_pose_W(int i, const Eigen::Isometry3d& X_WO);  // teleport
   void set_velocity_W(int i, const Eigen::Vector3d& v_WO, const Eigen::Vector3d& w_WO);
 
-  // Bullet access (contact queries, attachment constraints).
+  // Bullet access (contact queries, attachment constraints): its frame is C (see Frames).
   btRigidBody& body(int i) { return *object(i).body; }
   const btRigidBody& body(int i) const { return *object(i).body; }
   // The object whose body is `collision_object`, or -1.
@@ -107,9 +115,12 @@ class SceneObjects {
  private:
   struct Object {
     SceneObjectSpec spec;
-    std::shared_ptr<btCollisionShape> shape;
+    ObjectMassProperties mass;  // zero mass for a fixture
+    bool offset = false;        // C is not O: shape is a compound
+    Eigen::Isometry3d X_OC = Eigen::Isometry3d::Identity();
+    std::shared_ptr<btCollisionShape> geometry_shape;  // in O
+    std::shared_ptr<btCollisionShape> shape;           // in C: geometry_shape or a compound
     std::unique_ptr<btRigidBody> body;
-    Eigen::Vector3d inertia_diag = Eigen::Vector3d::Zero();
   };
   const Object& object(int i) const;
   Object& object(int i);

@@ -6,11 +6,15 @@
 
 #include "sim/objects/scene_objects.hpp"
 
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <stdexcept>
+
+#include "support/temp_files.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -141,6 +145,75 @@ TEST(SceneObjects, SolidInertiasByHand) {
   EXPECT_NEAR(objects.angular_velocity_W(i).x(), 2.0, 1e-12);
 }
 
+// A bar 10 × 2 × 2 cm as an OBJ mesh whose origin is at one end (x from 0 to 0.1 m, z from 0 to
+// 0.02 m): its centre of mass is 5 cm from O along x.
+SceneObjectSpec end_origin_bar(const std::string& name, const Eigen::Vector3d& p_WO) {
+  const auto path = test_support::fresh_dir("SceneObjects", name) / "bar.obj";
+  std::ofstream obj(path);
+  for (int i = 0; i < 8; ++i) {
+    obj << "v " << ((i & 1) ? 0.1 : 0.0) << " " << ((i & 2) ? 0.01 : -0.01) << " "
+        << ((i & 4) ? 0.02 : 0.0) << "\n";
+  }
+  obj << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  obj.close();
+  SceneObjectSpec spec;
+  spec.name = name;
+  spec.geometry.type = GeometryType::mesh;
+  spec.geometry.mesh_path = path;
+  spec.density_kg_m3 = 700.0;  // wood
+  spec.X_WO.translation() = p_WO;
+  return spec;
+}
+
+// The bar lies across a table's edge (x = 0) with O on the table: with its centre of mass 1 cm
+// beyond the edge it tips off, 1 cm before it it stays (with C taken at O both would stay).
+TEST(SceneObjects, MeshObjectBalancesOnItsCentreOfMassNotItsOrigin) {
+  World world;
+  SceneObjects objects(world);
+  objects.add(table_spec("table", Eigen::Vector3d(0.4, 0.4, 0.5), Eigen::Vector3d(-0.2, 0, 0.5)));
+  const double margin = world.settings().collision_margin_m;
+  const int over = objects.add(end_origin_bar("over", Eigen::Vector3d(-0.04, 0.0, 0.5 + margin)));
+  const int on = objects.add(end_origin_bar("on", Eigen::Vector3d(-0.06, 0.1, 0.5 + margin)));
+  EXPECT_NEAR(objects.mass_kg(on), 700.0 * 0.1 * 0.02 * 0.02, 1e-6 * 0.028);
+  EXPECT_LT((objects.center_of_mass_W(on) - Eigen::Vector3d(-0.01, 0.1, 0.51 + margin)).norm(),
+            1e-7);
+  EXPECT_LT((objects.mass_properties(on).p_OC_m - Eigen::Vector3d(0.05, 0, 0.01)).norm(), 1e-7);
+  for (int k = 0; k < 1000; ++k) world.step(kDt);
+  EXPECT_LT(objects.pose_W(over).translation().z(), 0.45) << "did not tip off the edge";
+  EXPECT_NEAR(objects.pose_W(on).translation().z(), 0.5, 2 * margin);
+  EXPECT_LT((objects.pose_W(on).translation().head<2>() - Eigen::Vector2d(-0.06, 0.1)).norm(),
+            1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(objects.pose_W(on).linear()).angle(), 1e-2);
+}
+
+// Poses and velocities are O's although Bullet's body frame is C: set and read back, and C's
+// velocity is O's plus ω × (C − O).
+TEST(SceneObjects, MeshObjectPoseAndVelocityAreItsOrigins) {
+  World world;
+  SceneObjects objects(world);
+  const int i = objects.add(end_origin_bar("bar", Eigen::Vector3d(0, 0, 2)));
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.linear() = Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  X_WO.translation() = Eigen::Vector3d(0.3, -0.2, 1.5);
+  objects.set_pose_W(i, X_WO);
+  EXPECT_LT((objects.pose_W(i).matrix() - X_WO.matrix()).norm(), 1e-6);
+  const Eigen::Vector3d v_O(0.4, 0.1, -0.2), w(1.0, -2.0, 0.5);
+  objects.set_velocity_W(i, v_O, w);
+  EXPECT_LT((objects.linear_velocity_W(i) - v_O).norm(), 1e-6);
+  const Eigen::Vector3d p_OC_W = objects.center_of_mass_W(i) - objects.pose_W(i).translation();
+  EXPECT_NEAR(p_OC_W.norm(), std::sqrt(0.05 * 0.05 + 0.01 * 0.01), 1e-6);
+  const btVector3& v_C = objects.body(i).getLinearVelocity();
+  EXPECT_LT((Eigen::Vector3d(v_C.x(), v_C.y(), v_C.z()) - (v_O + w.cross(p_OC_W))).norm(), 1e-6);
+  // Free flight: C falls as the semi-implicit Euler recursion gives, g dt² n(n+1)/2 after n
+  // steps, whatever the spin.
+  const Eigen::Vector3d c0 = objects.center_of_mass_W(i);
+  const int n = 100;
+  for (int k = 0; k < n; ++k) world.step(kDt);
+  const Eigen::Vector3d fall(0, 0, 0.5 * kG * kDt * kDt * n * (n + 1));
+  EXPECT_LT((objects.center_of_mass_W(i) - (c0 + (v_O + w.cross(p_OC_W)) * n * kDt - fall)).norm(),
+            1e-6);
+}
+
 TEST(SceneObjects, RejectsBadSpecs) {
   World world;
   SceneObjects objects(world);
@@ -165,6 +238,15 @@ TEST(SceneObjects, RejectsBadSpecs) {
       objects.add(table_spec("t", Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(3, 0, 1)));
   EXPECT_THROW(objects.set_pose_W(table, Eigen::Isometry3d::Identity()), std::invalid_argument);
   EXPECT_THROW(objects.index("nothing"), std::invalid_argument);
+  bad = box("both", 0.04, 0.2, Eigen::Vector3d(0, 0, 3));
+  bad.density_kg_m3 = 800.0;
+  try {
+    objects.add(bad);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("object.both.density_kg_m3 = 800"), std::string::npos)
+        << e.what();
+  }
   EXPECT_EQ(objects.index("t"), table);
 }
 
