@@ -48,6 +48,9 @@ sim::SceneObjectSpec read_object(YamlReader& r, const std::filesystem::path& sce
                      Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
                         .toRotationMatrix();
   r.read("friction", o.friction);
+  r.read("rolling_friction_m", o.rolling_friction);
+  r.read("spinning_friction_m", o.spinning_friction);
+  r.read("restitution", o.restitution);
   r.finish();
   r.located([&] { o.validate("object"); });
   return o;

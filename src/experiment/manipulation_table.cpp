@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/objects/object_mass_properties.hpp"
+
 namespace aerowrench::experiment {
 namespace {
 
@@ -93,7 +95,10 @@ ManipulationTargets manipulation_targets(const Scenario& scenario) {
   }
   for (const sim::SceneObjectSpec& o : sim.objects) {
     if (o.name != sim.grasp_object) continue;
-    t.object_weight_N = o.mass_kg * g;
+    if (o.is_free()) {
+      t.object_weight_N =
+          sim::object_mass_properties(o.geometry, o.mass_kg, o.density_kg_m3).mass_kg * g;
+    }
     if (first_goal && last_carry) {
       t.place_goal_W_m = o.X_WO.translation() + (*last_carry - *first_goal);
     }

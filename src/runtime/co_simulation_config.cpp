@@ -59,9 +59,10 @@ void CoSimulationConfig::validate() const {
     const auto it =
         std::find_if(objects.begin(), objects.end(),
                      [&](const sim::SceneObjectSpec& o) { return o.name == grasp_object; });
-    if (it == objects.end() || it->mass_kg <= 0) {
-      throw std::invalid_argument("grasp.object = '" + grasp_object +
-                                  "': expected the name of a free object (mass_kg > 0) of objects");
+    if (it == objects.end() || !it->is_free()) {
+      throw std::invalid_argument(
+          "grasp.object = '" + grasp_object +
+          "': expected the name of a free object (mass_kg or density_kg_m3 > 0) of objects");
     }
   }
 }

@@ -132,7 +132,7 @@ int SceneObjects::add(const SceneObjectSpec& spec) {
     throw std::invalid_argument("object." + spec.name + ": the name is used twice");
   }
   const WorldSettings& settings = world_.settings();
-  const bool fixture = spec.mass_kg == 0.0 && spec.density_kg_m3 == 0.0;
+  const bool fixture = !spec.is_free();
   Object o;
   o.spec = spec;
   o.geometry_shape = make_collision_shape(spec.geometry, fixture, settings.collision_margin_m);

@@ -65,6 +65,8 @@ struct SceneObjectSpec {
   double restitution = -1.0;       // in [0, 1]; < 0: contact_restitution
   bool continuous_collision = false;
 
+  bool is_free() const { return mass_kg > 0.0 || density_kg_m3 > 0.0; }
+
   // Throws std::invalid_argument naming `prefix`.name.field, its value and the allowed range.
   void validate(std::string_view prefix = "object") const;
 };
