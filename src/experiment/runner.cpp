@@ -193,10 +193,11 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
     nlohmann::json faults = nlohmann::json::array();
     for (const runtime::FaultRecord& f : outcome.status.faults) {
       faults.push_back(
-          {{"kind", std::string(runtime::to_string(f.spec.kind))},
-           {"target", f.spec.target()},
-           {"start_s", f.spec.start_s},
-           {"end_s", std::isfinite(f.spec.end_s) ? nlohmann::json(f.spec.end_s) : nlohmann::json()},
+          {{"kind", std::string(f.fault->kind())},
+           {"target", f.fault->target()},
+           {"start_s", f.fault->start_s},
+           {"end_s",
+            std::isfinite(f.fault->end_s) ? nlohmann::json(f.fault->end_s) : nlohmann::json()},
            {"detected", f.detected},
            {"detected_at_s", f.detected ? nlohmann::json(f.detected_at_s) : nlohmann::json()},
            {"detector", f.detector}});

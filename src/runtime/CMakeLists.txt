@@ -1,5 +1,7 @@
-# Co-simulation: sensors, zero-order hold, lockstep controller thread, logging.
-file(GLOB AEROWRENCH_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Co-simulation: sensors, zero-order hold, lockstep controller thread, logging; faults/: one file
+# pair per fault type (faults/fault.hpp).
+file(GLOB AEROWRENCH_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/faults/*.cpp)
 if(AEROWRENCH_RUNTIME_SOURCES)
   add_library(aerowrench_runtime STATIC ${AEROWRENCH_RUNTIME_SOURCES})
   aerowrench_layer_includes(aerowrench_runtime runtime PUBLIC)  # + control, sim (linked)

@@ -65,15 +65,14 @@ struct CoSimulation::Impl {
   // 3. The physics steps of the period starting at t_k (truth: the state at t_k), the rotors
   // commanded rotor_command. Adds every step's state to the ground truth.
   void physics_period(double t_k, const BodyStateWorld& truth, const BodyStatePaper& truth_paper,
-                      const Eigen::VectorXd& rotor_command, const ActuatorFaults& faults,
+                      const Eigen::VectorXd& rotor_command, const FaultEffects& faults,
                       GroundTruthWrench& ground_truth, ControllerChannel& channel);
 };
 
 void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
                                         const BodyStatePaper& truth_paper,
                                         const Eigen::VectorXd& rotor_command,
-                                        const ActuatorFaults& faults,
-                                        GroundTruthWrench& ground_truth,
+                                        const FaultEffects& faults, GroundTruthWrench& ground_truth,
                                         ControllerChannel& channel) {
   const double dt = config.physics_dt_s;
   const int steps = static_cast<int>(std::lround(config.controller.period_s / dt));
@@ -85,7 +84,7 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
     if (config.controller.delay_periods == 0 && i == steps - kPrepareStepsAhead) channel.prepare();
     const BodyStateWorld state = i == 0 ? truth : base_state(robot);
     ground_truth.add_step(i == 0 ? truth_paper : runtime::to_paper(state), dt);
-    if (faults.has_rotor_faults()) faults.apply_rotor_faults(t_k + i * dt, rotors);
+    if (faults.acts_on_rotors()) faults.apply_to_rotors(t_k + i * dt, rotors);
     rotors.step(rotor_command, dt);
     rotors.apply(robot);
     if (sim::ServoSet* servos = plant->servos()) servos->apply(robot, dt);
@@ -185,8 +184,7 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
                             s.hook);
 
   GroundTruthWrench ground_truth(nominal);
-  SensorFaults sensor_faults(cfg.faults, cfg.fault_sensors, cfg.fault_seed);
-  ActuatorFaults actuator_faults(cfg.faults, plant.servo_joints());
+  FaultEffects faults(cfg.faults, cfg.fault_sensors, cfg.fault_seed, plant.servo_joints());
   std::vector<Eigen::Vector2d> rotor_hubs_B_m;
   for (const control::RotorGeometry& r : cfg.controller.rotors) {
     rotor_hubs_B_m.push_back(r.position_B_m.head<2>());
@@ -216,12 +214,10 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
     const BodyStatePaper truth_paper = runtime::to_paper(truth);
     if (k > 0) truth_last_period = ground_truth.end_period(truth_paper);
     sim::ServoSet* servos = plant.servos();
-    if (servos && actuator_faults.has_servo_stalls()) {
-      actuator_faults.restore_commanded_targets(*servos);
-    }
+    if (servos && faults.acts_on_servos()) faults.restore_commanded_targets(*servos);
     if (tasks) tasks->step(t_k);
     if (servos) {
-      const ServoObservation seen = actuator_faults.stall_servos(t_k, *servos, robot);
+      const ServoObservation seen = faults.apply_to_servos(t_k, *servos, robot);
       detector.observe_servos(t_k, seen.commanded, seen.q, seen.qd);
     }
     const ReferenceWorld ref = tasks ? tasks->reference(t_k) : reference(t_k);
@@ -238,7 +234,7 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
     // 1. Sample and hand over to the controller thread.
     SampleFreshness freshness;
     const BodyStateWorld measured =
-        sensor_faults.apply(t_k, s.sensor ? s.sensor->measure(t_k, truth) : truth, freshness);
+        faults.apply_to_sample(t_k, s.sensor ? s.sensor->measure(t_k, truth) : truth, freshness);
     detector.observe_sample(t_k, measured, freshness);
     ControlRequest request;
     request.period_index = k;
@@ -264,8 +260,7 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
     ground_truth.begin_period(truth_paper, acting_thrust, acting_torque);
 
     // 3. Physics over the period.
-    s.physics_period(t_k, truth, truth_paper, rotor_command, actuator_faults, ground_truth,
-                     channel);
+    s.physics_period(t_k, truth, truth_paper, rotor_command, faults, ground_truth, channel);
     ++status.periods;
   }
   // Rows whose estimate is still in the pipeline get it now.

@@ -24,10 +24,11 @@
 // before the reference is taken. A failed or timed-out task does not stop the run: the records
 // go to RunStatus::tasks and tasks_ok says whether every task succeeded.
 //
-// Faults. config.faults are injected as runtime/fault_injection.hpp describes: the sensor faults
-// on the sample after the sensors, rotor thrust loss on the rotors every physics step, a servo
-// stall on the servo targets after the tasks; the detectors of runtime/fault_detection.hpp watch
-// the samples, the estimates and the servos. RunStatus::faults says what was detected and when.
+// Faults. config.faults (one file pair per type under runtime/faults/) are injected through the
+// hooks of runtime/faults/fault.hpp, which runtime/fault_injection.hpp calls: on the sample
+// after the sensors, on the rotors every physics step, on the servo targets after the tasks; the
+// detectors of runtime/fault_detection.hpp watch the samples, the estimates and the servos.
+// RunStatus::faults says what was detected and when.
 
 #include <functional>
 #include <limits>

@@ -52,8 +52,11 @@ void CoSimulationConfig::validate() const {
   for (std::size_t i = 0; i < objects.size(); ++i) {
     objects[i].validate("objects[" + std::to_string(i) + "]");
   }
-  for (std::size_t i = 0; i < faults.size(); ++i)
-    faults[i].validate("faults[" + std::to_string(i) + "]");
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    const std::string prefix = "faults[" + std::to_string(i) + "]";
+    if (!faults[i]) throw std::invalid_argument(prefix + ": no fault (a null pointer)");
+    faults[i]->validate(prefix);
+  }
   fault_detection.validate();
   if (!grasp_object.empty()) {
     const auto it =

@@ -8,7 +8,7 @@
 
 #include "runtime/controller_stack.hpp"
 #include "runtime/fault_detection.hpp"
-#include "runtime/fault_injection.hpp"
+#include "runtime/faults/fault.hpp"
 #include "runtime/lockstep_worker.hpp"
 #include "runtime/task_sequence.hpp"
 #include "sim/objects/scene_objects.hpp"
@@ -70,8 +70,9 @@ struct CoSimulationConfig {
   double vehicle_accel_mps2 = 1.0;  // its acceleration limit [m/s²], > 0
   double vehicle_yaw_rate_radps = 0.5;  // its yaw rate limit [rad/s], > 0
 
-  // Faults (runtime/fault_injection.hpp) and their detectors (runtime/fault_detection.hpp).
-  std::vector<FaultSpec> faults;
+  // Faults (runtime/faults/, applied by runtime/fault_injection.hpp) and their detectors
+  // (runtime/fault_detection.hpp).
+  FaultList faults;
   FaultDetectionParams fault_detection;
   SensorSuiteParams fault_sensors;  // the run's sensors: σ of a noise burst, detector thresholds
   std::uint64_t fault_seed = 1;     // the run's seed (a noise burst's random stream)

@@ -77,7 +77,7 @@ FaultDetector::FaultDetector(const FaultDetectionParams& params, double period_s
   params_.validate();
 }
 
-void FaultDetector::fire(FaultKind kind, std::string target, double t_s, std::string message) {
+void FaultDetector::fire(DetectorKind kind, std::string target, double t_s, std::string message) {
   events_.push_back({kind, std::move(target), t_s, std::move(message)});
 }
 
@@ -88,14 +88,14 @@ void FaultDetector::track(SensorTrack& s, FaultSensor sensor, double t_s, bool f
   if (fresh) s.dropout_fired = false;
   if (s.stale_periods > params_.dropout_periods && !s.dropout_fired) {
     s.dropout_fired = true;
-    fire(FaultKind::sensor_dropout, name, t_s,
+    fire(DetectorKind::sensor_dropout, name, t_s,
          "no " + name + " message for " + std::to_string(s.stale_periods) + " periods");
   }
   s.identical_periods = fresh && identical ? s.identical_periods + 1 : 0;
   if (s.identical_periods == 0) s.freeze_fired = false;
   if (s.identical_periods >= params_.freeze_periods && !s.freeze_fired) {
     s.freeze_fired = true;
-    fire(FaultKind::sensor_freeze, name, t_s,
+    fire(DetectorKind::sensor_freeze, name, t_s,
          std::to_string(s.identical_periods) + " " + name + " messages bit-identical");
   }
   if (hit) s.hit_periods.push_back(period_);
@@ -106,7 +106,7 @@ void FaultDetector::track(SensorTrack& s, FaultSensor sensor, double t_s, bool f
   if (s.hit_periods.empty()) s.noise_fired = false;
   if (static_cast<int>(s.hit_periods.size()) >= params_.noise_hits && !s.noise_fired) {
     s.noise_fired = true;
-    fire(FaultKind::noise_burst, name, t_s,
+    fire(DetectorKind::noise_burst, name, t_s,
          std::to_string(s.hit_periods.size()) + " " + name + " innovations beyond " +
              num(params_.noise_sigma_factor) + " sigma within " +
              std::to_string(params_.noise_window_periods) + " periods");
@@ -184,7 +184,7 @@ void FaultDetector::observe_estimate(double t_s, const control::Vec6& wrench_est
   }
   if (best >= 0 && rotor_count_ >= params_.rotor_periods && !rotor_fired_) {
     rotor_fired_ = true;
-    fire(FaultKind::rotor_thrust_loss, "rotor " + std::to_string(best + 1), t_s,
+    fire(DetectorKind::rotor_thrust_loss, "rotor " + std::to_string(best + 1), t_s,
          "estimated moment: rotor " + std::to_string(best + 1) + " lost " + num(best_lost) +
              " N of thrust for " + std::to_string(rotor_count_) + " periods");
   }
@@ -201,42 +201,44 @@ void FaultDetector::observe_servos(double t_s, const Eigen::VectorXd& commanded,
     if (!stuck) servo_fired_[i] = false;
     if (servo_counts_[i] >= params_.servo_periods && !servo_fired_[i]) {
       servo_fired_[i] = true;
-      fire(FaultKind::servo_stall, servo_joints_[i], t_s,
+      fire(DetectorKind::servo_stall, servo_joints_[i], t_s,
            "tracking error " + num(error) + " with |velocity| < " + num(params_.servo_still_radps) +
                " for " + std::to_string(servo_counts_[i]) + " periods");
     }
   }
 }
 
-std::string detector_description(FaultKind kind, const FaultDetectionParams& p) {
+std::string detector_description(DetectorKind kind, const FaultDetectionParams& p) {
   switch (kind) {
-    case FaultKind::rotor_thrust_loss:
+    case DetectorKind::rotor_thrust_loss:
       return "estimated moment jump read as lost rotor thrust > " + num(p.rotor_lost_thrust_N) +
              " N for " + std::to_string(p.rotor_periods) + " periods";
-    case FaultKind::sensor_dropout:
+    case DetectorKind::sensor_dropout:
       return "no new message for more than " + std::to_string(p.dropout_periods) + " periods";
-    case FaultKind::sensor_freeze:
+    case DetectorKind::sensor_freeze:
       return std::to_string(p.freeze_periods) + " consecutive bit-identical messages";
-    case FaultKind::noise_burst:
+    case DetectorKind::noise_burst:
       return std::to_string(p.noise_hits) + " innovations beyond " + num(p.noise_sigma_factor) +
              " sigma within " + std::to_string(p.noise_window_periods) + " periods";
-    case FaultKind::servo_stall:
+    case DetectorKind::servo_stall:
       return "tracking error > " + num(p.servo_error_rad) + " with |velocity| < " +
              num(p.servo_still_radps) + " for " + std::to_string(p.servo_periods) + " periods";
   }
   return "";
 }
 
-std::vector<FaultRecord> match_faults(const std::vector<FaultSpec>& faults,
+std::vector<FaultRecord> match_faults(const FaultList& faults,
                                       const std::vector<FaultEvent>& events,
                                       const FaultDetectionParams& params) {
   std::vector<FaultRecord> out;
-  for (const FaultSpec& f : faults) {
+  for (const std::shared_ptr<const Fault>& f : faults) {
     FaultRecord r;
-    r.spec = f;
-    r.detector = detector_description(f.kind, params);
+    r.fault = f;
+    const std::optional<DetectorKind> detector = f->detector();
+    r.detector = detector ? detector_description(*detector, params) : "no detector";
+    const std::string target = f->target();
     for (const FaultEvent& e : events) {
-      if (e.kind == f.kind && e.target == f.target() && e.t_s >= f.start_s - 1e-9) {
+      if (detector && e.kind == *detector && e.target == target && e.t_s >= f->start_s - 1e-9) {
         r.detected = true;
         r.detected_at_s = e.t_s;
         r.detector = e.message;

@@ -3,7 +3,7 @@
 // the wrench estimate, the servo encoders and commanded targets), never from the injected
 // faults. Each detector fires once per episode (it re-arms when its condition clears) and
 // records a FaultEvent; match_faults() pairs each injected fault with the first event of its
-// kind and target at or after its start.
+// detector (Fault::detector()) and target at or after its start.
 //
 //  - dropout: no new message of a sensor for more than dropout_periods control periods.
 //  - freeze: freeze_periods consecutive messages of a sensor bit-identical to the one before
@@ -32,13 +32,16 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "control/types.hpp"
-#include "runtime/fault_injection.hpp"
+#include "runtime/faults/fault.hpp"
+#include "runtime/faults/sensor_fault.hpp"
+#include "runtime/sensor_suite.hpp"
 
 namespace aerowrench::runtime {
 
@@ -60,14 +63,14 @@ struct FaultDetectionParams {
 };
 
 struct FaultEvent {
-  FaultKind kind = FaultKind::sensor_dropout;
-  std::string target;  // as FaultSpec::target()
+  DetectorKind kind = DetectorKind::sensor_dropout;
+  std::string target;  // as Fault::target()
   double t_s = 0.0;    // when the detector fired [s]
   std::string message;
 };
 
 struct FaultRecord {
-  FaultSpec spec;
+  std::shared_ptr<const Fault> fault;
   bool detected = false;
   double detected_at_s = std::numeric_limits<double>::quiet_NaN();
   std::string detector;  // the detector and, when detected, what it saw
@@ -98,7 +101,7 @@ class FaultDetector {
     std::vector<int> hit_periods;  // period indices of innovations beyond the threshold
     bool dropout_fired = false, freeze_fired = false, noise_fired = false;
   };
-  void fire(FaultKind kind, std::string target, double t_s, std::string message);
+  void fire(DetectorKind kind, std::string target, double t_s, std::string message);
   void track(SensorTrack& s, FaultSensor sensor, double t_s, bool fresh, bool identical, bool hit);
 
   FaultDetectionParams params_;
@@ -117,10 +120,10 @@ class FaultDetector {
   std::vector<bool> servo_fired_;
 };
 
-// The detector used for each kind, in words (summary.json "detector" when not detected).
-std::string detector_description(FaultKind kind, const FaultDetectionParams& params);
-// Each fault with the first event of its kind and target at t >= start_s − 1 ns.
-std::vector<FaultRecord> match_faults(const std::vector<FaultSpec>& faults,
+// The detector, in words (summary.json "detector" when not detected).
+std::string detector_description(DetectorKind kind, const FaultDetectionParams& params);
+// Each fault with the first event of its detector and target at t >= start_s − 1 ns.
+std::vector<FaultRecord> match_faults(const FaultList& faults,
                                       const std::vector<FaultEvent>& events,
                                       const FaultDetectionParams& params);
 

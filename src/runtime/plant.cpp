@@ -18,23 +18,12 @@ std::string joined(const std::vector<std::string>& names) {
   return out.empty() ? "none" : out;
 }
 
-// Rotor numbers within the vehicle's rotors, stalled joints among its servos.
+// Each fault's targets (rotor numbers, stalled joints) on the vehicle.
 void check_fault_targets(const CoSimulationConfig& config, int rotor_count,
                          const std::vector<std::string>& servo_joints) {
+  const FaultVehicle vehicle{rotor_count, servo_joints, config.vehicle_path};
   for (std::size_t i = 0; i < config.faults.size(); ++i) {
-    const FaultSpec& f = config.faults[i];
-    const std::string prefix = "faults[" + std::to_string(i) + "]";
-    if (f.kind == FaultKind::rotor_thrust_loss && f.rotor > rotor_count) {
-      throw std::invalid_argument(prefix + ".rotor = " + std::to_string(f.rotor) +
-                                  ": expected 1.." + std::to_string(rotor_count) +
-                                  " (the rotors of " + config.vehicle_path.string() + ")");
-    }
-    if (f.kind == FaultKind::servo_stall &&
-        std::find(servo_joints.begin(), servo_joints.end(), f.joint) == servo_joints.end()) {
-      throw std::invalid_argument(prefix + ".joint = '" + f.joint + "': not a servo joint of " +
-                                  config.vehicle_path.string() +
-                                  " (servos: " + joined(servo_joints) + ")");
-    }
+    config.faults[i]->check_vehicle(vehicle, "faults[" + std::to_string(i) + "]");
   }
 }
 

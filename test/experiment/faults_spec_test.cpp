@@ -9,12 +9,22 @@
 
 #include "experiment/runner.hpp"
 #include "experiment/scenario.hpp"
+#include "runtime/faults/noise_burst.hpp"
+#include "runtime/faults/rotor_thrust_loss.hpp"
+#include "runtime/faults/sensor_dropout.hpp"
+#include "runtime/faults/sensor_freeze.hpp"
+#include "runtime/faults/servo_stall.hpp"
 
 namespace aerowrench::experiment {
 namespace {
 
-using runtime::FaultKind;
 using runtime::FaultSensor;
+
+// The fault as its type (throws std::bad_cast when it is another).
+template <class Fault>
+const Fault& as(const std::shared_ptr<const runtime::Fault>& f) {
+  return dynamic_cast<const Fault&>(*f);
+}
 
 const std::filesystem::path kSource(AEROWRENCH_SOURCE_DIR);
 const std::filesystem::path kFile = kSource / "experiments" / "faults" / "test.yaml";
@@ -50,21 +60,21 @@ fault_detection:
 )");
   const auto& f = s.sim.faults;
   ASSERT_EQ(f.size(), 6u);
-  EXPECT_EQ(f[0].kind, FaultKind::rotor_thrust_loss);
-  EXPECT_EQ(f[0].rotor, 3);
-  EXPECT_DOUBLE_EQ(f[0].remaining_fraction, 0.25);
-  EXPECT_TRUE(std::isinf(f[0].end_s));
-  EXPECT_DOUBLE_EQ(f[1].end_s, 2.5);
-  EXPECT_EQ(f[2].kind, FaultKind::sensor_dropout);
-  EXPECT_EQ(f[2].sensor, FaultSensor::imu);
-  EXPECT_DOUBLE_EQ(f[2].end_s, 1.5);
-  EXPECT_EQ(f[3].kind, FaultKind::sensor_freeze);
-  EXPECT_EQ(f[3].sensor, FaultSensor::motion_capture);
-  EXPECT_EQ(f[4].kind, FaultKind::noise_burst);
-  EXPECT_DOUBLE_EQ(f[4].noise_scale, 4.0);
-  EXPECT_EQ(f[5].kind, FaultKind::servo_stall);
-  EXPECT_EQ(f[5].joint, "arm_joint_3");
-  EXPECT_DOUBLE_EQ(f[5].end_s, 2.5);
+  EXPECT_EQ(f[0]->kind(), "rotor_thrust_loss");
+  EXPECT_EQ(as<runtime::RotorThrustLoss>(f[0]).rotor, 3);
+  EXPECT_DOUBLE_EQ(as<runtime::RotorThrustLoss>(f[0]).remaining_fraction, 0.25);
+  EXPECT_TRUE(std::isinf(f[0]->end_s));
+  EXPECT_DOUBLE_EQ(f[1]->end_s, 2.5);
+  EXPECT_EQ(f[2]->kind(), "sensor_dropout");
+  EXPECT_EQ(as<runtime::SensorDropout>(f[2]).sensor, FaultSensor::imu);
+  EXPECT_DOUBLE_EQ(f[2]->end_s, 1.5);
+  EXPECT_EQ(f[3]->kind(), "sensor_freeze");
+  EXPECT_EQ(as<runtime::SensorFreeze>(f[3]).sensor, FaultSensor::motion_capture);
+  EXPECT_EQ(f[4]->kind(), "noise_burst");
+  EXPECT_DOUBLE_EQ(as<runtime::NoiseBurst>(f[4]).noise_scale, 4.0);
+  EXPECT_EQ(f[5]->kind(), "servo_stall");
+  EXPECT_EQ(as<runtime::ServoStall>(f[5]).joint, "arm_joint_3");
+  EXPECT_DOUBLE_EQ(f[5]->end_s, 2.5);
   EXPECT_EQ(s.sim.fault_detection.dropout_periods, 4);
   EXPECT_DOUBLE_EQ(s.sim.fault_detection.rotor_lost_thrust_N, 0.8);
   EXPECT_EQ(s.sim.fault_detection.freeze_periods, runtime::FaultDetectionParams{}.freeze_periods);

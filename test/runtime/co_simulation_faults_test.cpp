@@ -1,5 +1,5 @@
-// Faults injected into the Bullet co-simulation (runtime/fault_injection.hpp) and what the
-// runtime's detectors report (runtime/fault_detection.hpp).
+// Faults injected into the Bullet co-simulation (runtime/faults/, runtime/fault_injection.hpp) and
+// what the runtime's detectors report (runtime/fault_detection.hpp).
 
 #include <gtest/gtest.h>
 
@@ -7,6 +7,11 @@
 #include <cstring>
 
 #include "runtime/co_simulation.hpp"
+#include "runtime/faults/noise_burst.hpp"
+#include "runtime/faults/rotor_thrust_loss.hpp"
+#include "runtime/faults/sensor_dropout.hpp"
+#include "runtime/faults/sensor_freeze.hpp"
+#include "runtime/faults/servo_stall.hpp"
 #include "runtime/sensor_suite.hpp"
 #include "sim/aero/disturbance_profiles.hpp"
 #include "sim/model/vehicle_config.hpp"
@@ -39,27 +44,34 @@ std::vector<LogRow> fly(CoSimulation& co_simulation, double duration_s, RunStatu
   return rows;
 }
 
-FaultSpec rotor_loss(int rotor, double remaining, double start_s) {
-  FaultSpec f;
-  f.kind = FaultKind::rotor_thrust_loss;
-  f.rotor = rotor;
-  f.remaining_fraction = remaining;
-  f.start_s = start_s;
+std::shared_ptr<RotorThrustLoss> rotor_loss(int rotor, double remaining, double start_s) {
+  auto f = std::make_shared<RotorThrustLoss>();
+  f->rotor = rotor;
+  f->remaining_fraction = remaining;
+  f->start_s = start_s;
   return f;
 }
 
-FaultSpec sensor_fault(FaultKind kind, FaultSensor sensor, double start_s, double duration_s) {
-  FaultSpec f;
-  f.kind = kind;
-  f.sensor = sensor;
-  f.start_s = start_s;
-  f.end_s = start_s + duration_s;
+template <class Fault>
+std::shared_ptr<Fault> sensor_fault(FaultSensor sensor, double start_s, double duration_s) {
+  auto f = std::make_shared<Fault>();
+  f->sensor = sensor;
+  f->start_s = start_s;
+  f->end_s = start_s + duration_s;
+  return f;
+}
+
+std::shared_ptr<ServoStall> stall(std::string joint, double start_s, double end_s) {
+  auto f = std::make_shared<ServoStall>();
+  f->joint = std::move(joint);
+  f->start_s = start_s;
+  f->end_s = end_s;
   return f;
 }
 
 // No event of `kind` before start_s (with ideal sensors a symmetric hover keeps the attitude
 // bit-identical, which the freeze detector rightly flags: other kinds are not checked).
-void expect_no_event_before(const RunStatus& status, double start_s, FaultKind kind) {
+void expect_no_event_before(const RunStatus& status, double start_s, DetectorKind kind) {
   for (const FaultEvent& e : status.fault_events) {
     if (e.kind == kind) {
       EXPECT_GE(e.t_s, start_s - 1e-9) << "false alarm: " << to_string(e.kind) << " " << e.target
@@ -103,7 +115,7 @@ TEST(CoSimulationFaults, RotorThrustLossIsEstimatedAsTheLostThrustMomentAndDetec
   EXPECT_TRUE(record.detected) << record.detector;
   EXPECT_GE(record.detected_at_s, 2.0);
   EXPECT_LT(record.detected_at_s, 2.5);  // the estimator (ω_n = 7 rad/s) needs ~0.2 s
-  expect_no_event_before(status, 2.0, FaultKind::rotor_thrust_loss);
+  expect_no_event_before(status, 2.0, DetectorKind::rotor_thrust_loss);
   std::printf(
       "rotor 1 at 0.7: tau_y %.4f N m (expected %.4f), tau_x %.4f, max |e_p| %.4f m, "
       "detected at %.3f s: %s\n",
@@ -122,8 +134,8 @@ TEST(CoSimulationFaults, DropoutAndFreezeOfIdealSensorsAreDetected) {
   disturbances.push_back(std::make_unique<sim::SinusoidalWrench>(wobble));
   const FaultDetectionParams p;
   const double T = config.controller.period_s;
-  config.faults = {sensor_fault(FaultKind::sensor_dropout, FaultSensor::motion_capture, 1.0, 0.3),
-                   sensor_fault(FaultKind::sensor_freeze, FaultSensor::imu, 2.0, 0.3)};
+  config.faults = {sensor_fault<SensorDropout>(FaultSensor::motion_capture, 1.0, 0.3),
+                   sensor_fault<SensorFreeze>(FaultSensor::imu, 2.0, 0.3)};
   CoSimulation co_simulation(config, std::move(disturbances));
   RunStatus status;
   fly(co_simulation, 3.0, status);
@@ -136,20 +148,15 @@ TEST(CoSimulationFaults, DropoutAndFreezeOfIdealSensorsAreDetected) {
   EXPECT_TRUE(freeze.detected);
   EXPECT_GE(freeze.detected_at_s, 2.0 - 1e-9);
   EXPECT_LE(freeze.detected_at_s, 2.0 + (p.freeze_periods + 1) * T + 1e-9);
-  expect_no_event_before(status, 1.0, FaultKind::sensor_dropout);
-  expect_no_event_before(status, 2.0, FaultKind::sensor_freeze);
+  expect_no_event_before(status, 1.0, DetectorKind::sensor_dropout);
+  expect_no_event_before(status, 2.0, DetectorKind::sensor_freeze);
 }
 
 // A stalled servo holds the position it had; with the arm holding its pose it is not commanded
 // to move, so the stall is not detectable and is reported so.
 TEST(CoSimulationFaults, AStalledServoHoldsItsPosition) {
   CoSimulationConfig config = hover_config("pelican_arm");
-  FaultSpec stall;
-  stall.kind = FaultKind::servo_stall;
-  stall.joint = "arm_joint_2";
-  stall.start_s = 1.0;
-  stall.end_s = 3.0;
-  config.faults = {stall};
+  config.faults = {stall("arm_joint_2", 1.0, 3.0)};
   CoSimulation co_simulation(config, {});
   const auto& names = co_simulation.logged_joint_names();
   const auto joint = std::find(names.begin(), names.end(), "arm_joint_2") - names.begin();
@@ -177,12 +184,7 @@ TEST(CoSimulationFaults, UnknownRotorOrJointIsAnErrorListingTheValidOnes) {
     EXPECT_NE(std::string(e.what()).find("faults[0].rotor = 5: expected 1..4"), std::string::npos)
         << e.what();
   }
-  FaultSpec stall;
-  stall.kind = FaultKind::servo_stall;
-  stall.joint = "elbow";
-  stall.start_s = 1.0;
-  stall.end_s = 2.0;
-  config.faults = {stall};
+  config.faults = {stall("elbow", 1.0, 2.0)};
   try {
     CoSimulation co_simulation(config, {});
     FAIL() << "no error";
@@ -197,8 +199,8 @@ TEST(CoSimulationFaults, ANoiseBurstRunIsBitIdenticalAndDetected) {
     CoSimulationConfig config = hover_config("pelican");
     config.fault_sensors = SensorSuiteParams{};
     config.fault_seed = 5;
-    FaultSpec burst = sensor_fault(FaultKind::noise_burst, FaultSensor::imu, 1.0, 0.5);
-    burst.noise_scale = 8.0;
+    auto burst = sensor_fault<NoiseBurst>(FaultSensor::imu, 1.0, 0.5);
+    burst->noise_scale = 8.0;
     config.faults = {burst};
     CoSimulation co_simulation(config, {}, std::make_unique<SensorSuite>(config.fault_sensors, 5));
     RunStatus status;
@@ -219,8 +221,8 @@ TEST(CoSimulationFaults, ANoiseBurstRunIsBitIdenticalAndDetected) {
   EXPECT_TRUE(status.faults[0].detected);
   EXPECT_GE(status.faults[0].detected_at_s, 1.0 - 1e-9);
   EXPECT_LE(status.faults[0].detected_at_s, 1.1);
-  for (FaultKind kind : {FaultKind::noise_burst, FaultKind::sensor_freeze,
-                         FaultKind::sensor_dropout, FaultKind::rotor_thrust_loss}) {
+  for (DetectorKind kind : {DetectorKind::noise_burst, DetectorKind::sensor_freeze,
+                            DetectorKind::sensor_dropout, DetectorKind::rotor_thrust_loss}) {
     expect_no_event_before(status, 1.0, kind);
   }
 }

@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include "runtime/fault_injection.hpp"
+#include "runtime/faults/noise_burst.hpp"
+#include "runtime/faults/servo_stall.hpp"
 #include "runtime/sensor_suite.hpp"
 
 namespace aerowrench::runtime {
@@ -27,12 +30,11 @@ FaultDetector detector(const FaultDetectionParams& p = {}) {
   return FaultDetector(p, kT, nominal_sensor_noise(SensorSuiteParams{}), hubs, {"arm_joint_2"});
 }
 
-FaultSpec fault(FaultKind kind, std::string target_joint, double start_s, double end_s) {
-  FaultSpec f;
-  f.kind = kind;
-  f.joint = std::move(target_joint);
-  f.start_s = start_s;
-  f.end_s = end_s;
+std::shared_ptr<ServoStall> stall_of(std::string joint, double start_s, double end_s) {
+  auto f = std::make_shared<ServoStall>();
+  f->joint = std::move(joint);
+  f->start_s = start_s;
+  f->end_s = end_s;
   return f;
 }
 
@@ -73,7 +75,7 @@ TEST(FaultDetector, DropoutIsDetectedWithinNPlusOnePeriodsAndNotBefore) {
       });
   ASSERT_EQ(d.events().size(), 1u);
   const FaultEvent& e = d.events()[0];
-  EXPECT_EQ(e.kind, FaultKind::sensor_dropout);
+  EXPECT_EQ(e.kind, DetectorKind::sensor_dropout);
   EXPECT_EQ(e.target, "motion_capture");
   EXPECT_GE(e.t_s, 0.50 - 1e-9);
   EXPECT_LE(e.t_s, 0.50 + (p.dropout_periods + 1) * kT + 1e-9);
@@ -90,28 +92,27 @@ TEST(FaultDetector, FreezeIsDetectedAfterFreezePeriodsIdenticalSamples) {
       });
   ASSERT_GE(d.events().size(), 1u);
   const FaultEvent& e = d.events()[0];
-  EXPECT_EQ(e.kind, FaultKind::sensor_freeze);
+  EXPECT_EQ(e.kind, DetectorKind::sensor_freeze);
   EXPECT_EQ(e.target, "imu");
   EXPECT_NEAR(e.t_s, 0.50 + (p.freeze_periods - 1) * kT, 1e-9);
   // The jump back to live data at the end is one innovation: not a noise burst.
-  for (const FaultEvent& other : d.events()) EXPECT_NE(other.kind, FaultKind::noise_burst);
+  for (const FaultEvent& other : d.events()) EXPECT_NE(other.kind, DetectorKind::noise_burst);
 }
 
 TEST(FaultDetector, NoiseBurstOfScaleTenIsDetectedWithinItsFirstTenthOfASecond) {
-  FaultSpec burst;
-  burst.kind = FaultKind::noise_burst;
-  burst.sensor = FaultSensor::motion_capture;
-  burst.noise_scale = 10.0;
-  burst.start_s = 5.0;
-  burst.end_s = 5.5;
-  SensorFaults faults({burst}, SensorSuiteParams{}, 11);
+  auto burst = std::make_shared<NoiseBurst>();
+  burst->sensor = FaultSensor::motion_capture;
+  burst->noise_scale = 10.0;
+  burst->start_s = 5.0;
+  burst->end_s = 5.5;
+  FaultEffects faults({burst}, SensorSuiteParams{}, 11);
   const FaultDetector d =
       run_sensors(1000, [&](int k, BodyStateWorld& y, const BodyStateWorld&, SampleFreshness& f) {
-        y = faults.apply(k * kT, y, f);
+        y = faults.apply_to_sample(k * kT, y, f);
       });
   ASSERT_GE(d.events().size(), 1u);
   const FaultEvent& e = d.events()[0];
-  EXPECT_EQ(e.kind, FaultKind::noise_burst);
+  EXPECT_EQ(e.kind, DetectorKind::noise_burst);
   EXPECT_EQ(e.target, "motion_capture");
   EXPECT_GE(e.t_s, 5.0 - 1e-9);
   EXPECT_LE(e.t_s, 5.1);
@@ -160,10 +161,10 @@ TEST(FaultDetector, ServoStallIsATrackingErrorWithoutMotion) {
 }
 
 TEST(MatchFaults, AnEventBeforeTheStartIsNotTheFaultsDetection) {
-  const FaultSpec stall = fault(FaultKind::servo_stall, "arm_joint_2", 1.0, 2.0);
-  const std::vector<FaultEvent> events{{FaultKind::servo_stall, "arm_joint_2", 0.5, "early"},
-                                       {FaultKind::servo_stall, "arm_joint_1", 1.2, "other"},
-                                       {FaultKind::servo_stall, "arm_joint_2", 1.3, "this"}};
+  const auto stall = stall_of("arm_joint_2", 1.0, 2.0);
+  const std::vector<FaultEvent> events{{DetectorKind::servo_stall, "arm_joint_2", 0.5, "early"},
+                                       {DetectorKind::servo_stall, "arm_joint_1", 1.2, "other"},
+                                       {DetectorKind::servo_stall, "arm_joint_2", 1.3, "this"}};
   const auto records = match_faults({stall}, events, FaultDetectionParams{});
   ASSERT_EQ(records.size(), 1u);
   EXPECT_TRUE(records[0].detected);
