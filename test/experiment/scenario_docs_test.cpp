@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment/fault_types.hpp"
 #include "experiment/runner.hpp"
 #include "experiment/scenario.hpp"
 #include "experiment/yaml_reader.hpp"
@@ -130,6 +132,20 @@ TEST_F(ScenarioDocs, ExampleUsesEveryDisturbanceAndSegmentType) {
   }
   EXPECT_TRUE(s.hold.has_value());
   EXPECT_EQ(s.sim.servo_joint_targets_names.size(), 2u);
+}
+
+// Every registered fault type (experiment/fault_types.cpp) is in the example and has its row in
+// the faults table.
+TEST_F(ScenarioDocs, ExampleAndFaultsTableHaveEveryFaultType) {
+  const Scenario s = parse_scenario(example_, kExampleFile);
+  for (const FaultType& type : fault_types()) {
+    const auto in_example =
+        std::count_if(s.sim.faults.begin(), s.sim.faults.end(),
+                      [&](const auto& fault) { return fault->kind() == type.name; });
+    EXPECT_EQ(in_example, 1) << type.name;
+    EXPECT_NE(doc_.find("| `kind: " + type.name + "` |"), std::string::npos)
+        << "no row for " << type.name << " in the faults table of docs/scenario.md";
+  }
 }
 
 // The example says its values are the defaults unless a comment says otherwise: the sections
