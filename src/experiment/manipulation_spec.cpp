@@ -3,6 +3,9 @@
 #include <Eigen/Geometry>
 #include <stdexcept>
 
+#include "sim/model/model_error.hpp"
+#include "sim/objects/object_mass_properties.hpp"
+
 namespace aerowrench::experiment {
 namespace {
 
@@ -53,6 +56,15 @@ sim::SceneObjectSpec read_object(YamlReader& r, const std::filesystem::path& sce
   r.read("restitution", o.restitution);
   r.finish();
   r.located([&] { o.validate("object"); });
+  if (o.geometry.type == sim::GeometryType::mesh && o.is_free()) {
+    // A mesh that cannot be read or has no volume, reported here with the scenario's location
+    // (the mesh is cached for the run).
+    try {
+      sim::object_mass_properties(o.geometry, o.mass_kg, o.density_kg_m3);
+    } catch (const sim::ModelError& e) {
+      r.fail("mesh", e.what());
+    }
+  }
   return o;
 }
 

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "sim/model/collision_shapes.hpp"
+#include "sim/model/model_error.hpp"
 #include "sim/world/bullet_conversions.hpp"
 
 namespace aerowrench::sim {
@@ -135,12 +136,14 @@ int SceneObjects::add(const SceneObjectSpec& spec) {
   const bool fixture = !spec.is_free();
   Object o;
   o.spec = spec;
-  o.geometry_shape = make_collision_shape(spec.geometry, fixture, settings.collision_margin_m);
-  o.shape = o.geometry_shape;
-  if (!fixture) {
-    o.mass = object_mass_properties(spec.geometry, spec.mass_kg, spec.density_kg_m3);
-    o.offset = spec.geometry.type == GeometryType::mesh;
+  try {
+    o.geometry_shape = make_collision_shape(spec.geometry, fixture, settings.collision_margin_m);
+    if (!fixture) o.mass = object_mass_properties(spec.geometry, spec.mass_kg, spec.density_kg_m3);
+  } catch (const ModelError& e) {
+    throw ModelError(field("object", spec, "mesh") + ": " + e.what());
   }
+  o.shape = o.geometry_shape;
+  o.offset = !fixture && spec.geometry.type == GeometryType::mesh;
   if (o.offset) {
     o.X_OC = o.mass.X_OC();
     auto compound = std::make_shared<btCompoundShape>(false, 1);
