@@ -1,28 +1,24 @@
 #!/usr/bin/python3
 """Writes the meshes of the shipped scene objects to meshes/objects/ as OBJ (metres).
 
-hex_prism.obj: a hexagonal prism 40 mm across its flats (the flats face +y and -y, where the
-fingers of pelican_arm.urdf press) and 40 mm tall, with its origin at the centre of its bottom
-face, not at its centroid (20 mm above): experiments/manipulation/objects/pick_mesh.yaml.
+corner_block.obj: a block 40 x 40 x 40 mm with its origin at a bottom corner, not at its centroid
+(at 20, 20, 20 mm): experiments/manipulation/objects/pick_mesh.yaml.
 
 Usage: /usr/bin/python3 scripts/make_object_meshes.py [output_dir]   (default: <repo>/meshes/objects)
 """
 
-import math
 import pathlib
 import sys
 
-ACROSS_FLATS_M = 0.04
-HEIGHT_M = 0.04
+SIZE_M = 0.04
+
+# The six faces of the corners numbered by bits (x, y, z): counter-clockwise seen from outside.
+BOX_FACES = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]]
 
 
-def hex_prism():
-    r = ACROSS_FLATS_M / 2 / math.sin(math.pi / 3)  # corner radius; corners at 0, 60, ... deg
-    corners = [(r * math.cos(k * math.pi / 3), r * math.sin(k * math.pi / 3)) for k in range(6)]
-    vertices = [(x, y, 0.0) for x, y in corners] + [(x, y, HEIGHT_M) for x, y in corners]
-    faces = [[5, 4, 3, 2, 1, 0], [6, 7, 8, 9, 10, 11]]  # bottom, top: counter-clockwise outside
-    faces += [[k, (k + 1) % 6, 6 + (k + 1) % 6, 6 + k] for k in range(6)]
-    return vertices, faces
+def corner_block():
+    vertices = [((i & 1) * SIZE_M, (i >> 1 & 1) * SIZE_M, (i >> 2 & 1) * SIZE_M) for i in range(8)]
+    return vertices, BOX_FACES
 
 
 def write_obj(path, name, vertices, faces):
@@ -38,7 +34,7 @@ def main():
     root = pathlib.Path(__file__).resolve().parent.parent
     out_dir = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else root / "meshes" / "objects"
     out_dir.mkdir(parents=True, exist_ok=True)
-    write_obj(out_dir / "hex_prism.obj", "hex_prism", *hex_prism())
+    write_obj(out_dir / "corner_block.obj", "corner_block", *corner_block())
 
 
 if __name__ == "__main__":

@@ -27,10 +27,10 @@ struct Expected {
 };
 
 // Table tops and the bin floor at 0.70 m, the shelf's top at 0.85 m (the scenario files).
-// Below O: the box's and ball's half size 0.02 m, the can's half length 0.025 m, the mesh block 0
-// (its origin is the centre of its bottom face). The bin is 12 cm inside; the box 4 cm: its
-// centre stays within 4 cm of the bin's centre.
-const Expected kScenarios[] = {{"pick_cylinder.yaml", 0.70, 0.025, 0.0},
+// Below O: the box's, ball's and can's half size 0.02 m, the mesh block 0 (its origin is a bottom
+// corner). The bin is 12 cm inside; the box 4 cm: its centre stays within 4 cm of the bin's
+// centre.
+const Expected kScenarios[] = {{"pick_cylinder.yaml", 0.70, 0.02, 0.0},
                                {"pick_sphere.yaml", 0.70, 0.02, 0.0},
                                {"pick_mesh.yaml", 0.70, 0.0, 0.0},
                                {"place_on_shelf.yaml", 0.85, 0.02, 0.0},

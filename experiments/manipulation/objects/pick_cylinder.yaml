@@ -1,5 +1,7 @@
 # Issue 18: pick_and_place (experiments/manipulation/pick_and_place.yaml) with an upright can
-# (4 cm across, 5 cm tall) instead of the box: the fingers pinch its round side.
+# (4 cm across, 4 cm tall) instead of the box: the fingers pinch its round side, the right
+# finger's dome on the pinch line, the left finger's two 7 mm to either side of it. (A 5 cm tall
+# can, its top 5 mm below the palm, slipped in 8 of 20 perturbed picks: the palm pressed on it.)
 name: pick_cylinder
 description: Pick a 0.2 kg can standing on a table, carry it 1 m, place it on another table
 seed: 1
@@ -31,7 +33,7 @@ world:
 objects:
   - {name: table_a, shape: box, size_m: [0.3, 0.3, 0.7], mass_kg: 0.0, position_m: [0.22, 0.0, 0.35]}
   - {name: table_b, shape: box, size_m: [0.3, 0.3, 0.7], mass_kg: 0.0, position_m: [1.22, 0.0, 0.35]}
-  - {name: object, shape: cylinder, radius_m: 0.02, length_m: 0.05, mass_kg: 0.2, position_m: [0.10, 0.0, 0.725], friction: 0.8}
+  - {name: object, shape: cylinder, radius_m: 0.02, length_m: 0.04, mass_kg: 0.2, position_m: [0.10, 0.0, 0.72], rpy_rad: [0.0, 0.0, 0.0], friction: 0.8}
 
 grasp:
   object: object

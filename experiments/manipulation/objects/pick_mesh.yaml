@@ -1,10 +1,10 @@
 # Issue 18: pick_and_place (experiments/manipulation/pick_and_place.yaml) with a mesh object
-# instead of the box: a hexagonal prism 4 cm across its flats and 4 cm tall (meshes/objects/
-# hex_prism.obj, scripts/make_object_meshes.py) of acetal (1410 kg/m³: 0.078 kg). Its mass,
-# centre and inertia come from the mesh (sim/objects/object_mass_properties.hpp); the mesh's
-# origin is the centre of its bottom face, so position_m is where it stands on the table.
+# instead of the box: a 4 cm aluminium block (2700 kg/m³: 0.173 kg) read from an OBJ file
+# (meshes/objects/corner_block.obj, scripts/make_object_meshes.py) whose origin is a bottom
+# corner. Its mass, centre and inertia come from the mesh (sim/objects/object_mass_properties.hpp),
+# so position_m is where that corner stands and the block's centre is 2 cm on in x and y.
 name: pick_mesh
-description: Pick a hexagonal acetal block (a mesh) from a table, carry it 1 m, place it on another table
+description: Pick an aluminium block (a mesh) from a table, carry it 1 m, place it on another table
 seed: 1
 duration_s: 50.0
 
@@ -34,7 +34,7 @@ world:
 objects:
   - {name: table_a, shape: box, size_m: [0.3, 0.3, 0.7], mass_kg: 0.0, position_m: [0.22, 0.0, 0.35]}
   - {name: table_b, shape: box, size_m: [0.3, 0.3, 0.7], mass_kg: 0.0, position_m: [1.22, 0.0, 0.35]}
-  - {name: object, shape: mesh, mesh: ../../../meshes/objects/hex_prism.obj, density_kg_m3: 1410.0, position_m: [0.10, 0.0, 0.7005], friction: 0.8}
+  - {name: object, shape: mesh, mesh: ../../../meshes/objects/corner_block.obj, density_kg_m3: 2700.0, position_m: [0.08, -0.02, 0.7005], rpy_rad: [0.0, 0.0, 0.0], friction: 0.8}
 
 grasp:
   object: object

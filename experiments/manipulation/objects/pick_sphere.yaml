@@ -31,11 +31,11 @@ world:
 objects:
   - {name: table_a, shape: box, size_m: [0.3, 0.3, 0.7], mass_kg: 0.0, position_m: [0.22, 0.0, 0.35]}
   - {name: table_b, shape: box, size_m: [0.3, 0.3, 0.7], mass_kg: 0.0, position_m: [1.22, 0.0, 0.35]}
-  - {name: object, shape: sphere, radius_m: 0.02, mass_kg: 0.2, position_m: [0.10, 0.0, 0.72], friction: 0.8, rolling_friction_m: 0.0005}
+  - {name: object, shape: sphere, radius_m: 0.02, mass_kg: 0.2, position_m: [0.10, 0.0, 0.72], rpy_rad: [0.0, 0.0, 0.0], friction: 0.8, rolling_friction_m: 0.0005, spinning_friction_m: 0.001}
 
 grasp:
   object: object
-  attach: true
+  attach: false
 
 sequencer:
   arm_kp_scale: 10.0          # the shipped arm servos sag ~2.5 cm under the box

@@ -8,14 +8,15 @@
 // drive's force, so their normal forces sum to between F and F / cos of that; the fingers stop
 // where the domes (r = 3 mm) touch it. A 2 kg object (m g = 19.6 N > μ·2·10 N = 16 N) slips
 // out of even the strongest friction grasp, and a box is held only by the attachment, which
-// release() removes. (A 4 cm ball is not held this way: the left finger touched it with one
-// dome only, and under gravity it moved 7 mm in the gripper and lost the grasp.)
+// release() removes. A 4 cm ball needs torsional friction at the contacts as well; the mesh
+// block is held on its flats like the box.
 
 #include "sim/objects/grasp_monitor.hpp"
 
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -43,9 +44,11 @@ struct Rig {
   std::unique_ptr<GraspMonitor> monitor;
   int box = -1;
 
-  // A weightless box of side_m [m] (or a cylinder or sphere of diameter side_m) centred at the
-  // tool point, between the open fingers of the arm hanging at z = 1 m.
-  Rig(double mass_kg, double side_m, GeometryType shape = GeometryType::box) {
+  // A weightless box of side_m [m] (or a cylinder or sphere of diameter side_m, or the mesh
+  // block meshes/objects/corner_block.obj) centred at the tool point, between the open fingers of
+  // the arm hanging at z = 1 m.
+  Rig(double mass_kg, double side_m, GeometryType shape = GeometryType::box,
+      double spinning_friction_m = 0.0) {
     world = std::make_unique<World>();
     RobotOptions options;
     options.fixed_base = true;
@@ -68,7 +71,12 @@ struct Rig {
     spec.geometry.radius_m = 0.5 * side_m;
     spec.geometry.length_m = 1.25 * side_m;  // upright: its axis along the hanging arm
     spec.mass_kg = mass_kg;
+    spec.spinning_friction = spinning_friction_m;
     spec.X_WO.translation() = tool_point_W();
+    if (shape == GeometryType::mesh) {
+      spec.geometry.mesh_path = kUrdfDir / ".." / "meshes" / "objects" / "corner_block.obj";
+      spec.X_WO.translation() -= Eigen::Vector3d(0.02, 0.02, 0.02);  // its origin: a corner
+    }
     box = objects->add(spec);
     objects->body(box).setGravity(btVector3(0, 0, 0));
     monitor = std::make_unique<GraspMonitor>(*world, *robot, *objects, box,
@@ -101,6 +109,21 @@ std::string describe(const Rig& rig) {
       << rig.finger(1) << " m; drive " << rig.gripper->applied_forces().transpose()
       << " N; box in tool " << s.p_object_T_m.transpose();
   return out.str();
+}
+
+// With gravity on for 1 s the object stays grasped within 1 mm of where it was in the gripper;
+// opening the fingers drops it within 0.3 s.
+void expect_held_then_dropped(Rig& rig) {
+  rig.gravity_on();
+  const Eigen::Vector3d held = rig.box_in_tool();
+  bool always_grasped = true;
+  for (int k = 0; k < 1000; ++k) always_grasped = rig.step().grasped && always_grasped;
+  EXPECT_TRUE(always_grasped) << describe(rig);
+  EXPECT_LT((rig.box_in_tool() - held).norm(), 1e-3) << describe(rig);
+  rig.gripper->open();
+  bool dropped = false;
+  for (int k = 0; k < 300; ++k) dropped = rig.step().dropped || dropped;
+  EXPECT_TRUE(dropped);
 }
 
 TEST(GraspMonitor, FrictionGraspHoldsALightBoxAndOpeningDropsIt) {
@@ -186,16 +209,7 @@ TEST(GraspMonitor, CylinderHeldLightDroppedWhenOpenedAndSlipsWhenHeavy) {
   EXPECT_EQ(closed.finger_points[0], 2) << describe(rig);
   EXPECT_EQ(closed.finger_points[1], 1) << describe(rig);
 
-  rig.gravity_on();
-  const Eigen::Vector3d held = rig.box_in_tool();
-  bool always_grasped = true;
-  for (int k = 0; k < 1000; ++k) always_grasped = rig.step().grasped && always_grasped;
-  EXPECT_TRUE(always_grasped) << describe(rig);
-  EXPECT_LT((rig.box_in_tool() - held).norm(), 1e-3) << describe(rig);
-  rig.gripper->open();
-  bool dropped = false;
-  for (int k = 0; k < 300; ++k) dropped = rig.step().dropped || dropped;
-  EXPECT_TRUE(dropped);
+  expect_held_then_dropped(rig);
 
   Rig heavy(2.0, 2.0 * kR, GeometryType::cylinder);
   heavy.gripper->close(10.0);
@@ -206,6 +220,53 @@ TEST(GraspMonitor, CylinderHeldLightDroppedWhenOpenedAndSlipsWhenHeavy) {
   for (int k = 0; k < 300; ++k) slipped = heavy.step().slipping || slipped;
   EXPECT_TRUE(slipped);
   EXPECT_LT(heavy.objects->pose_W(heavy.box).translation().z(), heavy.tool_point_W().z() - 0.01);
+}
+
+// A 4 cm ball hangs from the line through its contacts with the fingers, which passes (nearly)
+// through its centre: point contacts give no torque about that line, so only torsional
+// (spinning) friction at the contacts keeps the ball from turning about it. Without it the ball
+// swings about the pinch line and sinks (measured: 9 mm in 2 s); with spinning_friction 1 mm
+// (× the finger's friction: torsional friction of a rubber contact patch of ~2 mm) it stays.
+TEST(GraspMonitor, BallIsHeldByTorsionalFrictionAndDroppedWhenOpened) {
+  for (const double spinning_m : {0.0, 0.001}) {
+    Rig rig(0.2, 0.04, GeometryType::sphere, spinning_m);
+    rig.gripper->close(8.0);
+    for (int k = 0; k < 500; ++k) rig.step();
+    ASSERT_TRUE(rig.monitor->status().grasped) << describe(rig);
+    rig.gravity_on();
+    const Eigen::Vector3d held = rig.box_in_tool();
+    double worst_m = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      rig.step();
+      worst_m = std::max(worst_m, (rig.box_in_tool() - held).norm());
+    }
+    if (spinning_m == 0.0) {
+      EXPECT_GT(worst_m, 0.005) << describe(rig);
+      continue;
+    }
+    EXPECT_TRUE(rig.monitor->status().grasped) << describe(rig);
+    EXPECT_LT(worst_m, 0.002) << describe(rig);
+    rig.gripper->open();
+    bool dropped = false;
+    for (int k = 0; k < 300; ++k) dropped = rig.step().dropped || dropped;
+    EXPECT_TRUE(dropped);
+  }
+}
+
+// The shipped mesh block (meshes/objects/corner_block.obj: a 4 cm cube, origin at a corner)
+// closed on at its centre: both faces touched — the left finger at its two domes — held against
+// gravity and dropped when opened.
+TEST(GraspMonitor, MeshBlockHeldOnItsFlatsAndDroppedWhenOpened) {
+  Rig rig(0.1, 0.04, GeometryType::mesh);
+  rig.gripper->close(8.0);
+  for (int k = 0; k < 500; ++k) rig.step();
+  const GraspStatus& closed = rig.monitor->status();
+  ASSERT_TRUE(closed.grasped) << describe(rig);
+  EXPECT_EQ(closed.finger_points[0], 2) << describe(rig);
+  EXPECT_GE(closed.finger_points[1], 1) << describe(rig);
+  EXPECT_NEAR(closed.finger_force_N[0], 8.0, 0.1) << describe(rig);
+  EXPECT_NEAR(closed.finger_force_N[1], 8.0, 0.1) << describe(rig);
+  expect_held_then_dropped(rig);
 }
 
 TEST(GraspMonitor, RejectsBadParameters) {
