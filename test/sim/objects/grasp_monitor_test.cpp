@@ -1,15 +1,15 @@
 // Tests of the grasp monitor in a small Bullet world: the pelican_arm gripper (fixed base, arm
-// servos from urdf/pelican_arm.yaml, fingers driven by sim::GripperDrive) closes on a 4 cm box
-// or a 4 cm upright cylinder at its tool point. A 0.2 kg object is held by friction alone
+// servos from urdf/pelican_arm.yaml, fingers driven by sim::GripperDrive) closes on a 4 cm box,
+// upright cylinder, ball or mesh block at its tool point. A 0.2 kg object is held by friction alone
 // against gravity (μ·2F = 0.8 · 2 · 5 N ≫ m g = 1.96 N); opening the fingers drops it. The
 // finger forces the monitor reads from the manifolds are the drive's forces on a box's flat
 // faces; on the cylinder the left finger's two domes (±7 mm from the right's) touch along
 // normals tilted by asin(7 / 23) from the pinch axis, where friction may carry part of the
 // drive's force, so their normal forces sum to between F and F / cos of that; the fingers stop
 // where the domes (r = 3 mm) touch it. A 2 kg object (m g = 19.6 N > μ·2·10 N = 16 N) slips
-// out of even the strongest friction grasp, and a box is held only by the attachment, which
-// release() removes. A 4 cm ball needs torsional friction at the contacts as well; the mesh
-// block is held on its flats like the box.
+// out of even the strongest friction grasp, whatever its shape, and a box is held only by the
+// attachment, which release() removes. A 4 cm ball needs torsional friction at the contacts as
+// well; the mesh block is held on its faces like the box.
 
 #include "sim/objects/grasp_monitor.hpp"
 
@@ -126,6 +126,20 @@ void expect_held_then_dropped(Rig& rig) {
   EXPECT_TRUE(dropped);
 }
 
+// A 2 kg object (m g = 19.6 N > μ·2·10 N = 16 N) grasped with the servos' full 10 N slips out
+// under gravity: the monitor reports slipping, and it is 1 cm below the tool point after 0.3 s.
+void expect_heavy_one_slips(GeometryType shape) {
+  Rig heavy(2.0, 0.04, shape);
+  heavy.gripper->close(10.0);
+  for (int k = 0; k < 500; ++k) heavy.step();
+  ASSERT_TRUE(heavy.monitor->status().grasped) << describe(heavy);
+  heavy.gravity_on();
+  bool slipped = false;
+  for (int k = 0; k < 300; ++k) slipped = heavy.step().slipping || slipped;
+  EXPECT_TRUE(slipped);
+  EXPECT_LT(heavy.objects->center_of_mass_W(heavy.box).z(), heavy.tool_point_W().z() - 0.01);
+}
+
 TEST(GraspMonitor, FrictionGraspHoldsALightBoxAndOpeningDropsIt) {
   Rig rig(0.2, 0.04);
   EXPECT_FALSE(rig.step().any_contact);
@@ -211,15 +225,7 @@ TEST(GraspMonitor, CylinderHeldLightDroppedWhenOpenedAndSlipsWhenHeavy) {
 
   expect_held_then_dropped(rig);
 
-  Rig heavy(2.0, 2.0 * kR, GeometryType::cylinder);
-  heavy.gripper->close(10.0);
-  for (int k = 0; k < 500; ++k) heavy.step();
-  ASSERT_TRUE(heavy.monitor->status().grasped) << describe(heavy);
-  heavy.gravity_on();
-  bool slipped = false;
-  for (int k = 0; k < 300; ++k) slipped = heavy.step().slipping || slipped;
-  EXPECT_TRUE(slipped);
-  EXPECT_LT(heavy.objects->pose_W(heavy.box).translation().z(), heavy.tool_point_W().z() - 0.01);
+  expect_heavy_one_slips(GeometryType::cylinder);
 }
 
 // A 4 cm ball hangs from the line through its contacts with the fingers, which passes (nearly)
@@ -227,7 +233,7 @@ TEST(GraspMonitor, CylinderHeldLightDroppedWhenOpenedAndSlipsWhenHeavy) {
 // (spinning) friction at the contacts keeps the ball from turning about it. Without it the ball
 // swings about the pinch line and sinks (measured: 9 mm in 2 s); with spinning_friction 1 mm
 // (× the finger's friction: torsional friction of a rubber contact patch of ~2 mm) it stays.
-TEST(GraspMonitor, BallIsHeldByTorsionalFrictionAndDroppedWhenOpened) {
+TEST(GraspMonitor, BallIsHeldByTorsionalFrictionDroppedWhenOpenedAndSlipsWhenHeavy) {
   for (const double spinning_m : {0.0, 0.001}) {
     Rig rig(0.2, 0.04, GeometryType::sphere, spinning_m);
     rig.gripper->close(8.0);
@@ -251,12 +257,13 @@ TEST(GraspMonitor, BallIsHeldByTorsionalFrictionAndDroppedWhenOpened) {
     for (int k = 0; k < 300; ++k) dropped = rig.step().dropped || dropped;
     EXPECT_TRUE(dropped);
   }
+  expect_heavy_one_slips(GeometryType::sphere);
 }
 
 // The shipped mesh block (meshes/objects/corner_block.obj: a 4 cm cube, origin at a corner)
 // closed on at its centre: both faces touched — the left finger at its two domes — held against
 // gravity and dropped when opened.
-TEST(GraspMonitor, MeshBlockHeldOnItsFlatsAndDroppedWhenOpened) {
+TEST(GraspMonitor, MeshBlockHeldOnItsFacesDroppedWhenOpenedAndSlipsWhenHeavy) {
   Rig rig(0.1, 0.04, GeometryType::mesh);
   rig.gripper->close(8.0);
   for (int k = 0; k < 500; ++k) rig.step();
@@ -267,6 +274,7 @@ TEST(GraspMonitor, MeshBlockHeldOnItsFlatsAndDroppedWhenOpened) {
   EXPECT_NEAR(closed.finger_force_N[0], 8.0, 0.1) << describe(rig);
   EXPECT_NEAR(closed.finger_force_N[1], 8.0, 0.1) << describe(rig);
   expect_held_then_dropped(rig);
+  expect_heavy_one_slips(GeometryType::mesh);
 }
 
 TEST(GraspMonitor, RejectsBadParameters) {
