@@ -30,6 +30,7 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+include(cmake/aerowrench_git_commit.cmake)  # AEROWRENCH_GIT_COMMIT for summary.json
 configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/aerowrench/version.hpp @ONLY)
 
 include(GNUInstallDirs)

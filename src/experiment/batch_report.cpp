@@ -15,8 +15,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Columns that describe a run rather than measure it.
 bool is_descriptive(const std::string& column) {
-  return column == "seed" || column == "compensation" || column == "rows_in_metrics_window" ||
-         column == "sim_time_s";
+  return column == "seed" || column == "compensation" || column == "inputs_sha256" ||
+         column == "rows_in_metrics_window" || column == "sim_time_s";
 }
 
 std::optional<double> number(const std::string& text) {

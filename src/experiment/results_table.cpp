@@ -39,7 +39,7 @@ const std::vector<std::string> kScalarMetrics = {
 // summary.json keys that are [x, y, z] and become three columns key_x, key_y, key_z (the unit
 // suffix "_N" stays last: hold_mean_f_hat_x_N).
 const std::vector<std::string> kVectorMetrics = {"hold_mean_f_hat_N", "hold_mean_f_true_N"};
-const std::vector<std::string> kTrailing = {"seed", "compensation"};
+const std::vector<std::string> kTrailing = {"seed", "compensation", "inputs_sha256"};
 
 std::string vector_column(const std::string& key, char axis) {
   const std::string stem = key.substr(0, key.size() - 2);  // without "_N"

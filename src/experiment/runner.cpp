@@ -6,7 +6,9 @@
 #include <fstream>
 
 #include "aerowrench/version.hpp"
+#include "experiment/inputs_digest.hpp"
 #include "runtime/csv_log_writer.hpp"
+#include "sim/world/bullet_info.hpp"
 
 namespace aerowrench::experiment {
 namespace {
@@ -216,6 +218,15 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   j["scenario"] = scenario.name;
   j["scenario_file"] = scenario.file.string();
   j["scenario_sha256"] = scenario.sha256;
+  const InputsDigest inputs = inputs_digest(scenario);
+  j["inputs_sha256"] = inputs.sha256;
+  nlohmann::json files = nlohmann::json::array();
+  for (const InputFile& f : inputs.files) {
+    files.push_back({{"role", f.role}, {"file", f.path.string()}, {"sha256", f.sha256}});
+  }
+  j["inputs"] = files;
+  j["git_commit"] = kGitCommit;
+  j["bullet_version"] = sim::bullet_version();
   j["compensation"] = scenario.sim.controller.controller.compensate_estimated_wrench;
   j["gain_time_scale"] = scenario.gain_time_scale;
   j["version"] = kVersion;
