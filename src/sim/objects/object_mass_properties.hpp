@@ -12,10 +12,10 @@
 //    faces come from Bullet's btConvexHullComputer (on the mesh's double vertices); volume,
 //    centre and inertia are sums over tetrahedra from a hull vertex to each face triangle, in
 //    double, and the principal axes Eigen's SelfAdjointEigenSolver's. (Bullet's
-//    btConvexTriangleMeshShape::calculatePrincipalAxisTransform does the same in float with a
-//    Jacobi sweep that stops at 1e-5: moments off by 5e-4 relative for a box 10 cm from its
-//    origin; here 2e-8, assimp reading vertices as float.) C and the principal axes follow from the
-//    mesh; its origin need not be its centroid.
+//    btConvexTriangleMeshShape::calculatePrincipalAxisTransform sums the same tetrahedra but
+//    finds the axes by a Jacobi sweep that stops at 1e-5: moments off by 5e-4 relative for a box
+//    10 cm from its origin; here 2e-8, assimp reading vertices as float.) C and the principal
+//    axes follow from the mesh; its origin need not be its centroid.
 // The mass is given, or the density times V.
 
 #include <Eigen/Core>
