@@ -71,6 +71,12 @@ inline void require_in_closed_range(std::string_view field, double value, double
     fail(field, value, "a value in [" + number(lo) + ", " + number(hi) + "]");
   }
 }
+// Throws unless lo <= value < hi (a probability that must stay below 1, say).
+inline void require_in_half_open_range(std::string_view field, double value, double lo, double hi) {
+  if (!(value >= lo && value < hi)) {
+    fail(field, value, "a value in [" + number(lo) + ", " + number(hi) + ")");
+  }
+}
 // Throws unless value >= lower (value may be +infinity).
 inline void require_at_least(std::string_view field, double value, double lower) {
   if (!(value >= lower)) fail(field, value, "a value >= " + number(lower));

@@ -10,6 +10,8 @@ SensorSpec read_sensors(YamlReader& sensors) {
   mocap.read("velocity_noise_std_mps", spec.motion_capture.velocity_noise_std_mps);
   mocap.read("update_rate_hz", spec.motion_capture.update_rate_hz);
   mocap.read("latency_s", spec.motion_capture.latency_s);
+  mocap.read("jitter_s", spec.motion_capture.jitter_s);
+  mocap.read("drop_rate", spec.motion_capture.drop_rate);
   mocap.finish();
   YamlReader imu = sensors.child("imu");
   imu.read("attitude_noise_std_rad", spec.imu.attitude_noise_std_rad);

@@ -21,11 +21,50 @@ void MotionCaptureParams::validate(std::string_view prefix) const {
                               velocity_noise_std_mps);
   check::require_positive(check::field(prefix, "update_rate_hz"), update_rate_hz);
   check::require_non_negative(check::field(prefix, "latency_s"), latency_s);
+  // At most one frame period (1 / update_rate_hz) [s]: a longer jitter would reorder most
+  // frames (model it as latency).
+  check::require_in_closed_range(check::field(prefix, "jitter_s"), jitter_s, 0.0,
+                                 1.0 / update_rate_hz);
+  check::require_in_half_open_range(check::field(prefix, "drop_rate"), drop_rate, 0.0, 1.0);
 }
 
-MotionCapture::MotionCapture(const MotionCaptureParams& params, sim::Rng rng)
-    : params_(params), rng_(rng) {
+MotionCapture::MotionCapture(const MotionCaptureParams& params, sim::Rng rng, sim::Rng link_rng)
+    : params_(params), rng_(rng), link_rng_(link_rng) {
   params_.validate();
+}
+
+std::int64_t MotionCapture::newest_arrived(double t_s, std::int64_t j_newest) {
+  if (!link_started_) {
+    link_first_ = j_newest;
+    link_started_ = true;
+  }
+  const double period_s = 1.0 / params_.update_rate_hz;
+  // Draw every frame up to j_newest once, in frame order (the draws do not depend on the calls).
+  while (link_first_ + static_cast<std::int64_t>(link_.size()) <= j_newest) {
+    const std::int64_t j = link_first_ + static_cast<std::int64_t>(link_.size());
+    LinkDraw d;
+    d.lost = params_.drop_rate > 0.0 && link_rng_.uniform() < params_.drop_rate;
+    const double jitter_s = params_.jitter_s > 0.0 ? params_.jitter_s * link_rng_.uniform() : 0.0;
+    d.arrival_s = static_cast<double>(j) * period_s + params_.latency_s + jitter_s;
+    link_.push_back(d);
+  }
+  std::int64_t newest = -1;
+  for (std::int64_t j = j_newest; j >= link_first_; --j) {
+    const LinkDraw& d = link_[static_cast<std::size_t>(j - link_first_)];
+    if (!d.lost && d.arrival_s <= t_s + kSameInstant_s) {
+      newest = j;
+      break;
+    }
+  }
+  // Frames at or before the one delivered are never delivered: forget their draws (link_first_
+  // stays the first frame not forgotten, drawn or not).
+  if (newest >= 0) {
+    while (link_first_ <= newest) {
+      link_.pop_front();
+      ++link_first_;
+    }
+  }
+  return newest;
 }
 
 MotionCapture::Sample MotionCapture::truth_at(double t_s) const {
@@ -50,8 +89,16 @@ BodyStateWorld MotionCapture::measure(double t_s, const BodyStateWorld& truth) {
   }
   history_.push_back({t_s, truth.p_W_m, truth.v_W_mps});
 
-  const std::int64_t j = static_cast<std::int64_t>(
+  std::int64_t j = static_cast<std::int64_t>(
       std::floor((t_s - params_.latency_s) * params_.update_rate_hz + 1e-9));
+  if (has_link()) {
+    const std::int64_t arrived = newest_arrived(t_s, j);
+    if (arrived >= 0) {
+      j = arrived;
+    } else if (has_frame_) {
+      j = frame_index_;  // nothing newer has arrived: hold
+    }
+  }
   if (!has_frame_ || j != frame_index_) {
     const Sample exposed = truth_at(static_cast<double>(j) / params_.update_rate_hz);
     held_p_W_m_ = exposed.p_W_m + gaussian_noise(rng_, params_.position_noise_std_m);

@@ -6,6 +6,14 @@
 // available frame, j = floor((t − latency_s) · update_rate_hz), and holds it until the next
 // frame arrives (sample and hold). Orientation and angular velocity pass through unchanged.
 //
+// The link (the paper relays the frames over WiFi, Section 7.1), off by default: each frame's
+// arrival is delayed by a further jitter drawn uniformly from [0, jitter_s), and a frame is lost
+// with probability drop_rate, independently per frame. A call then returns the newest frame
+// that has arrived (frames may arrive out of order; an older one arriving after a newer one is
+// ignored) and holds it while none newer arrives. The link's draws come from a stream of their
+// own, so that with jitter_s = 0 and drop_rate = 0 the frames are those without a link, bit for
+// bit.
+//
 // The true state is known only at the calls (once per control period); the state at t_j is
 // the linear interpolation between the calls that bracket t_j (exact for a ramp; a frame at a
 // call instant, within 1 ns, takes that call's state bit for bit). Frames exposed before the
@@ -39,16 +47,21 @@ struct MotionCaptureParams {
   Vec3 velocity_noise_std_mps = Vec3::Constant(5e-3);  // per W axis [m/s]
   double update_rate_hz = 120.0;                       // frame rate [Hz]
   double latency_s = 5e-3;                             // exposure → available [s]
+  double jitter_s = 0.0;   // extra arrival delay, uniform in [0, jitter_s) per frame [s]
+  double drop_rate = 0.0;  // probability that a frame is lost, in [0, 1)
 
   // Throws std::invalid_argument naming `prefix`.field, its value and the allowed range:
-  // noise std >= 0, update_rate_hz > 0, latency_s >= 0 (all finite).
+  // noise std >= 0, update_rate_hz > 0, latency_s >= 0, jitter_s in [0, 1 / update_rate_hz]
+  // (a larger jitter would reorder most frames: model it as latency), drop_rate in [0, 1) (all
+  // finite).
   void validate(std::string_view prefix = "sensors.motion_capture") const;
 };
 
 class MotionCapture final : public StateSensor {
  public:
-  // Validates params. `rng` is this sensor's own stream (sim::make_stream).
-  MotionCapture(const MotionCaptureParams& params, sim::Rng rng);
+  // Validates params. `rng` is this sensor's own stream (sim::make_stream), `link_rng` its
+  // link's (drawn from only with jitter or drops).
+  MotionCapture(const MotionCaptureParams& params, sim::Rng rng, sim::Rng link_rng);
 
   // `truth` with p_W_m and v_W_mps replaced by the newest available frame. t_s must not
   // decrease between calls (throws std::invalid_argument).
@@ -64,9 +77,22 @@ class MotionCapture final : public StateSensor {
   };
   // The true position and velocity at t_s, interpolated from history_.
   Sample truth_at(double t_s) const;
+  // The newest frame exposed at or before j_newest that has arrived by t_s over the link and is
+  // newer than the held one, or -1.
+  std::int64_t newest_arrived(double t_s, std::int64_t j_newest);
+  bool has_link() const { return params_.jitter_s > 0.0 || params_.drop_rate > 0.0; }
+
+  struct LinkDraw {
+    bool lost = false;
+    double arrival_s = 0.0;  // exposure + latency + jitter [s]
+  };
 
   MotionCaptureParams params_;
   sim::Rng rng_;
+  sim::Rng link_rng_;
+  std::deque<LinkDraw> link_;    // frames link_first_ ..., drawn in frame order
+  std::int64_t link_first_ = 0;  // the oldest frame that may still be delivered
+  bool link_started_ = false;
   std::deque<Sample> history_;  // calls, oldest first, back to the frame last delivered
   bool has_frame_ = false;
   std::int64_t frame_index_ = 0;  // j of the held frame

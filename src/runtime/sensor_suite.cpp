@@ -19,7 +19,8 @@ void SensorSuiteParams::validate(std::string_view prefix) const {
 
 SensorSuite::SensorSuite(const SensorSuiteParams& params, std::uint64_t run_seed)
     : params_(validated(params)),
-      motion_capture_(params.motion_capture, sim::make_stream(run_seed, "sensor.motion_capture")),
+      motion_capture_(params.motion_capture, sim::make_stream(run_seed, "sensor.motion_capture"),
+                      sim::make_stream(run_seed, "sensor.motion_capture.link")),
       imu_(params.imu, sim::make_stream(run_seed, "sensor.imu")) {}
 
 BodyStateWorld SensorSuite::measure(double t_s, const BodyStateWorld& truth) {

@@ -72,6 +72,11 @@ TEST(ParameterCheck, RangesAtTheirBounds) {
   EXPECT_EQ(message_of([] { require_in_open_range("zeta", 0.5, 0.0, kInf); }), "");
   EXPECT_EQ(message_of([] { require_in_open_range("zeta", 0.0, 0.0, kInf); }),
             "zeta = 0: expected a value in (0, inf)");
+  EXPECT_EQ(message_of([] { require_in_half_open_range("p", 0.0, 0.0, 1.0); }), "");
+  EXPECT_EQ(message_of([] { require_in_half_open_range("p", 1.0, 0.0, 1.0); }),
+            "p = 1: expected a value in [0, 1)");
+  EXPECT_EQ(message_of([] { require_in_half_open_range("p", kNan, 0.0, 1.0); }),
+            "p = nan: expected a value in [0, 1)");
   EXPECT_EQ(message_of([] { require_at_least("n", 2.0, 2.0); }), "");
   EXPECT_EQ(message_of([] { require_at_least("n", kInf, 2.0); }), "");
   EXPECT_EQ(message_of([] { require_at_least("n", 1.5, 2.0); }), "n = 1.5: expected a value >= 2");

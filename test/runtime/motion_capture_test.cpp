@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -37,7 +38,7 @@ TEST(MotionCapture, NoiseStandardDeviationMatchesTheParameters) {
   p.position_noise_std_m = Vec3(0.5e-3, 1e-3, 2e-3);
   p.velocity_noise_std_mps = Vec3(5e-3, 1e-2, 2e-2);
   p.update_rate_hz = 100.0;
-  MotionCapture mocap(p, sim::Rng(42));
+  MotionCapture mocap(p, sim::Rng(42), sim::Rng(42 + 100));
   BodyStateWorld truth = ramp(0.0);
   const int n = 20000;
   std::vector<std::vector<double>> err(6);
@@ -60,7 +61,7 @@ TEST(MotionCapture, NoiseStandardDeviationMatchesTheParameters) {
 
 TEST(MotionCapture, LatencyShiftsARampByExactlyTheLatency) {
   for (const double latency_s : {0.0, 0.005, 0.013}) {
-    MotionCapture mocap(noiseless(1000.0, latency_s), sim::Rng(1));
+    MotionCapture mocap(noiseless(1000.0, latency_s), sim::Rng(1), sim::Rng(1 + 100));
     for (int k = 0; k < 300; ++k) {
       const double t = k * kPeriod_s;
       const BodyStateWorld m = mocap.measure(t, ramp(t));
@@ -73,7 +74,7 @@ TEST(MotionCapture, LatencyShiftsARampByExactlyTheLatency) {
 }
 
 TEST(MotionCapture, LatencyOfWholeCallsReturnsTheBufferedTruthBitForBit) {
-  MotionCapture mocap(noiseless(100.0, 2 * kPeriod_s), sim::Rng(1));
+  MotionCapture mocap(noiseless(100.0, 2 * kPeriod_s), sim::Rng(1), sim::Rng(1 + 100));
   std::vector<BodyStateWorld> truths;
   for (int k = 0; k < 200; ++k) {
     BodyStateWorld truth = ramp(k * kPeriod_s);
@@ -87,7 +88,7 @@ TEST(MotionCapture, LatencyOfWholeCallsReturnsTheBufferedTruthBitForBit) {
 }
 
 TEST(MotionCapture, SlowUpdateRateHoldsEachFrame) {
-  MotionCapture mocap(noiseless(25.0, 0.0), sim::Rng(1));
+  MotionCapture mocap(noiseless(25.0, 0.0), sim::Rng(1), sim::Rng(1 + 100));
   for (int k = 0; k < 100; ++k) {
     const double t = k * kPeriod_s;
     const BodyStateWorld m = mocap.measure(t, ramp(t));
@@ -101,7 +102,7 @@ TEST(MotionCapture, HeldFrameKeepsItsNoise) {
   MotionCaptureParams p;
   p.update_rate_hz = 20.0;
   p.latency_s = 0.0;
-  MotionCapture mocap(p, sim::Rng(3));
+  MotionCapture mocap(p, sim::Rng(3), sim::Rng(3 + 100));
   const BodyStateWorld truth = ramp(0.0);
   Vec3 first = Vec3::Zero();
   for (int k = 0; k < 5; ++k) {
@@ -113,7 +114,7 @@ TEST(MotionCapture, HeldFrameKeepsItsNoise) {
 }
 
 TEST(MotionCapture, OrientationAndRatePassThrough) {
-  MotionCapture mocap(MotionCaptureParams{}, sim::Rng(5));
+  MotionCapture mocap(MotionCaptureParams{}, sim::Rng(5), sim::Rng(5 + 100));
   const BodyStateWorld truth = ramp(0.4);
   const BodyStateWorld m = mocap.measure(0.0, truth);
   EXPECT_EQ(m.q_W_B.coeffs(), truth.q_W_B.coeffs());
@@ -122,7 +123,7 @@ TEST(MotionCapture, OrientationAndRatePassThrough) {
 
 TEST(MotionCapture, SameSeedSameSequenceOtherSeedOther) {
   auto sequence = [](std::uint64_t seed) {
-    MotionCapture mocap(MotionCaptureParams{}, sim::Rng(seed));
+    MotionCapture mocap(MotionCaptureParams{}, sim::Rng(seed), sim::Rng(seed + 100));
     std::vector<double> out;
     for (int k = 0; k < 50; ++k) {
       const BodyStateWorld m = mocap.measure(k * kPeriod_s, ramp(k * kPeriod_s));
@@ -154,10 +155,95 @@ TEST(MotionCapture, RejectsBadParametersAndTimeGoingBack) {
   EXPECT_THROW(p.validate(), std::invalid_argument);
   p = MotionCaptureParams{};
   p.latency_s = -0.001;
-  EXPECT_THROW(MotionCapture(p, sim::Rng(1)), std::invalid_argument);
-  MotionCapture mocap(MotionCaptureParams{}, sim::Rng(1));
+  EXPECT_THROW(MotionCapture(p, sim::Rng(1), sim::Rng(2)), std::invalid_argument);
+  MotionCapture mocap(MotionCaptureParams{}, sim::Rng(1), sim::Rng(1 + 100));
   mocap.measure(0.02, ramp(0.02));
   EXPECT_THROW(mocap.measure(0.01, ramp(0.01)), std::invalid_argument);
+}
+
+// The age of the frame a call returns on the ramp, from its position: t − t_j [s].
+double frame_age_s(double t_s, const BodyStateWorld& measured) {
+  return t_s - (measured.p_W_m.x() - 0.3);
+}
+
+// Frames lost with probability 0.3 are held over: with frames and calls at 100 Hz and no
+// latency, a call gets the newest frame with probability 0.7 and one k periods older with
+// 0.7 · 0.3^k (20 000 calls: binomial σ 0.003 on the fractions, checked to 0.012).
+TEST(MotionCapture, LostFramesAreHeldOver) {
+  MotionCaptureParams p = noiseless(100.0, 0.0);
+  p.drop_rate = 0.3;
+  MotionCapture mocap(p, sim::Rng(7), sim::Rng(8));
+  const int n = 20000;
+  int newest = 0, two_or_more_old = 0;
+  for (int k = 0; k < n; ++k) {
+    const double t = k * kPeriod_s;
+    const double age_periods = frame_age_s(t, mocap.measure(t, ramp(t))) / kPeriod_s;
+    ASSERT_NEAR(age_periods, std::round(age_periods), 1e-6) << "a frame off the grid at " << t;
+    ASSERT_GE(age_periods, -1e-9);
+    if (age_periods < 0.5) ++newest;
+    if (age_periods > 1.5) ++two_or_more_old;
+  }
+  EXPECT_NEAR(newest / double(n), 0.7, 0.012);
+  EXPECT_NEAR(two_or_more_old / double(n), 0.09, 0.012);
+}
+
+// Arrival jitter uniform in [0, 5 ms) on 100 Hz frames, called at 1 kHz without latency: at a
+// call s = 0, 1, ..., 9 ms after the newest exposure, that frame has arrived with probability
+// min(s / 5 ms, 1), 0.70 on average. A frame is never older than one period plus the jitter.
+TEST(MotionCapture, JitteredFramesArriveLater) {
+  MotionCaptureParams p = noiseless(100.0, 0.0);
+  p.jitter_s = 0.005;
+  MotionCapture mocap(p, sim::Rng(9), sim::Rng(10));
+  const double dt = 1e-3;
+  const int n = 20000;
+  int newest = 0;
+  double oldest_s = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double t = k * dt;
+    const double age_s = frame_age_s(t, mocap.measure(t, ramp(t)));
+    const double since_exposure_s = t - std::floor(t * 100.0 + 1e-9) / 100.0;
+    if (std::abs(age_s - since_exposure_s) < 1e-6) ++newest;
+    if (k > 10) oldest_s = std::max(oldest_s, age_s);
+  }
+  EXPECT_NEAR(newest / double(n), 0.70, 0.015);
+  EXPECT_LE(oldest_s, 0.01 + 0.005 + 1e-6);
+  EXPECT_GT(oldest_s, 0.01);  // some frame came late enough that its predecessor was held on
+}
+
+// With jitter and drops, two sensors with the same streams give the same frames bit for bit.
+TEST(MotionCapture, TheLinkIsDeterministic) {
+  MotionCaptureParams p;
+  p.jitter_s = 0.004;
+  p.drop_rate = 0.2;
+  MotionCapture a(p, sim::Rng(11), sim::Rng(12)), b(p, sim::Rng(11), sim::Rng(12));
+  for (int k = 0; k < 2000; ++k) {
+    const double t = k * kPeriod_s;
+    const BodyStateWorld ma = a.measure(t, ramp(t)), mb = b.measure(t, ramp(t));
+    ASSERT_EQ(ma.p_W_m, mb.p_W_m) << t;
+    ASSERT_EQ(ma.v_W_mps, mb.v_W_mps) << t;
+  }
+}
+
+TEST(MotionCapture, LinkParametersAreChecked) {
+  MotionCaptureParams p;
+  p.jitter_s = 1.5 / p.update_rate_hz;
+  try {
+    p.validate();
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sensors.motion_capture.jitter_s = 0.0125"),
+              std::string::npos)
+        << e.what();
+  }
+  p.jitter_s = -1e-3;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.jitter_s = 0.0;
+  p.drop_rate = 1.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.drop_rate = -0.1;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.drop_rate = 0.99;
+  EXPECT_NO_THROW(p.validate());
 }
 
 }  // namespace
