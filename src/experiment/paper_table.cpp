@@ -104,6 +104,12 @@ std::string paper_table_markdown(const std::vector<PaperCaseRuns>& runs) {
          << fixed(r.compensated.hold_mean_f_hat_W_N->x(), 3) << " N ("
          << fixed(r.compensated.hold_mean_f_true_W_N->x(), 3) << " N) |\n";
     }
+    md << "| " << name << " | estimator error, rms ‖f̂ − f‖ | — | "
+       << fixed(off.estimator_force_rms_error_N, 3) << " N | — | "
+       << fixed(on.estimator_force_rms_error_N, 3) << " N |\n";
+    md << "| " << name << " | estimator error, rms ‖τ̂ − τ‖ | — | "
+       << fixed(off.estimator_moment_rms_error_Nm, 4) << " N m | — | "
+       << fixed(on.estimator_moment_rms_error_Nm, 4) << " N m |\n";
     md << "| " << name << " | estimator fidelity (rel. rms) | — | "
        << fixed(off.estimator_fidelity_rel_rms, 4) << " | — | "
        << fixed(on.estimator_fidelity_rel_rms, 4) << " |\n";
