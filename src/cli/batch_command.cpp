@@ -1,6 +1,6 @@
-// `aerowrench batch SWEEP.yaml --out DIR [--jobs N] [--shard I/N] [--resume] [--timeout S]
-// [--set key.path=value]...`: every run of a sweep (experiment/sweep.hpp), each in a child
-// process (experiment/batch.hpp), rows in DIR/results.csv. Exit code 0 when every run of the
+// `aerowrench batch SWEEP.yaml --out DIR [--jobs N] [--shard I/N] [--resume [--retry failed]]
+// [--timeout S] [--set key.path=value]...`: every run of a sweep (experiment/sweep.hpp), each in a
+// child process (experiment/batch.hpp), rows in DIR/results.csv. Exit code 0 when every run of the
 // shard has its row (failed runs are results, not errors), 2 for bad input, 1 otherwise.
 //
 // Also the hidden `aerowrench batch-run SCENARIO --out DIR [--set k=v]...` that the batch execs
@@ -30,6 +30,7 @@ struct BatchCommandOptions {
   std::size_t jobs = 0;
   std::string shard = "1/1";
   bool resume = false;
+  std::string retry;
   bool exec_per_run = false;
   double timeout_s = -1.0;
   std::vector<std::string> overrides;
@@ -95,6 +96,9 @@ void add_batch_command(CLI::App& app) {
                     "Run only shard I of N: the runs with index % N == I - 1 (default 1/1)");
   batch->add_flag("--resume", options->resume,
                   "Continue a batch in DIR: keep its rows, run only what has none");
+  batch->add_option("--retry", options->retry,
+                    "With --resume: 'failed' runs again the runs whose process crashed, timed out "
+                    "or left no summary (their rows are replaced)");
   batch->add_option("--timeout", options->timeout_s,
                     "Per-run timeout [s] (default: the sweep's timeout_s, 600; 0: none)");
   batch->add_option("--set", options->overrides,
@@ -115,13 +119,24 @@ void add_batch_command(CLI::App& app) {
       batch_options.shard_index = shard_index;
       batch_options.shard_count = shard_count;
       batch_options.resume = options->resume;
+      if (!options->retry.empty()) {
+        if (options->retry != "failed") {
+          throw experiment::ScenarioError("--retry '" + options->retry + "': expected failed");
+        }
+        if (!options->resume) {
+          throw experiment::ScenarioError("--retry failed: needs --resume (it continues a batch)");
+        }
+        batch_options.retry_failed = true;
+      }
       if (options->timeout_s >= 0.0) batch_options.timeout_s = options->timeout_s;
       batch_options.progress = ::isatty(STDERR_FILENO) == 1;
       const experiment::BatchResult result = experiment::run_batch(sweep, batch_options);
       std::cout << sweep.name << ": " << result.total << " runs";
       if (shard_count > 1) std::cout << " in shard " << shard_index << "/" << shard_count;
       std::cout << " (" << result.ran << " run now, " << result.skipped << " already recorded, "
-                << result.recovered << " recovered), " << result.failed << " not ok; "
+                << result.recovered << " recovered";
+      if (batch_options.retry_failed) std::cout << ", " << result.retried << " retried";
+      std::cout << "), " << result.failed << " not ok; "
                 << (std::filesystem::path(options->out_dir) / "results.csv").string() << "\n";
       return kExitOk;
     });

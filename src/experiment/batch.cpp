@@ -240,6 +240,38 @@ bool holds_this_batch(const BatchOptions& options, const nlohmann::json& manifes
   return true;
 }
 
+// Whether a row's status says that the run's process failed, not the run (docs/batch.md).
+bool process_failed(const std::string& status) {
+  return status == "crashed_process" || status == "timeout" || status == "error";
+}
+
+// --retry failed: drops the rows of runs whose process failed, and any summary.json they left,
+// so that they run again; returns how many.
+std::size_t drop_failed_rows(const std::filesystem::path& results,
+                             const std::filesystem::path& out_dir) {
+  ResultsTable table;
+  try {
+    table = read_results(results, /*repair=*/true);
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(e.what());
+  }
+  const std::size_t status = table.column("status");
+  std::vector<std::vector<std::string>> kept;
+  for (auto& row : table.rows) {
+    if (process_failed(row[status])) {
+      std::filesystem::remove(run_directory(out_dir, row[1]) / "summary.json");
+    } else {
+      kept.push_back(std::move(row));
+    }
+  }
+  const std::size_t dropped = table.rows.size() - kept.size();
+  if (dropped > 0) {
+    table.rows = std::move(kept);
+    write_results_sorted(results, std::move(table));
+  }
+  return dropped;
+}
+
 // The ids of the runs in `results` (dropping a partial last line), counting the failed ones
 // into result.failed.
 std::set<std::string> read_recorded(const std::filesystem::path& results,
@@ -418,8 +450,10 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
   // every other run's scenario parsed before anything runs.
   const bool existing = holds_this_batch(options, manifest);
   std::set<std::string> recorded;
-  if (existing && std::filesystem::exists(results))
+  if (existing && std::filesystem::exists(results)) {
+    if (options.retry_failed) result.retried = drop_failed_rows(results, options.out_dir);
     recorded = read_recorded(results, columns, result);
+  }
   const std::vector<const SweepRun*> pending = parse_unrecorded(sweep, runs, recorded, result);
   std::filesystem::create_directories(options.out_dir / "runs");
   if (!existing) write_file_atomically(options.out_dir / "batch.json", manifest.dump(2) + "\n");

@@ -16,8 +16,11 @@
 // DIR/batch.json records what the directory holds (sweep hash, shard, columns, run count); a
 // second batch into the same DIR must be a --resume of the same sweep and shard. --resume keeps
 // every row of results.csv, drops a partial last line, records the runs whose summary.json was
-// written after the last row (without running them again) and runs the rest. At the end the
-// file is rewritten sorted by run index.
+// written after the last row (without running them again) and runs the rest. With
+// retry_failed as well, the rows of runs whose process failed — status crashed_process, timeout
+// or error — are dropped first (and their summary.json, if any), so those runs run again; the
+// other rows, a run's own verdict (ok, nan, diverged, crashed, saturated) included, stay. At the
+// end the file is rewritten sorted by run index.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -39,6 +42,7 @@ struct BatchOptions {
   std::size_t shard_index = 1;  // 1-based: runs with index % shard_count == shard_index - 1
   std::size_t shard_count = 1;
   bool resume = false;
+  bool retry_failed = false;        // with resume: run again the runs whose process failed
   std::optional<double> timeout_s;  // [s] overrides the sweep's timeout_s; 0: none
   bool progress = false;            // a progress line on stderr (the CLI: when it is a terminal)
 };
@@ -47,6 +51,7 @@ struct BatchResult {
   std::size_t total = 0;      // runs of this shard
   std::size_t skipped = 0;    // already in results.csv (--resume)
   std::size_t recovered = 0;  // finished before a kill but not yet recorded (--resume)
+  std::size_t retried = 0;    // rows of failed processes dropped to run again (--retry failed)
   std::size_t ran = 0;        // run now
   std::size_t failed = 0;     // rows with a status other than ok, over the whole shard
 };

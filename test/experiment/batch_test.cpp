@@ -1,6 +1,7 @@
 // End-to-end tests of `aerowrench batch`, `merge` and `report` through the CLI binary: identical
-// results for --jobs 1, --jobs 2, --exec-per-run and merged shards, kill -9 then --resume, crash
-// and hang isolation through the test-only fault hook (AEROWRENCH_TEST_FAULTS, docs/batch.md).
+// results for --jobs 1, --jobs 2, --exec-per-run and merged shards, kill -9 then --resume,
+// killed workers then --resume --retry failed, crash and hang isolation through the test-only
+// fault hook (AEROWRENCH_TEST_FAULTS, docs/batch.md).
 
 #include "experiment/batch.hpp"
 
@@ -207,6 +208,85 @@ TEST(Batch, KillNineThenResumeRunsEachRunExactlyOnce) {
         << "run " << id << " was recorded before the kill and ran again";
   }
   // The same file as an uninterrupted batch.
+  ASSERT_EQ(run_cli({"batch", sweep_file, "--out", dir / "straight", "--jobs", "2"}, &out), 0);
+  EXPECT_EQ(read_text(out_dir / "results.csv"), read_text(dir / "straight" / "results.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+// The pids of `parent`'s children (Linux /proc/<pid>/task/<pid>/children).
+std::vector<pid_t> children_of(pid_t parent) {
+  std::ifstream in("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) +
+                   "/children");
+  std::vector<pid_t> pids;
+  for (pid_t pid; in >> pid;) pids.push_back(pid);
+  return pids;
+}
+
+// Workers killed with SIGKILL mid-run leave crashed_process rows; `--resume --retry failed` runs
+// those runs again, and only those, and the results are an uninterrupted batch's.
+TEST(Batch, RetryFailedRunsAgainOnlyTheRunsWhoseProcessDied) {
+  const auto dir = fresh_dir("retry");
+  const auto sweep_file = write_sweep(dir,
+                                      "axes:\n"
+                                      "  - {key: estimator.natural_frequency_radps, "
+                                      "values: [3, 5, 7, 9]}\n"
+                                      "compensation: [true, false]\n",
+                                      40.0);
+  const auto out_dir = dir / "batch";
+  const pid_t batch =
+      start_cli({"batch", sweep_file, "--out", out_dir, "--jobs", "2"}, dir / "first.txt");
+  const auto crashed_rows = [&] {
+    const std::string text = read_text(out_dir / "results.csv");
+    std::size_t n = 0;
+    for (auto at = text.find("crashed_process"); at != std::string::npos;
+         at = text.find("crashed_process", at + 1))
+      ++n;
+    return n;
+  };
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (crashed_rows() == 0 && std::chrono::steady_clock::now() < give_up &&
+         ::waitpid(batch, nullptr, WNOHANG) == 0) {
+    if (data_rows(out_dir / "results.csv") >= 1) {
+      for (pid_t worker : children_of(batch)) ::kill(worker, SIGKILL);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (::waitpid(batch, nullptr, WNOHANG) == 0) EXPECT_EQ(wait_exit_code(batch), 0);
+  const ResultsTable first = read_results(out_dir / "results.csv");
+  ASSERT_EQ(first.rows.size(), 8u) << read_text(dir / "first.txt");
+  const std::size_t status = first.column("status");
+  std::map<std::string, std::filesystem::file_time_type> ok_mtimes;
+  std::size_t crashed = 0;
+  for (const auto& row : first.rows) {
+    if (row[status] == "ok") {
+      ok_mtimes[row[1]] =
+          std::filesystem::last_write_time(run_directory(out_dir, row[1]) / "summary.json");
+    } else {
+      EXPECT_EQ(row[status], "crashed_process");
+      EXPECT_NE(row[first.column("reason")].find("signal " + std::to_string(SIGKILL)),
+                std::string::npos);
+      ++crashed;
+    }
+  }
+  ASSERT_GE(crashed, 1u) << "no worker was killed mid-run";
+
+  std::string out;
+  EXPECT_EQ(run_cli({"batch", sweep_file, "--out", out_dir, "--retry", "failed"}, &out), 2)
+      << "--retry without --resume";
+  ASSERT_EQ(run_cli({"batch", sweep_file, "--out", out_dir, "--jobs", "2", "--resume", "--retry",
+                     "failed"},
+                    &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("(" + std::to_string(crashed) + " run now"), std::string::npos) << out;
+  EXPECT_NE(out.find(std::to_string(crashed) + " retried"), std::string::npos) << out;
+  const ResultsTable after = read_results(out_dir / "results.csv");
+  ASSERT_EQ(after.rows.size(), 8u);
+  for (const auto& row : after.rows) EXPECT_EQ(row[status], "ok") << row[1];
+  for (const auto& [id, mtime] : ok_mtimes) {
+    EXPECT_EQ(std::filesystem::last_write_time(run_directory(out_dir, id) / "summary.json"), mtime)
+        << "run " << id << " was ok and ran again";
+  }
   ASSERT_EQ(run_cli({"batch", sweep_file, "--out", dir / "straight", "--jobs", "2"}, &out), 0);
   EXPECT_EQ(read_text(out_dir / "results.csv"), read_text(dir / "straight" / "results.csv"));
   std::filesystem::remove_all(dir);
