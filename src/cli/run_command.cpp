@@ -48,6 +48,12 @@ void print_summary(const experiment::RunOutcome& outcome, const std::string& out
   }
   if (!out_dir.empty())
     std::cout << "wrote               " << out_dir << "/{log.csv,summary.json}\n";
+  if (outcome.status.handoff_fell_back) {
+    std::cerr << "warning: runtime.handoff = spin needs 2 CPUs for the run: the controller steps "
+                 "ran on the sim thread instead (same results; two threads spinning on one core "
+                 "run 70-280x slower). summary.json controller_handoff: "
+              << outcome.status.controller_handoff << "\n";
+  }
 }
 
 }  // namespace

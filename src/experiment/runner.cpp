@@ -225,6 +225,7 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
     files.push_back({{"role", f.role}, {"file", f.path.string()}, {"sha256", f.sha256}});
   }
   j["inputs"] = files;
+  j["controller_handoff"] = outcome.status.controller_handoff;
   j["git_commit"] = kGitCommit;
   j["bullet_version"] = sim::bullet_version();
   j["compensation"] = scenario.sim.controller.controller.compensate_estimated_wrench;

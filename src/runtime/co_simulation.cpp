@@ -201,6 +201,8 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
   };
 
   RunStatus status;
+  status.controller_handoff = channel.handoff();
+  status.handoff_fell_back = channel.spin_fell_back();
   Eigen::VectorXd rotor_command = initial_speeds;
   double acting_thrust = initial_thrust_N;
   Vec3 acting_torque = Vec3::Zero();

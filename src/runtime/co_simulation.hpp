@@ -66,6 +66,10 @@ struct RunStatus {
   // (also those that match no injected fault: false alarms).
   std::vector<FaultRecord> faults;
   std::vector<FaultEvent> fault_events;
+  // Where the controller steps ran (ControllerChannel::handoff()), and whether a requested spin
+  // hand-off fell back to the sim thread for want of a second CPU.
+  std::string controller_handoff;
+  bool handoff_fell_back = false;
 };
 
 class CoSimulation {

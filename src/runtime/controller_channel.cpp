@@ -13,11 +13,22 @@ ControllerChannel::ControllerChannel(std::unique_ptr<ControllerStack> stack, boo
                                      HandoffMode mode, int delay, int cpus,
                                      const std::function<void(int)>& hook)
     : stack_(std::move(stack)), hook_(hook) {
-  if (threaded) {
-    worker_ = std::make_unique<LockstepWorker<ControlRequest, ControlResponse>>(
-        [this](const ControlRequest& request) { return step(request); }, mode, delay + 1,
-        kHandoffSpinIterations, cpus > 0 ? cpus : cpus_of_this_process());
+  const int run_cpus = cpus > 0 ? cpus : cpus_of_this_process();
+  const std::string cpu_count = std::to_string(run_cpus) + (run_cpus == 1 ? " CPU" : " CPUs");
+  if (!threaded) {
+    handoff_ = "sim thread (controller_thread false)";
+    return;
   }
+  if (mode == HandoffMode::kSpin && run_cpus < 2) {
+    spin_fell_back_ = true;
+    handoff_ = "sim thread (spin with " + cpu_count + ": fell back)";
+    return;
+  }
+  worker_ = std::make_unique<LockstepWorker<ControlRequest, ControlResponse>>(
+      [this](const ControlRequest& request) { return step(request); }, mode, delay + 1,
+      kHandoffSpinIterations, run_cpus);
+  handoff_ = worker_->steps_on_sim_thread() ? "sim thread (hybrid with " + cpu_count + ")"
+                                            : std::string("thread (") + to_string(mode) + ")";
 }
 
 void ControllerChannel::submit(const ControlRequest& request) {

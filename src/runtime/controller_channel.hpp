@@ -5,6 +5,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "runtime/controller_stack.hpp"
 #include "runtime/lockstep_worker.hpp"
@@ -14,8 +15,11 @@ namespace aerowrench::runtime {
 class ControllerChannel {
  public:
   // threaded: a worker with `mode` and room for delay + 1 requests in flight; cpus: the CPUs the
-  // run may count on (0: the process's affinity mask). `hook` (may hold an empty function) runs
-  // on the controller's thread before every step.
+  // run may count on (0: the process's affinity mask). With fewer than 2, kHybrid starts no
+  // thread (lockstep_worker.hpp) and kSpin none either: two threads spinning on one core are
+  // 70–280× slower (lockstep_worker.hpp's table), and the steps run on the sim thread in the same
+  // order (same results). `hook` (may hold an empty function) runs on the controller's thread
+  // before every step.
   ControllerChannel(std::unique_ptr<ControllerStack> stack, bool threaded, HandoffMode mode,
                     int delay, int cpus, const std::function<void(int)>& hook);
 
@@ -29,6 +33,13 @@ class ControllerChannel {
   }
   ControlResponse receive();
 
+  // Where the controller steps run: "thread (spin)", "thread (futex)", "thread (hybrid)", or
+  // "sim thread" with the reason ("controller_thread false", "hybrid with 1 CPU", "spin with 1
+  // CPU: fell back"), for summary.json.
+  const std::string& handoff() const { return handoff_; }
+  // kSpin was asked for and fell back to the sim thread (fewer than 2 CPUs).
+  bool spin_fell_back() const { return spin_fell_back_; }
+
  private:
   ControlResponse step(const ControlRequest& request);
 
@@ -36,6 +47,8 @@ class ControllerChannel {
   const std::function<void(int)>& hook_;
   std::deque<ControlResponse> inline_;
   std::unique_ptr<LockstepWorker<ControlRequest, ControlResponse>> worker_;
+  std::string handoff_;
+  bool spin_fell_back_ = false;
 };
 
 }  // namespace aerowrench::runtime

@@ -112,6 +112,8 @@ class LockstepWorker {
   }
 
   int in_flight() const { return static_cast<int>(submitted_count_ - received_count_); }
+  // kHybrid with fewer than 2 CPUs: no worker thread, the sim thread runs every step.
+  bool steps_on_sim_thread() const { return steal_only_; }
 
   // Sim thread only. Requires in_flight() < depth.
   void submit(const Request& request) {

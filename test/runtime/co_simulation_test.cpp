@@ -114,6 +114,35 @@ TEST(CoSimulation, PendulumRunIsBitIdenticalWhateverTheThreadTiming) {
   EXPECT_TRUE(identical(reference, fly(inline_run, 3.0, target)));
 }
 
+// With one CPU for the run a spin hand-off starts no thread (two threads spinning on one core
+// are ~280x slower): the steps run on the sim thread, the rows are the threaded run's, and the
+// status says so; with two it spins on a thread; hybrid with one runs inline too.
+TEST(CoSimulation, SpinWithOneCpuFallsBackToTheSimThread) {
+  CoSimulationConfig config = hover_config("pelican_pendulum");
+  const Eigen::Vector3d target(0.3, -0.2, 1.2);
+  config.handoff = HandoffMode::kSpin;
+  config.cpus = 2;
+  CoSimulation threaded(config, {});
+  RunStatus threaded_status;
+  const auto reference = fly(threaded, 2.0, target, &threaded_status);
+  EXPECT_EQ(threaded_status.controller_handoff, "thread (spin)");
+  EXPECT_FALSE(threaded_status.handoff_fell_back);
+
+  config.cpus = 1;
+  CoSimulation one_cpu(config, {});
+  RunStatus status;
+  EXPECT_TRUE(identical(reference, fly(one_cpu, 2.0, target, &status)));
+  EXPECT_TRUE(status.handoff_fell_back);
+  EXPECT_EQ(status.controller_handoff, "sim thread (spin with 1 CPU: fell back)");
+
+  config.handoff = HandoffMode::kHybrid;
+  CoSimulation hybrid(config, {});
+  RunStatus hybrid_status;
+  EXPECT_TRUE(identical(reference, fly(hybrid, 2.0, target, &hybrid_status)));
+  EXPECT_FALSE(hybrid_status.handoff_fell_back);
+  EXPECT_EQ(hybrid_status.controller_handoff, "sim thread (hybrid with 1 CPU)");
+}
+
 TEST(CoSimulation, ComputeDelayShiftsTheCommandByWholePeriods) {
   // With a delay of d periods the initial (hover) command is held over [0, d T) and the
   // response to sample 0 acts from d T on. Runs with d = 2 and d = 3 therefore see the same
