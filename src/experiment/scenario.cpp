@@ -269,6 +269,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
     throw ScenarioError(label + ":" + std::to_string(e.mark.line + 1) + ":" +
                         std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg);
   }
+  reject_key_problems(root, label);
   if (!root.IsMap()) throw ScenarioError(label + ": expected a mapping of scenario keys");
   std::string digest_input = yaml_text;
   for (const auto& assignment : overrides) {

@@ -205,6 +205,7 @@ Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& fil
     throw ScenarioError(label + ":" + std::to_string(e.mark.line + 1) + ":" +
                         std::to_string(e.mark.column + 1) + ": invalid YAML: " + e.msg);
   }
+  reject_key_problems(root, label);
   YamlReader r(root, label);
   Sweep sweep;
   sweep.file = file;

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <system_error>
+
+#include "sim/model/yaml_keys.hpp"
 
 namespace aerowrench::experiment {
 
@@ -13,6 +16,28 @@ std::filesystem::path resolve_relative_to(const std::filesystem::path& yaml_file
   if (given.is_absolute() || yaml_file.empty()) return given;
   return yaml_file.parent_path() / given;
 }
+
+std::string missing_file_reason(const std::filesystem::path& path) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (std::filesystem::is_regular_file(status)) return "";
+  if (error && error != std::errc::no_such_file_or_directory) {
+    return "cannot be read: " + error.message();
+  }
+  return std::filesystem::exists(status) ? "is not a regular file" : "does not exist";
+}
+
+void reject_key_problems(const YAML::Node& root, const std::string& label) {
+  const std::optional<sim::YamlKeyProblem> problem = sim::find_key_problem(root);
+  if (!problem) return;
+  std::string where = label;
+  if (problem->line > 0) {
+    where += ":" + std::to_string(problem->line) + ":" + std::to_string(problem->column);
+  }
+  const std::string key = problem->key_path.empty() ? "" : "key '" + problem->key_path + "': ";
+  throw ScenarioError(where + ": " + key + problem->message);
+}
+
 namespace {
 
 std::string location(const std::string& file, const YAML::Mark& mark) {
@@ -256,6 +281,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   } catch (const YAML::Exception& e) {
     throw ScenarioError("--set '" + assignment + "': value is not valid YAML: " + e.msg);
   }
+  reject_key_problems(value, "--set '" + assignment + "'");
   std::vector<std::string> keys;
   std::stringstream stream(path);
   for (std::string part; std::getline(stream, part, '.');) {

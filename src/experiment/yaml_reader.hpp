@@ -32,6 +32,16 @@ std::string nearest_key(const std::string& word, const std::vector<std::string>&
 std::filesystem::path resolve_relative_to(const std::filesystem::path& yaml_file,
                                           const std::string& path);
 
+// "" when `path` is a regular file, else why not: "does not exist", "is not a regular file" or
+// what the system says (a name longer than 255 characters: "cannot be read: File name too
+// long").
+std::string missing_file_reason(const std::filesystem::path& path);
+
+// Throws ScenarioError "LABEL:LINE:COLUMN: key 'a.b': duplicate key: first given at line 3,
+// again at line 7: ..." for a key given twice in one mapping, or for a key that is not a name
+// (sim/model/yaml_keys.hpp). Called on every document before it is read.
+void reject_key_problems(const YAML::Node& root, const std::string& label);
+
 class YamlReader {
  public:
   // `file` and `path` only label messages; path is the dotted key prefix ("" at the root).

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <string>
+
 namespace aerowrench::experiment {
 namespace {
 
@@ -90,6 +93,54 @@ TEST(ApplyOverride, AddressesListElementsByIndex) {
   EXPECT_THROW(apply_override(root, "disturbances[2].exit_speed_mps=1"), ScenarioError);
   EXPECT_THROW(apply_override(root, "disturbances[x].exit_speed_mps=1"), ScenarioError);
   EXPECT_THROW(apply_override(root, "nothing[0].a=1"), ScenarioError);
+}
+
+TEST(RejectKeyProblems, NamesBothLinesOfADuplicateKeyAtAnyDepth) {
+  EXPECT_EQ(error_of([] { reject_key_problems(YAML::Load("a: 1\nb: 2\na: 3\n"), "s.yaml"); }),
+            "s.yaml:3:1: key 'a': duplicate key: first given at line 1, again at line 3: give "
+            "each key once");
+  const std::string nested = error_of([] {
+    reject_key_problems(YAML::Load("list:\n  - {x: 1}\n  - {y: 1,\n     y: 2}\n"), "s.yaml");
+  });
+  EXPECT_NE(nested.find("s.yaml:4:6: key 'list[1].y': duplicate key: first given at line 3"),
+            std::string::npos)
+      << nested;
+  EXPECT_EQ(error_of([] { reject_key_problems(YAML::Load("a: {b: 1}\nc: [1, 2]\n"), "s.yaml"); }),
+            "");
+}
+
+TEST(RejectKeyProblems, RefusesKeysThatAreNotNames) {
+  const std::string list_key =
+      error_of([] { reject_key_problems(YAML::Load("robot:\n  ? [a, b]\n  : 1\n"), "s.yaml"); });
+  EXPECT_NE(list_key.find("s.yaml:2:5: key 'robot': a mapping key is a list: expected a name"),
+            std::string::npos)
+      << list_key;
+  YAML::Node root = YAML::Load("estimator: {}\n");
+  EXPECT_NE(error_of([&] {
+              apply_override(root, "estimator={? {a: 1} : 2}");
+            }).find("a mapping key is a mapping"),
+            std::string::npos);
+}
+
+TEST(RejectKeyProblems, WalksEachAliasedNodeOnce) {
+  // Nine levels of ten aliases each: 10^9 paths, but ten nodes.
+  std::string text = "l0: &l0 [1, 2]\n";
+  for (int i = 1; i < 10; ++i) {
+    const std::string previous = "*l" + std::to_string(i - 1);
+    text += "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) text += (j ? ", " : "") + previous;
+    text += "]\n";
+  }
+  EXPECT_EQ(error_of([&] { reject_key_problems(YAML::Load(text), "s.yaml"); }), "");
+}
+
+TEST(MissingFileReason, SaysWhyAPathIsNoFile) {
+  EXPECT_EQ(missing_file_reason(std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "README.md"), "");
+  EXPECT_EQ(missing_file_reason(std::filesystem::path(AEROWRENCH_SOURCE_DIR) / "no_such_file"),
+            "does not exist");
+  EXPECT_EQ(missing_file_reason(AEROWRENCH_SOURCE_DIR), "is not a regular file");
+  EXPECT_EQ(missing_file_reason(std::string(300, 'a') + ".yaml"),
+            "cannot be read: File name too long");
 }
 
 TEST(NearestKey, FindsCloseKeysOnly) {

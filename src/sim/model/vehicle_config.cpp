@@ -9,6 +9,9 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <system_error>
+
+#include "sim/model/yaml_keys.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -501,6 +504,10 @@ VehicleConfig parse_vehicle_config(const std::string& yaml_text,
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
     r.fail({e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+  }
+  if (const std::optional<YamlKeyProblem> problem = find_key_problem(root)) {
+    const std::string key = problem->key_path.empty() ? "" : "key '" + problem->key_path + "': ";
+    r.fail({problem->line, problem->column}, key + problem->message);
   }
   if (!root.IsMap()) r.fail(location_of(root), "expected a mapping with the key rotors");
   r.check_keys(root, kTopKeys, "");

@@ -116,6 +116,18 @@ TEST(VehicleConfig, RejectsUnknownKeysWithTheirLocation) {
   EXPECT_TRUE(contains(servo, ":6:78: servos[0].ki: unknown key"));
 }
 
+TEST(VehicleConfig, RejectsDuplicateAndNonScalarKeysNamingBothLines) {
+  const std::string twice = rejection_of(with_rotors("rotor_defaults: {}\nrotor_defaults: {}\n"));
+  EXPECT_TRUE(contains(twice, kInline + ":6:1: key 'rotor_defaults': duplicate key: first given "
+                                        "at line 5, again at line 6"))
+      << twice;
+  const std::string nested = rejection_of("rotors:\n  - {link: rotor_1, spin: ccw, spin: cw}\n");
+  EXPECT_TRUE(contains(nested, "key 'rotors[0].spin': duplicate key: first given at line 2"))
+      << nested;
+  const std::string list_key = rejection_of("? [a, b]\n: 1\n");
+  EXPECT_TRUE(contains(list_key, "a mapping key is a list: expected a name")) << list_key;
+}
+
 TEST(VehicleConfig, RejectsBadValuesNamingKeyAndValue) {
   EXPECT_TRUE(contains(rejection_of("rotors:\n  - {link: rotor_1, spin: up}\n"),
                        ":2:27: rotors[0].spin = 'up': expected 'ccw' or 'cw'"));
