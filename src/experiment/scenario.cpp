@@ -34,8 +34,8 @@ void read_robot(YamlReader r, const std::filesystem::path& file, Scenario& s) {
   }
   for (const auto& [key, path] :
        {std::pair{"urdf", s.sim.urdf_path}, std::pair{"vehicle", s.sim.vehicle_path}}) {
-    if (!std::filesystem::is_regular_file(path)) {
-      r.fail(key, "file '" + path.string() + "' does not exist");
+    if (const std::string reason = missing_file_reason(path); !reason.empty()) {
+      r.fail(key, "file '" + path.string() + "' " + reason);
     }
   }
   s.sim.initial_position_W_m = Vector3d(0.0, 0.0, 1.0);
@@ -317,7 +317,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides) {
   std::ifstream in(file);
-  if (!in) throw ScenarioError(file.string() + ": cannot open the scenario file");
+  if (!in) {
+    const std::string reason = missing_file_reason(file);
+    throw ScenarioError(file.string() + ": cannot open the scenario file: it " +
+                        (reason.empty() ? "cannot be read" : reason));
+  }
   std::stringstream text;
   text << in.rdbuf();
   return parse_scenario(text.str(), file, overrides);

@@ -218,8 +218,8 @@ Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& fil
   r.require("base", base);
   sweep.base = std::filesystem::path(base).is_absolute() ? std::filesystem::path(base)
                                                          : file.parent_path() / base;
-  if (!std::filesystem::is_regular_file(sweep.base))
-    r.fail("base", "no scenario file at '" + sweep.base.string() + "'");
+  if (const std::string reason = missing_file_reason(sweep.base); !reason.empty())
+    r.fail("base", "no scenario file at '" + sweep.base.string() + "': it " + reason);
   sweep.fixed_overrides = fixed_overrides(r);
   bool write_logs = true;
   r.read("write_logs", write_logs);
@@ -312,7 +312,11 @@ Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& fil
 Sweep load_sweep(const std::filesystem::path& file,
                  const std::vector<std::string>& extra_overrides) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string() + ": cannot read the sweep file");
+  if (!in) {
+    const std::string reason = missing_file_reason(file);
+    throw ScenarioError(file.string() + ": cannot read the sweep file: it " +
+                        (reason.empty() ? "cannot be read" : reason));
+  }
   std::stringstream text;
   text << in.rdbuf();
   return parse_sweep(text.str(), file, extra_overrides);

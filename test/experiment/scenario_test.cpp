@@ -73,6 +73,20 @@ TEST(Scenario, OutOfRangeValueNamesFieldValueAndRange) {
   EXPECT_NE(e.find("-1"), std::string::npos) << e;
 }
 
+TEST(Scenario, AFileNameTooLongForTheSystemIsBadInput) {
+  // 300 characters: more than a file name may have (255), so no corpus file can hold it.
+  const std::filesystem::path file = kSource / (std::string(300, 'a') + ".yaml");
+  std::string e;
+  try {
+    load_scenario(file);
+  } catch (const ScenarioError& error) {
+    e = error.what();
+  }
+  EXPECT_NE(e.find(": cannot open the scenario file: it cannot be read: File name too long"),
+            std::string::npos)
+      << e;
+}
+
 TEST(Scenario, MissingUrdfFileIsNamed) {
   std::string text = kMinimal;
   text.replace(text.find("pelican.urdf"), 12, "nowhere.urdf");

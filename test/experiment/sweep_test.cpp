@@ -22,6 +22,20 @@ Sweep parse(const std::string& body, const std::vector<std::string>& extra = {})
   return parse_sweep("name: t\nbase: ../paper/case_b_pendulum.yaml\n" + body, kSweepFile, extra);
 }
 
+TEST(Sweep, AFileNameTooLongForTheSystemIsBadInput) {
+  // 300 characters: more than a file name may have (255), so no corpus file can hold it.
+  const std::filesystem::path file = kSweepFile.parent_path() / (std::string(300, 'b') + ".yaml");
+  std::string e;
+  try {
+    load_sweep(file);
+  } catch (const ScenarioError& error) {
+    e = error.what();
+  }
+  EXPECT_NE(e.find(": cannot read the sweep file: it cannot be read: File name too long"),
+            std::string::npos)
+      << e;
+}
+
 std::string setting(const SweepRun& run, const std::string& key) {
   for (const auto& s : run.settings) {
     if (s.key == key) return s.text;

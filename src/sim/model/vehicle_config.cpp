@@ -519,7 +519,8 @@ VehicleConfig parse_vehicle_config(const std::string& yaml_text,
     std::filesystem::path path(file);
     if (path.is_relative()) path = std::filesystem::absolute(source_path).parent_path() / path;
     path = path.lexically_normal();
-    if (!std::filesystem::is_regular_file(path)) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error)) {
       r.fail(location_of(model),
              "model = '" + file + "': no such file (looked for " + path.string() + ")");
     }
