@@ -121,6 +121,8 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   std::vector<runtime::LogRow> rows;
   const double duration_s =
       scenario.duration_s > 0 ? scenario.duration_s : scenario.trajectory.duration_s();
+  // The co-simulation refuses a run longer than runtime::kMaxRunPeriods periods: the cast is safe.
+  runtime::check_run_length("duration_s", duration_s, scenario.sim.controller.period_s);
   rows.reserve(static_cast<std::size_t>(duration_s / scenario.sim.controller.period_s) + 2);
   const auto wall_start = std::chrono::steady_clock::now();
   RunOutcome outcome;

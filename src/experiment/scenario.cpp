@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "check/parameter_check.hpp"
 #include "control/gain_presets.hpp"
 #include "experiment/data_dir.hpp"
 #include "experiment/faults_spec.hpp"
@@ -187,6 +188,7 @@ void read_estimator(YamlReader r, control::EstimatorParams& e) {
 void read_runtime(YamlReader r, Scenario& s) {
   r.read("physics_dt_s", s.sim.physics_dt_s);
   r.read("control_period_s", s.sim.controller.period_s);
+  r.located([&] { runtime::check_timing(s.sim.physics_dt_s, s.sim.controller.period_s); });
   r.read("delay_periods", s.sim.controller.delay_periods);
   r.read("controller_thread", s.sim.controller_thread);
   r.read("motor_time_constant_s", s.motor_time_constant_s);
@@ -257,6 +259,20 @@ void read_metrics(YamlReader r, Scenario& s) {
   r.finish();
 }
 
+// A run lasts at most runtime::kMaxRunPeriods control periods (co_simulation_config.hpp), checked
+// before the runner sizes anything by the duration.
+void check_run_length(const YamlReader& r, const Scenario& s) {
+  const bool given = s.duration_s > 0;
+  const double duration_s = given ? s.duration_s : s.trajectory.duration_s();
+  try {
+    runtime::check_run_length(given ? "duration_s" : "the trajectory's duration", duration_s,
+                              s.sim.controller.period_s);
+  } catch (const check::ParameterError& e) {
+    r.fail(given ? "duration_s" : "trajectory",
+           std::string(e.what()) + (given ? "" : " (duration_s: 0 runs the whole trajectory)"));
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::path& file,
@@ -303,6 +319,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   YamlReader trajectory = r.child("trajectory");
   if (!r.has("trajectory")) r.fail("trajectory", "is required but missing");
   s.trajectory = read_trajectory(trajectory, s.sim.initial_position_W_m, s.sim.initial_yaw_rad);
+  check_run_length(r, s);
   read_manipulation(r, file, s.sim);
   read_metrics(r.child("metrics"), s);
   YamlReader log = r.child("log");

@@ -159,6 +159,7 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
   sim::Robot& robot = plant.robot();
   sim::RotorSet& rotors = plant.rotors();
   const double T = cfg.controller.period_s;
+  check_run_length("duration_s", duration_s, T);
   const int delay = cfg.controller.delay_periods;
   const control::VehicleParams& nominal = cfg.controller.nominal;
 

@@ -24,16 +24,32 @@ void FailureLimits::validate() const {
   check::require_positive("failure.airborne_reference_height_m", airborne_reference_height_m, "m");
 }
 
+void check_timing(double physics_dt_s, double control_period_s) {
+  check::require_in_closed_range("runtime.control_period_s", control_period_s, kMinPhysicsDt_s,
+                                 kMaxControlPeriod_s);
+  check::require_in_closed_range("runtime.physics_dt_s", physics_dt_s, kMinPhysicsDt_s,
+                                 control_period_s);
+  const double ratio = control_period_s / physics_dt_s;
+  if (!(std::abs(ratio - std::round(ratio)) < 1e-9 * ratio) || std::round(ratio) < 1) {
+    check::fail("runtime.control_period_s", control_period_s,
+                "an integer multiple of runtime.physics_dt_s = " + check::number(physics_dt_s));
+  }
+}
+
+void check_run_length(std::string_view field, double duration_s, double control_period_s) {
+  const double periods = duration_s / control_period_s;
+  if (duration_s >= 0.0 && periods <= kMaxRunPeriods) return;
+  check::fail(field, duration_s,
+              "a value in [0, " + check::number(kMaxRunPeriods * control_period_s) +
+                  "] s, at most 10^6 control periods of " + check::number(control_period_s) +
+                  " s (it is " + check::number(periods) + " periods)");
+}
+
 void CoSimulationConfig::validate() const {
   mismatch.validate();
   failure.validate();
   world.validate();
-  check::require_positive("runtime.physics_dt_s", physics_dt_s, "s");
-  const double ratio = controller.period_s / physics_dt_s;
-  if (!(std::abs(ratio - std::round(ratio)) < 1e-9 * ratio) || std::round(ratio) < 1) {
-    check::fail("runtime.control_period_s", controller.period_s,
-                "an integer multiple of runtime.physics_dt_s = " + check::number(physics_dt_s));
-  }
+  check_timing(physics_dt_s, controller.period_s);
   check::require_at_least("runtime.delay_periods", controller.delay_periods, 0);
   if (servo_joint_targets_names.size() != servo_joint_targets.size()) {
     throw check::ParameterError("arm targets: names and values differ in number");

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "runtime/controller_stack.hpp"
@@ -37,6 +38,21 @@ struct FailureLimits {
   double max_saturation_s = 2.0;  // mixer saturated this long without a break: "saturated"
   void validate() const;
 };
+
+// The ranges of the run's timing (docs/scenario.md `runtime`, `duration_s`). The physics steps
+// of a control period and the periods of a run are counted in an int, and the runner keeps one
+// log row per period in memory: 10^5 steps per period and 10^6 periods at most.
+constexpr double kMinPhysicsDt_s = 1e-5;
+constexpr double kMaxControlPeriod_s = 1.0;
+constexpr double kMaxRunPeriods = 1e6;
+
+// Throws check::ParameterError unless control_period_s is in [kMinPhysicsDt_s,
+// kMaxControlPeriod_s], physics_dt_s in [kMinPhysicsDt_s, control_period_s] and the period an
+// integer multiple of the step.
+void check_timing(double physics_dt_s, double control_period_s);
+// Throws check::ParameterError (naming `field`) unless a run of duration_s >= 0 lasts at most
+// kMaxRunPeriods periods of control_period_s.
+void check_run_length(std::string_view field, double duration_s, double control_period_s);
 
 struct CoSimulationConfig {
   std::filesystem::path urdf_path;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "control/rotor_allocation.hpp"
+#include "runtime/co_simulation_config.hpp"
 
 namespace aerowrench::runtime {
 
@@ -31,6 +32,7 @@ void IdealFlightConfig::validate(std::string_view prefix) const {
   if (!(std::isfinite(duration_s) && duration_s >= stack.period_s)) {
     reject("duration_s", duration_s, "a finite value >= stack.period_s");
   }
+  check_run_length(p + ".duration_s", duration_s, stack.period_s);  // periods are an int
 }
 
 IdealFlightResult fly_ideal(const IdealFlightConfig& config, const IdealPlantState& initial,

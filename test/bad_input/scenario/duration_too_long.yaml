@@ -1,0 +1,7 @@
+name: bad
+robot:
+  urdf: ../../../urdf/pelican.urdf
+trajectory:
+  segments:
+    - {type: hover, duration_s: 1.0, label: hold}
+duration_s: 1e9
