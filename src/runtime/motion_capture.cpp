@@ -12,6 +12,10 @@ namespace {
 
 // Frames or calls closer than this are the same instant (t_j = j / rate is rounded) [s].
 constexpr double kSameInstant_s = 1e-9;
+// The frame index (t − latency)·rate is an int64: with a run of at most 10^6 s
+// (co_simulation_config.hpp) these bounds keep it below 2^40.
+constexpr double kMaxUpdateRate_hz = 1e5;
+constexpr double kMaxLatency_s = 1.0;
 
 }  // namespace
 
@@ -19,8 +23,11 @@ void MotionCaptureParams::validate(std::string_view prefix) const {
   check::require_non_negative(check::field(prefix, "position_noise_std_m"), position_noise_std_m);
   check::require_non_negative(check::field(prefix, "velocity_noise_std_mps"),
                               velocity_noise_std_mps);
-  check::require_positive(check::field(prefix, "update_rate_hz"), update_rate_hz);
-  check::require_non_negative(check::field(prefix, "latency_s"), latency_s);
+  if (!(update_rate_hz > 0.0 && update_rate_hz <= kMaxUpdateRate_hz)) {
+    check::fail(check::field(prefix, "update_rate_hz"), update_rate_hz,
+                "a value in (0, " + check::number(kMaxUpdateRate_hz) + "]", "Hz");
+  }
+  check::require_in_closed_range(check::field(prefix, "latency_s"), latency_s, 0.0, kMaxLatency_s);
 }
 
 MotionCapture::MotionCapture(const MotionCaptureParams& params, sim::Rng rng)
