@@ -12,6 +12,8 @@
 #include "experiment/trajectory_spec.hpp"
 #include "experiment/yaml_reader.hpp"
 #include "runtime/nominal_vehicle.hpp"
+#include "sim/model/model_error.hpp"
+#include "sim/model/vehicle_config.hpp"
 
 namespace aerowrench::experiment {
 namespace {
@@ -57,12 +59,23 @@ void read_robot(YamlReader r, const std::filesystem::path& file, Scenario& s) {
   r.finish();
 }
 
-// The nominal vehicle: the robot itself (runtime/nominal_vehicle.hpp), then each key of the
-// `nominal` block in its place.
+// The robot's URDF and vehicle file as the nominal vehicle sees them (runtime/nominal_vehicle.hpp).
+// Their loaders' errors are bad input of this scenario too: the message names the scenario first.
+runtime::NominalVehicle load_robot(const YamlReader& r, const Scenario& s) {
+  try {
+    return runtime::load_nominal_vehicle(s.sim.urdf_path, s.sim.vehicle_path,
+                                         s.sim.servo_joint_targets_names, s.sim.servo_joint_targets,
+                                         control::VehicleParams{}.gravity_mps2);
+  } catch (const sim::ModelError& e) {
+    throw ScenarioError(r.where() + ": robot: " + e.what());
+  } catch (const sim::VehicleConfigError& e) {
+    throw ScenarioError(r.where() + ": robot: " + e.what());
+  }
+}
+
+// The nominal vehicle: the robot itself, then each key of the `nominal` block in its place.
 void read_nominal(YamlReader r, Scenario& s) {
-  const runtime::NominalVehicle robot = runtime::load_nominal_vehicle(
-      s.sim.urdf_path, s.sim.vehicle_path, s.sim.servo_joint_targets_names,
-      s.sim.servo_joint_targets, control::VehicleParams{}.gravity_mps2);
+  const runtime::NominalVehicle robot = load_robot(r, s);
   control::VehicleParams& v = s.sim.controller.nominal;
   v = robot.params;
   s.sim.controller.rotors = robot.rotors;
