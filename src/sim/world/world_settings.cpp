@@ -9,6 +9,8 @@
 namespace aerowrench::sim {
 namespace {
 
+constexpr int kMaxSolverIterations = 10000;
+
 [[noreturn]] void reject(const std::string& field, const std::string& value,
                          const std::string& expected) {
   throw check::ParameterError("world." + field + " = '" + value + "': expected " + expected);
@@ -23,7 +25,10 @@ void WorldSettings::validate() const {
   check::require_non_negative("world.linear_damping", linear_damping);
   check::require_non_negative("world.angular_damping", angular_damping);
   check::require_positive("world.max_coordinate_velocity", max_coordinate_velocity);
-  check::require_at_least("world.solver_iterations", solver_iterations, 1);
+  // Bullet stops iterating at convergence, but a contact that never converges runs them all, in
+  // every step: an iteration count in the millions is a hang, not a setting.
+  check::require_in_closed_range("world.solver_iterations", solver_iterations, 1,
+                                 kMaxSolverIterations);
   check::require_non_negative("world.contact_friction", contact_friction);
   check::require_in_closed_range("world.contact_restitution", contact_restitution, 0.0, 1.0);
   check::require_non_negative("world.sleep_speed_mps", sleep_speed_mps, "m/s");

@@ -101,7 +101,7 @@ struct WorldSettings {
   std::string contact_solver = project_contact_solver_built() ? "project" : "bullet";
 
   // Throws std::invalid_argument naming the field, its value and the allowed range, e.g.
-  // "world.solver_iterations = 0: expected >= 1".
+  // "world.solver_iterations = 0: expected a value in [1, 10000]".
   void validate() const;
 };
 
