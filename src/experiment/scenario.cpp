@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "check/parameter_check.hpp"
 #include "control/gain_presets.hpp"
 #include "experiment/data_dir.hpp"
 #include "experiment/faults_spec.hpp"
@@ -11,6 +12,8 @@
 #include "experiment/trajectory_spec.hpp"
 #include "experiment/yaml_reader.hpp"
 #include "runtime/nominal_vehicle.hpp"
+#include "sim/model/model_error.hpp"
+#include "sim/model/vehicle_config.hpp"
 
 namespace aerowrench::experiment {
 namespace {
@@ -34,8 +37,8 @@ void read_robot(YamlReader r, const std::filesystem::path& file, Scenario& s) {
   }
   for (const auto& [key, path] :
        {std::pair{"urdf", s.sim.urdf_path}, std::pair{"vehicle", s.sim.vehicle_path}}) {
-    if (!std::filesystem::is_regular_file(path)) {
-      r.fail(key, "file '" + path.string() + "' does not exist");
+    if (const std::string reason = missing_file_reason(path); !reason.empty()) {
+      r.fail(key, "file '" + path.string() + "' " + reason);
     }
   }
   s.sim.initial_position_W_m = Vector3d(0.0, 0.0, 1.0);
@@ -56,12 +59,23 @@ void read_robot(YamlReader r, const std::filesystem::path& file, Scenario& s) {
   r.finish();
 }
 
-// The nominal vehicle: the robot itself (runtime/nominal_vehicle.hpp), then each key of the
-// `nominal` block in its place.
+// The robot's URDF and vehicle file as the nominal vehicle sees them (runtime/nominal_vehicle.hpp).
+// Their loaders' errors are bad input of this scenario too: the message names the scenario first.
+runtime::NominalVehicle load_robot(const YamlReader& r, const Scenario& s) {
+  try {
+    return runtime::load_nominal_vehicle(s.sim.urdf_path, s.sim.vehicle_path,
+                                         s.sim.servo_joint_targets_names, s.sim.servo_joint_targets,
+                                         control::VehicleParams{}.gravity_mps2);
+  } catch (const sim::ModelError& e) {
+    throw ScenarioError(r.where() + ": robot: " + e.what());
+  } catch (const sim::VehicleConfigError& e) {
+    throw ScenarioError(r.where() + ": robot: " + e.what());
+  }
+}
+
+// The nominal vehicle: the robot itself, then each key of the `nominal` block in its place.
 void read_nominal(YamlReader r, Scenario& s) {
-  const runtime::NominalVehicle robot = runtime::load_nominal_vehicle(
-      s.sim.urdf_path, s.sim.vehicle_path, s.sim.servo_joint_targets_names,
-      s.sim.servo_joint_targets, control::VehicleParams{}.gravity_mps2);
+  const runtime::NominalVehicle robot = load_robot(r, s);
   control::VehicleParams& v = s.sim.controller.nominal;
   v = robot.params;
   s.sim.controller.rotors = robot.rotors;
@@ -187,6 +201,7 @@ void read_estimator(YamlReader r, control::EstimatorParams& e) {
 void read_runtime(YamlReader r, Scenario& s) {
   r.read("physics_dt_s", s.sim.physics_dt_s);
   r.read("control_period_s", s.sim.controller.period_s);
+  r.located([&] { runtime::check_timing(s.sim.physics_dt_s, s.sim.controller.period_s); });
   r.read("delay_periods", s.sim.controller.delay_periods);
   r.read("controller_thread", s.sim.controller_thread);
   r.read("motor_time_constant_s", s.motor_time_constant_s);
@@ -257,6 +272,20 @@ void read_metrics(YamlReader r, Scenario& s) {
   r.finish();
 }
 
+// A run lasts at most runtime::kMaxRunPeriods control periods (co_simulation_config.hpp), checked
+// before the runner sizes anything by the duration.
+void check_run_length(const YamlReader& r, const Scenario& s) {
+  const bool given = s.duration_s > 0;
+  const double duration_s = given ? s.duration_s : s.trajectory.duration_s();
+  try {
+    runtime::check_run_length(given ? "duration_s" : "the trajectory's duration", duration_s,
+                              s.sim.controller.period_s);
+  } catch (const check::ParameterError& e) {
+    r.fail(given ? "duration_s" : "trajectory",
+           std::string(e.what()) + (given ? "" : " (duration_s: 0 runs the whole trajectory)"));
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::path& file,
@@ -269,6 +298,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
     throw ScenarioError(label + ":" + std::to_string(e.mark.line + 1) + ":" +
                         std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg);
   }
+  reject_key_problems(root, label);
   if (!root.IsMap()) throw ScenarioError(label + ": expected a mapping of scenario keys");
   std::string digest_input = yaml_text;
   for (const auto& assignment : overrides) {
@@ -302,6 +332,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   YamlReader trajectory = r.child("trajectory");
   if (!r.has("trajectory")) r.fail("trajectory", "is required but missing");
   s.trajectory = read_trajectory(trajectory, s.sim.initial_position_W_m, s.sim.initial_yaw_rad);
+  check_run_length(r, s);
   read_manipulation(r, file, s.sim);
   read_metrics(r.child("metrics"), s);
   YamlReader log = r.child("log");
@@ -316,7 +347,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides) {
   std::ifstream in(file);
-  if (!in) throw ScenarioError(file.string() + ": cannot open the scenario file");
+  if (!in) {
+    const std::string reason = missing_file_reason(file);
+    throw ScenarioError(file.string() + ": cannot open the scenario file: it " +
+                        (reason.empty() ? "cannot be read" : reason));
+  }
   std::stringstream text;
   text << in.rdbuf();
   return parse_scenario(text.str(), file, overrides);

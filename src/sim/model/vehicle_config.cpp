@@ -9,6 +9,9 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <system_error>
+
+#include "sim/model/yaml_keys.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -502,6 +505,10 @@ VehicleConfig parse_vehicle_config(const std::string& yaml_text,
   } catch (const YAML::ParserException& e) {
     r.fail({e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   }
+  if (const std::optional<YamlKeyProblem> problem = find_key_problem(root)) {
+    const std::string key = problem->key_path.empty() ? "" : "key '" + problem->key_path + "': ";
+    r.fail({problem->line, problem->column}, key + problem->message);
+  }
   if (!root.IsMap()) r.fail(location_of(root), "expected a mapping with the key rotors");
   r.check_keys(root, kTopKeys, "");
 
@@ -512,7 +519,8 @@ VehicleConfig parse_vehicle_config(const std::string& yaml_text,
     std::filesystem::path path(file);
     if (path.is_relative()) path = std::filesystem::absolute(source_path).parent_path() / path;
     path = path.lexically_normal();
-    if (!std::filesystem::is_regular_file(path)) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error)) {
       r.fail(location_of(model),
              "model = '" + file + "': no such file (looked for " + path.string() + ")");
     }
