@@ -243,15 +243,22 @@ TEST(Batch, RetryFailedRunsAgainOnlyTheRunsWhoseProcessDied) {
       ++n;
     return n;
   };
+  int batch_status = 0;
+  bool batch_ended = false;
+  const auto ended = [&] {
+    if (!batch_ended) batch_ended = ::waitpid(batch, &batch_status, WNOHANG) == batch;
+    return batch_ended;
+  };
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (crashed_rows() == 0 && std::chrono::steady_clock::now() < give_up &&
-         ::waitpid(batch, nullptr, WNOHANG) == 0) {
+  while (crashed_rows() == 0 && std::chrono::steady_clock::now() < give_up && !ended()) {
     if (data_rows(out_dir / "results.csv") >= 1) {
       for (pid_t worker : children_of(batch)) ::kill(worker, SIGKILL);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  if (::waitpid(batch, nullptr, WNOHANG) == 0) EXPECT_EQ(wait_exit_code(batch), 0);
+  if (!batch_ended) ::waitpid(batch, &batch_status, 0);
+  EXPECT_TRUE(WIFEXITED(batch_status) && WEXITSTATUS(batch_status) == 0)
+      << "the batch goes on when a worker dies: " << read_text(dir / "first.txt");
   const ResultsTable first = read_results(out_dir / "results.csv");
   ASSERT_EQ(first.rows.size(), 8u) << read_text(dir / "first.txt");
   const std::size_t status = first.column("status");
