@@ -245,16 +245,21 @@ bool process_failed(const std::string& status) {
   return status == "crashed_process" || status == "timeout" || status == "error";
 }
 
+// DIR/results.csv as recorded, a partial last line dropped; a file that does not read is bad
+// input (ScenarioError).
+ResultsTable read_recorded_table(const std::filesystem::path& results) {
+  try {
+    return read_results(results, /*repair=*/true);
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(e.what());
+  }
+}
+
 // --retry failed: drops the rows of runs whose process failed, and any summary.json they left,
 // so that they run again; returns how many.
 std::size_t drop_failed_rows(const std::filesystem::path& results,
                              const std::filesystem::path& out_dir) {
-  ResultsTable table;
-  try {
-    table = read_results(results, /*repair=*/true);
-  } catch (const std::runtime_error& e) {
-    throw ScenarioError(e.what());
-  }
+  ResultsTable table = read_recorded_table(results);
   const std::size_t status = table.column("status");
   std::vector<std::vector<std::string>> kept;
   for (auto& row : table.rows) {
@@ -276,12 +281,7 @@ std::size_t drop_failed_rows(const std::filesystem::path& results,
 // into result.failed.
 std::set<std::string> read_recorded(const std::filesystem::path& results,
                                     const std::vector<std::string>& columns, BatchResult& result) {
-  ResultsTable table;
-  try {
-    table = read_results(results, /*repair=*/true);
-  } catch (const std::runtime_error& e) {
-    throw ScenarioError(e.what());
-  }
+  ResultsTable table = read_recorded_table(results);
   if (table.header != columns)
     throw ScenarioError(results.string() + ": its header is not this batch's columns");
   const std::size_t status = table.column("status");

@@ -3,8 +3,8 @@
 // Each must end with every task ok, the object never more than the slip tolerance (1 cm) from
 // where it sat in the gripper, and the object resting where the geometry says: 1 m beyond where
 // it was picked (the carry) within the manipulation target of 3 cm, at the height of the surface
-// it was put on plus its extent below its frame (to the collision margin: a can or block on its
-// side would be 5 mm or more off), and for the bin inside its walls.
+// it was put on plus its extent below its frame (to twice the collision margin), and for the bin
+// inside its walls.
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,8 @@
 # Issue 18: pick_and_place (experiments/manipulation/pick_and_place.yaml) with an upright can
 # (4 cm across, 4 cm tall) instead of the box: the fingers pinch its round side, the right
 # finger's dome on the pinch line, the left finger's two 7 mm to either side of it. (A 5 cm tall
-# can, its top 5 mm below the palm, slipped in 8 of 20 perturbed picks: the palm pressed on it.)
+# can, its top 5 mm below the palm, slipped in 8 of 20 perturbed picks, the 4 cm one in none;
+# docs/grasping.md.)
 name: pick_cylinder
 description: Pick a 0.2 kg can standing on a table, carry it 1 m, place it on another table
 seed: 1
