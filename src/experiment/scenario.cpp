@@ -1,8 +1,5 @@
 #include "experiment/scenario.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include "check/parameter_check.hpp"
 #include "control/gain_presets.hpp"
 #include "experiment/data_dir.hpp"
@@ -12,6 +9,7 @@
 #include "experiment/trajectory_spec.hpp"
 #include "experiment/yaml_reader.hpp"
 #include "runtime/nominal_vehicle.hpp"
+#include "sim/model/input_file.hpp"
 #include "sim/model/model_error.hpp"
 #include "sim/model/vehicle_config.hpp"
 
@@ -291,6 +289,10 @@ void check_run_length(const YamlReader& r, const Scenario& s) {
 Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::path& file,
                         const std::vector<std::string>& overrides) {
   const std::string label = file.empty() ? std::string("<scenario>") : file.string();
+  if (const std::string problem =
+          sim::input_size_problem(yaml_text.size(), sim::kMaxYamlInputBytes, "a scenario file");
+      !problem.empty())
+    throw ScenarioError(label + ": the scenario " + problem);
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -346,15 +348,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
 
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides) {
-  std::ifstream in(file);
-  if (!in) {
-    const std::string reason = missing_file_reason(file);
-    throw ScenarioError(file.string() + ": cannot open the scenario file: it " +
-                        (reason.empty() ? "cannot be read" : reason));
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file, overrides);
+  sim::InputFile input = sim::read_input_file(file, sim::kMaxYamlInputBytes, "a scenario file");
+  if (!input.error.empty())
+    throw ScenarioError(file.string() + ": cannot open the scenario file: it " + input.error);
+  return parse_scenario(input.text, file, overrides);
 }
 
 std::filesystem::path default_scenario_path() {

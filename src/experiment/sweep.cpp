@@ -6,12 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "experiment/sha256.hpp"
 #include "experiment/yaml_reader.hpp"
+#include "sim/model/input_file.hpp"
 #include "sim/random.hpp"
 
 namespace aerowrench::experiment {
@@ -198,6 +197,10 @@ std::string run_id(const std::vector<SweepSetting>& settings) {
 Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& file,
                   const std::vector<std::string>& extra_overrides) {
   const std::string label = file.empty() ? std::string("<sweep>") : file.string();
+  if (const std::string problem =
+          sim::input_size_problem(yaml_text.size(), sim::kMaxYamlInputBytes, "a sweep file");
+      !problem.empty())
+    throw ScenarioError(label + ": the sweep " + problem);
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -311,15 +314,10 @@ Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& fil
 
 Sweep load_sweep(const std::filesystem::path& file,
                  const std::vector<std::string>& extra_overrides) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    const std::string reason = missing_file_reason(file);
-    throw ScenarioError(file.string() + ": cannot read the sweep file: it " +
-                        (reason.empty() ? "cannot be read" : reason));
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_sweep(text.str(), file, extra_overrides);
+  sim::InputFile input = sim::read_input_file(file, sim::kMaxYamlInputBytes, "a sweep file");
+  if (!input.error.empty())
+    throw ScenarioError(file.string() + ": cannot read the sweep file: it " + input.error);
+  return parse_sweep(input.text, file, extra_overrides);
 }
 
 std::vector<SweepRun> shard_runs(const Sweep& sweep, std::size_t index, std::size_t count) {

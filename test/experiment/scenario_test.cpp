@@ -87,6 +87,17 @@ TEST(Scenario, AFileNameTooLongForTheSystemIsBadInput) {
       << e;
 }
 
+TEST(Scenario, AScenarioOverOneMebibyteIsRefusedBeforeParsing) {
+  // A comment keeps the text valid YAML: only its size is wrong.
+  const std::string text = kMinimal + "# " + std::string(std::size_t{1} << 20, 'x') + "\n";
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("inline.yaml: the scenario is " + std::to_string(text.size()) +
+                   " bytes: more than the 1048576 bytes (1 MiB) a scenario file may have"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(error_of(kMinimal + "# " + std::string(1000, 'x') + "\n"), "");
+}
+
 TEST(Scenario, MissingUrdfFileIsNamed) {
   std::string text = kMinimal;
   text.replace(text.find("pelican.urdf"), 12, "nowhere.urdf");

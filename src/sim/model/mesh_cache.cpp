@@ -11,7 +11,9 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <sstream>
+#include <system_error>
 
+#include "sim/model/input_file.hpp"
 #include "sim/model/model_error.hpp"
 
 namespace aerowrench::sim {
@@ -49,6 +51,13 @@ struct StaticTriangleShape {
 }  // namespace
 
 TriangleMesh read_triangle_mesh(const std::filesystem::path& path, const Eigen::Vector3d& scale) {
+  std::error_code size_error;
+  const std::uintmax_t size_bytes = std::filesystem::file_size(path, size_error);
+  if (!size_error) {
+    if (const std::string problem = input_size_problem(size_bytes, kMaxMeshInputBytes, "a mesh");
+        !problem.empty())
+      throw ModelError(path.string() + ": cannot read mesh: it " + problem);
+  }
   Assimp::Importer importer;
   // Only positions and faces are needed; dropping the rest makes large files load faster.
   importer.SetPropertyInteger(

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "sim/model/input_file.hpp"
 #include "sim/model/model_error.hpp"
 
 namespace aerowrench::sim {
@@ -785,12 +786,9 @@ UrdfModel build_model(const urdf::ModelInterface& parsed, const std::vector<std:
 }
 
 std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open the file");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) fail(path, "cannot read the file");
-  return content.str();
+  InputFile input = read_input_file(path, kMaxUrdfInputBytes, "a URDF file");
+  if (!input.error.empty()) fail(path, "cannot open the file: it " + input.error);
+  return std::move(input.text);
 }
 
 // ---- Mesh paths ------------------------------------------------------------------------------
@@ -993,6 +991,10 @@ UrdfModel parse_urdf_file(const std::filesystem::path& urdf_path) {
 }
 
 UrdfModel parse_urdf_string(const std::string& urdf_xml, const std::filesystem::path& source_path) {
+  if (const std::string problem =
+          input_size_problem(urdf_xml.size(), kMaxUrdfInputBytes, "a URDF file");
+      !problem.empty())
+    fail(source_path, "the URDF " + problem);
   reject_xacro(urdf_xml, source_path);
   TiXmlDocument document;
   const TiXmlElement& robot = parse_xml(urdf_xml, source_path, document);

@@ -4,13 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
 #include <sstream>
 #include <system_error>
 
+#include "sim/model/input_file.hpp"
 #include "sim/model/yaml_keys.hpp"
 
 namespace aerowrench::sim {
@@ -533,13 +533,11 @@ VehicleConfig parse_vehicle_config(const std::string& yaml_text,
 }
 
 VehicleConfig load_vehicle_config(const std::filesystem::path& yaml_path) {
-  std::ifstream in(yaml_path, std::ios::binary);
-  if (!in) {
-    throw VehicleConfigError(yaml_path.string() + ": cannot open the vehicle file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_vehicle_config(text.str(), yaml_path);
+  InputFile input = read_input_file(yaml_path, kMaxYamlInputBytes, "a vehicle file");
+  if (!input.error.empty())
+    throw VehicleConfigError(yaml_path.string() + ": cannot open the vehicle file: it " +
+                             input.error);
+  return parse_vehicle_config(input.text, yaml_path);
 }
 
 void check_vehicle_config(const VehicleConfig& config, const UrdfModel& model) {

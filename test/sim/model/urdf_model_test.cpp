@@ -196,6 +196,15 @@ TEST_F(BadUrdf, MasslessMiddleLinkOfAUniversalJointLoads) {
 
 // ---- Bad URDFs: one test per case ------------------------------------------------------------
 
+TEST_F(BadUrdf, AFileOverSixteenMebibytesIsRefusedBeforeItIsRead) {
+  const std::string body = "<link name=\"base\">" + inertial() + "</link>\n<!-- " +
+                           std::string(std::size_t{16} << 20, 'x') + " -->\n";
+  expect_rejected("huge.urdf", body,
+                  {"cannot open the file: it is ",
+                   " bytes: more than the 16777216 bytes (16 MiB) a "
+                   "URDF file may have"});
+}
+
 TEST_F(BadUrdf, PlanarJoint) {
   expect_rejected(
       "planar.urdf",
@@ -481,7 +490,8 @@ TEST_F(BadUrdf, UnreadableFile) {
     parse_urdf_file(path);
     ADD_FAILURE() << "accepted";
   } catch (const ModelError& error) {
-    EXPECT_EQ(std::string(error.what()), path.string() + ": cannot open the file");
+    EXPECT_EQ(std::string(error.what()),
+              path.string() + ": cannot open the file: it does not exist");
   }
 }
 
