@@ -19,19 +19,23 @@ using Eigen::VectorXd;
 constexpr double kDeadbeatMagnitude = 1e-12;
 
 // A continuous plant ẋ = A x + B c with one input c (the command after the delay line); its
-// first `measured` states are sampled by the controller (the rotor-lag state is not).
+// first `measured` states are sampled by the controller (the rotor-lag state is not), the first
+// `delayed` of them `measurement_latency_s` late.
 struct ContinuousPlant {
   MatrixXd A;
   VectorXd B;
   int measured = 0;
+  int delayed = 0;
 };
 
 // The plant [angle-like states; acceleration row gets the input through `input_gain`] with the
 // rotor lag appended as one more state (applied input), unless τ_m = 0.
-ContinuousPlant with_rotor_lag(const MatrixXd& A0, const VectorXd& B0, double tau_m_s) {
+ContinuousPlant with_rotor_lag(const MatrixXd& A0, const VectorXd& B0, double tau_m_s,
+                               int delayed) {
   const int n = static_cast<int>(A0.rows());
   ContinuousPlant plant;
   plant.measured = n;
+  plant.delayed = delayed;
   if (tau_m_s <= 0.0) {
     plant.A = A0;
     plant.B = B0;
@@ -58,16 +62,37 @@ void zero_order_hold(const MatrixXd& A, const MatrixXd& B, double period_s, Matr
   Gamma = discrete.topRightCorner(n, m);
 }
 
+// A latency D = (n + f) T split into whole periods n >= 0 and the fraction f in [0, 1).
+struct LatencySplit {
+  int periods = 0;
+  double fraction = 0.0;
+};
+LatencySplit split_latency(double latency_s, double period_s) {
+  const double periods = latency_s / period_s;
+  // A latency within rounding of a whole number of periods is that number.
+  const double whole = std::round(periods);
+  if (std::abs(periods - whole) < 1e-9) return {static_cast<int>(whole), 0.0};
+  const double floor = std::floor(periods);
+  return {static_cast<int>(floor), periods - floor};
+}
+
 // A discrete controller given as one step of its (linear) code: reads the sample y, updates
 // its state x in place and returns the command.
 using ControllerStep = std::function<double(const VectorXd& y, VectorXd& x)>;
 
 // Closed loop of plant, controller and delay line; the controller's matrices are read off its
 // step by superposition (exact: the step is linear).
+//
+// A measurement latency D = (n + f) T (split_latency) needs the past: the sample at t_j of a
+// delayed state is x(t_j − D) = x(t_{j−n}) when f = 0, else (the input held over the period
+// [t_{j−n−1}, t_{j−n}) is the command computed at t_{j−n−1−k})
+//   x(t_{j−n} − f T) = Φ((1 − f) T) x(t_{j−n−1}) + Γ((1 − f) T) c_{j−n−1−k},
+// so the state keeps the plant's last N = n + 1 states and the delay line N more commands.
 MatrixXd assemble_closed_loop(const ContinuousPlant& plant, int controller_states,
                               const ControllerStep& step, const LoopTiming& timing) {
   const int np = static_cast<int>(plant.A.rows()), ny = plant.measured, nc = controller_states;
   const int d = timing.delay_periods;
+  const double T = timing.control_period_s;
 
   MatrixXd Ak(nc, nc), Bk(nc, ny), Ck(1, nc), Dk(1, ny);
   for (int i = 0; i < nc; ++i) {
@@ -82,27 +107,55 @@ MatrixXd assemble_closed_loop(const ContinuousPlant& plant, int controller_state
   }
 
   MatrixXd Phi, Gamma;
-  zero_order_hold(plant.A, plant.B, timing.control_period_s, Phi, Gamma);
-  MatrixXd H = MatrixXd::Zero(ny, np);
-  H.leftCols(ny).setIdentity();
+  zero_order_hold(plant.A, plant.B, T, Phi, Gamma);
+  const LatencySplit latency = split_latency(timing.measurement_latency_s, T);
+  const bool late = plant.delayed > 0 && (latency.periods > 0 || latency.fraction > 0.0);
+  const int history = late ? latency.periods + 1 : 0;  // N past plant states
 
-  // z_j = [x_plant; x_controller; c_{j−1} … c_{j−d}]
-  const int n = np + nc + d;
-  MatrixXd A = MatrixXd::Zero(n, n);
-  const MatrixXd command_from_plant = Dk * H;  // c_j = Ck x_c + Dk H x_p
-  A.block(np, 0, nc, np) = Bk * H;
-  A.block(np, np, nc, nc) = Ak;
-  A.block(0, 0, np, np) = Phi;
-  if (d == 0) {
-    A.block(0, 0, np, np) += Gamma * command_from_plant;
-    A.block(0, np, np, nc) = Gamma * Ck;
-  } else {
-    A.block(0, np + nc + d - 1, np, 1) = Gamma;  // the oldest command is applied
-    A.block(np + nc, 0, 1, np) = command_from_plant;
-    A.block(np + nc, np, 1, nc) = Ck;
-    for (int i = 1; i < d; ++i) {
-      A(np + nc + i, np + nc + i - 1) = 1.0;
+  // z_j = [x_plant; x_controller; c_{j−1} … c_{j−L}; x_{j−1} … x_{j−N}], L = k + N.
+  const int commands = d + history;
+  const int command_at = np + nc, history_at = command_at + commands;
+  const int n = history_at + history * np;
+  const auto command_slot = [&](int age) { return command_at + age - 1; };       // c_{j−age}
+  const auto plant_slot = [&](int age) { return history_at + (age - 1) * np; };  // x_{j−age}
+
+  // y_j = M z_j: the current sample, or its delayed part as above.
+  MatrixXd M = MatrixXd::Zero(ny, n);
+  M.leftCols(ny).setIdentity();
+  if (late) {
+    const int delayed = plant.delayed, age = latency.periods;
+    M.topLeftCorner(delayed, ny).setZero();
+    if (latency.fraction == 0.0) {
+      M.block(0, plant_slot(age), delayed, delayed).setIdentity();
+    } else {
+      MatrixXd Phi_part, Gamma_part;
+      zero_order_hold(plant.A, plant.B, (1.0 - latency.fraction) * T, Phi_part, Gamma_part);
+      M.block(0, plant_slot(age + 1), delayed, np) = Phi_part.topRows(delayed);
+      M.block(0, command_slot(age + 1 + d), delayed, 1) = Gamma_part.topRows(delayed);
     }
+  }
+
+  MatrixXd A = MatrixXd::Zero(n, n);
+  const MatrixXd command_row = [&] {  // c_j = Ck x_c + Dk y_j
+    MatrixXd row = Dk * M;
+    row.middleCols(np, nc) += Ck;
+    return row;
+  }();
+  A.topLeftCorner(np, np) = Phi;
+  if (d == 0) {
+    A.topRows(np) += Gamma * command_row;
+  } else {
+    A.block(0, command_slot(d), np, 1) = Gamma;  // c_{j−k} is applied over [t_j, t_{j+1})
+  }
+  A.block(np, 0, nc, n) = Bk * M;
+  A.block(np, np, nc, nc) += Ak;
+  if (commands > 0) {
+    A.row(command_slot(1)) = command_row;
+    for (int age = 2; age <= commands; ++age) A(command_slot(age), command_slot(age - 1)) = 1.0;
+  }
+  for (int age = 1; age <= history; ++age) {
+    const int from = age == 1 ? 0 : plant_slot(age - 1);
+    A.block(plant_slot(age), from, np, np).setIdentity();
   }
   return A;
 }
@@ -269,7 +322,7 @@ class LoopBuilder {
     A0(0, 1) = 1.0;
     VectorXd B0 = VectorXd::Zero(2);
     B0(1) = 1.0 / a.inertia_kgm2;
-    const ContinuousPlant plant = with_rotor_lag(A0, B0, in_.timing.motor_time_constant_s);
+    const ContinuousPlant plant = with_rotor_lag(A0, B0, in_.timing.motor_time_constant_s, 0);
     const int filter_states = filtered ? 2 : 0;
     const EstimatorLayout l = layout(filter_states, 1, 1);
     const ControllerStep step = [=, this](const VectorXd& y, VectorXd& x) {
@@ -301,7 +354,8 @@ class LoopBuilder {
     A0(2, 3) = 1.0;
     VectorXd B0 = VectorXd::Zero(4);
     B0(3) = 1.0 / a.inertia_kgm2;
-    const ContinuousPlant plant = with_rotor_lag(A0, B0, in_.timing.motor_time_constant_s);
+    // p and ṗ come from the motion capture, the angle and its rate from the IMU.
+    const ContinuousPlant plant = with_rotor_lag(A0, B0, in_.timing.motor_time_constant_s, 2);
     const EstimatorLayout l = layout(2, 2, 3);
     const ControllerStep step = [=, this](const VectorXd& y, VectorXd& x) {
       const double p = y(0), p_dot = y(1), angle = y(2), rate = y(3);
@@ -341,7 +395,7 @@ class LoopBuilder {
     A0(0, 1) = 1.0;
     VectorXd B0 = VectorXd::Zero(2);
     B0(1) = -1.0 / m;
-    const ContinuousPlant plant = with_rotor_lag(A0, B0, in_.timing.motor_time_constant_s);
+    const ContinuousPlant plant = with_rotor_lag(A0, B0, in_.timing.motor_time_constant_s, 2);
     const double kp = in_.controller.position.stiffness_N_per_m(2);
     const double dp = in_.controller.position.damping_Ns_per_m(2);
     const EstimatorLayout l = layout(0, 1, 1);
@@ -402,6 +456,8 @@ void LoopTiming::validate(std::string_view prefix) const {
   check::require_positive(p + ".control_period_s", control_period_s);
   check::require_in_closed_range(p + ".motor_time_constant_s", motor_time_constant_s, 0.0, 10.0);
   check::require_in_closed_range(p + ".delay_periods", delay_periods, 0.0, 100.0);
+  check::require_in_closed_range(p + ".measurement_latency_s", measurement_latency_s, 0.0,
+                                 100.0 * control_period_s);
 }
 
 void GainCheckInput::validate(std::string_view prefix) const {

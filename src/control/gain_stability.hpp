@@ -25,7 +25,11 @@
 //    planner is constant here, so the yaw filter, if used, only adds its own stable modes);
 //  - (14)–(15) τ_b = I_b(η̈_d − ν ė_η) − D_o(ė_η + ν e_η) − K_o e_η − τ̂_u.
 // With the delay line c_{j−1}, …, c_{j−k} the closed loop is z_{j+1} = A z_j, and the channel
-// is (asymptotically) stable iff the spectral radius ρ(A) < 1.
+// is (asymptotically) stable iff the spectral radius ρ(A) < 1. A measurement latency D of the
+// position and velocity (the motion capture's; the estimator's momentum q = m ṗ is then late
+// too) is exact for the linear plant: the sample is the state at t_j − D, reached from the
+// last whole period before it with the input held then (gain_stability.cpp,
+// assemble_closed_loop).
 //
 // The attitude loops alone (roll, pitch, yaw) are the inner loop with η_d ≡ 0 (no position loop,
 // no filter) plus, if included, the moment estimator. The flown verdict is the
@@ -53,6 +57,9 @@ struct LoopTiming {
   double motor_time_constant_s = 0.0;  // τ_m [s], >= 0 (0: the rotors follow at once)
   int delay_periods = 0;               // k >= 0: the command from t_j is applied over
                                        // [t_{j+k}, t_{j+k+1})
+  // D [s], 0 <= D <= 100 T: the position and velocity sampled at t_j are those of t_j − D (the
+  // motion capture's); the attitude and its rate are current (the IMU's).
+  double measurement_latency_s = 0.0;
 
   // Throws check::ParameterError naming `prefix`.field, its value and the allowed range.
   void validate(std::string_view prefix = "timing") const;

@@ -275,6 +275,15 @@ TEST(GainStability, RejectsInvalidTimingNamingTheField) {
   in = GainCheckInput{};
   in.timing.motor_time_constant_s = -0.01;
   EXPECT_THROW(check_gain_stability(in), check::ParameterError);
+  in = GainCheckInput{};
+  in.timing.measurement_latency_s = -0.001;
+  try {
+    check_gain_stability(in);
+    FAIL() << "negative latency accepted";
+  } catch (const check::ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("gain_check.timing.measurement_latency_s"),
+              std::string::npos);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -313,8 +322,11 @@ PlantState plant_derivative(const PlantState& x, const Command& c, const GainChe
   return dx;
 }
 
-PlantState integrate_period(PlantState x, const Command& c, const GainCheckInput& in) {
-  constexpr int kSubsteps = 200;
+constexpr int kSubsteps = 200;
+
+// Integrates one period; appends the state after each substep to `trace`.
+PlantState integrate_period(PlantState x, const Command& c, const GainCheckInput& in,
+                            std::vector<PlantState>& trace) {
   const double h = in.timing.control_period_s / kSubsteps;
   for (int i = 0; i < kSubsteps; ++i) {
     const PlantState k1 = plant_derivative(x, c, in);
@@ -322,6 +334,7 @@ PlantState integrate_period(PlantState x, const Command& c, const GainCheckInput
     const PlantState k3 = plant_derivative(x + 0.5 * h * k2, c, in);
     const PlantState k4 = plant_derivative(x + h * k3, c, in);
     x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    trace.push_back(x);
   }
   return x;
 }
@@ -361,17 +374,27 @@ std::vector<PlantState> fly(const GainCheckInput& in, const PlantState& x0, int 
   std::vector<Command> issued;  // issued[j]: computed at t_j
   auto command_at = [&](int j) { return j < 0 ? hover_command : issued[j]; };
   std::vector<PlantState> samples{x0};
+  // The state at every substep since t = 0; before it, hover (zero), as the model assumes.
+  std::vector<PlantState> trace{x0};
+  const double latency_substeps = in.timing.measurement_latency_s / T * kSubsteps;
+  const int late_by = static_cast<int>(std::lround(latency_substeps));
+  EXPECT_NEAR(late_by, latency_substeps, 1e-9) << "the latency must be a whole substep";
   PlantState x = x0;
   for (int j = 0; j < periods; ++j) {
     ControllerInput input;
     input.state = measured(x);
+    // Position and velocity from t_j − D (the motion capture), the attitude current (the IMU).
+    const int late = j * kSubsteps - late_by;
+    const PlantState old = late >= 0 ? trace[late] : PlantState::Zero();
+    input.state.p_I_m = old.segment<3>(0);
+    input.state.p_dot_I_mps = old.segment<3>(3);
     if (in.include_estimator) {
       input.wrench_estimate =
           estimator.update(estimator_sample(input.state, command_at(j - 1 - d)));
     }
     const ControllerOutput out = controller.update(input);
     issued.push_back({out.thrust_N, out.torque_B_Nm});
-    x = integrate_period(x, command_at(j - d), in);
+    x = integrate_period(x, command_at(j - d), in, trace);
     samples.push_back(x);
   }
   return samples;
@@ -445,6 +468,40 @@ TEST(GainStability, LinearModelMatchesTheFlownControllerAndEstimator) {
         expect_linear_model_matches_flight(in, loop, x0, 150);
       }
     }
+  }
+}
+
+// Motion-capture latency: a fraction of a period (5 ms), a whole one (10 ms) and more than two
+// (23 ms), with and without compute delay, lag and compensation.
+TEST(GainStability, LinearModelMatchesFlightWithMeasurementLatency) {
+  PlantState x0 = PlantState::Zero();
+  x0.segment<3>(0) = Vec3(1.0e-6, -0.8e-6, 0.6e-6);
+  x0.segment<3>(3) = Vec3(-1.0e-6, 0.5e-6, 0.8e-6);
+  x0.segment<3>(6) = Vec3(0.5e-6, -0.7e-6, 0.9e-6);
+  for (auto [latency, delay] : {std::pair{0.005, 0}, std::pair{0.010, 1}, std::pair{0.023, 1}}) {
+    for (bool compensate : {true, false}) {
+      GainCheckInput in = flight_case(0.02, delay);
+      in.timing.measurement_latency_s = latency;
+      in.controller.compensate_estimated_wrench = compensate;
+      SCOPED_TRACE(testing::Message()
+                   << "latency " << latency << " delay " << delay << " compensate " << compensate);
+      for (GainLoop loop : {GainLoop::y_roll, GainLoop::x_pitch, GainLoop::z_thrust}) {
+        expect_linear_model_matches_flight(in, loop, x0, 150);
+      }
+    }
+  }
+}
+
+// Latency costs margin: the x–pitch spectral radius grows with every 5 ms, and a latency the
+// default tolerates with one period of compute delay (15 ms) leaves less margin than none.
+TEST(GainStability, MeasurementLatencyReducesTheMargin) {
+  double previous = -1.0;
+  for (double latency : {0.0, 0.005, 0.010, 0.015, 0.020, 0.030}) {
+    GainCheckInput in = flight_case(0.02, 1);
+    in.timing.measurement_latency_s = latency;
+    const double rho = check_gain_stability(in).loop(GainLoop::x_pitch).spectral_radius;
+    EXPECT_GT(rho, previous) << "latency " << latency;
+    previous = rho;
   }
 }
 
