@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 
 #include "aerowrench/version.hpp"
 #include "experiment/inputs_digest.hpp"
@@ -25,20 +26,59 @@ runtime::ReferenceWorld reference_at(const Trajectory& trajectory, double t_s) {
   return r;
 }
 
-void check_gains(const Scenario& scenario) {
-  const control::GainCheckReport report = control::check_gain_stability(gain_check_input(scenario));
-  if (report.stable || scenario.allow_unstable_gains) return;
-  throw ScenarioError(
-      scenario.file.string() + ": the controller gains are not stable at T = " +
-      std::to_string(scenario.sim.controller.period_s) + " s, motor time constant " +
-      std::to_string(scenario.motor_time_constant_s) + " s, delay " +
-      std::to_string(scenario.sim.controller.delay_periods) + " periods: spectral radius " +
-      std::to_string(report.spectral_radius) + " in the " +
-      std::string(control::gain_loop_name(report.worst_loop)) +
-      " loop (expected < 1); set controller.allow_unstable_gains: true to fly them anyway");
+// "" when the check passes the loop; else what it found.
+std::string gain_check_problem(const control::GainCheckReport& report, double min_damping_ratio) {
+  if (!report.stable) {
+    return "not stable: spectral radius " + std::to_string(report.spectral_radius) + " in the " +
+           std::string(control::gain_loop_name(report.worst_loop)) + " loop (expected < 1)";
+  }
+  if (report.min_damping_ratio < min_damping_ratio) {
+    const control::DiscreteMode& mode = report.loop(report.least_damped_loop).least_damped;
+    return "poorly damped: a mode at " + std::to_string(mode.natural_frequency_radps) +
+           " rad/s in the " + std::string(control::gain_loop_name(report.least_damped_loop)) +
+           " loop has damping ratio " + std::to_string(report.min_damping_ratio) +
+           " (expected >= controller.min_damping_ratio, " + std::to_string(min_damping_ratio) + ")";
+  }
+  return "";
+}
+
+// Refuses a loop the gain check flags, or warns when the scenario flies it anyway.
+control::GainCheckReport check_gains(const Scenario& scenario) {
+  const control::GainCheckInput input = gain_check_input(scenario);
+  const control::GainCheckReport report = control::check_gain_stability(input);
+  const std::string problem = gain_check_problem(report, scenario.min_damping_ratio);
+  if (problem.empty()) return report;
+  const std::string what =
+      scenario.file.string() + ": the controller gains are " + problem +
+      " at T = " + std::to_string(input.timing.control_period_s) + " s, motor time constant " +
+      std::to_string(input.timing.motor_time_constant_s) + " s, compute delay " +
+      std::to_string(input.timing.delay_periods) + " periods, measurement latency " +
+      std::to_string(input.timing.measurement_latency_s) + " s";
+  if (scenario.allow_unstable_gains) {
+    std::cerr << "warning: " << what << "; flown anyway (controller.allow_unstable_gains)\n";
+    return report;
+  }
+  throw ScenarioError(what + "; set controller.allow_unstable_gains: true to fly them anyway");
 }
 
 nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// What the pre-flight check saw and found (docs/log-format.md "gain_check").
+nlohmann::json gain_check_json(const control::GainCheckReport& report,
+                               const control::LoopTiming& timing, double min_damping_ratio) {
+  return {{"control_period_s", timing.control_period_s},
+          {"motor_time_constant_s", timing.motor_time_constant_s},
+          {"delay_periods", timing.delay_periods},
+          {"measurement_latency_s", timing.measurement_latency_s},
+          {"stable", report.stable},
+          {"spectral_radius", report.spectral_radius},
+          {"worst_loop", std::string(control::gain_loop_name(report.worst_loop))},
+          {"min_damping_ratio", report.min_damping_ratio},
+          {"least_damped_loop", std::string(control::gain_loop_name(report.least_damped_loop))},
+          {"least_damped_frequency_radps",
+           report.loop(report.least_damped_loop).least_damped.natural_frequency_radps},
+          {"problem", gain_check_problem(report, min_damping_ratio)}};
+}
 
 // A task's record in summary.json gets, when it ran: mean f̂ and f (W), mean ‖e_p‖ and mean
 // p − p_d (W) over its settled second half [(start + end)/2, end], and max ‖e_p‖ over all of it.
@@ -103,7 +143,7 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   if (options.compensation) {
     scenario.sim.controller.controller.compensate_estimated_wrench = *options.compensation;
   }
-  check_gains(scenario);
+  const control::GainCheckReport gains = check_gains(scenario);
   scenario.sim.fault_sensors = scenario.sensors;
   scenario.sim.fault_seed = scenario.seed;
   if (options.cpus > 0) scenario.sim.cpus = options.cpus;
@@ -232,6 +272,8 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   j["bullet_version"] = sim::bullet_version();
   j["compensation"] = scenario.sim.controller.controller.compensate_estimated_wrench;
   j["gain_time_scale"] = scenario.gain_time_scale;
+  j["gain_check"] =
+      gain_check_json(gains, gain_check_input(scenario).timing, scenario.min_damping_ratio);
   j["version"] = kVersion;
   if (!options.out_dir.empty()) {
     write_file_atomically(options.out_dir / "summary.json", j.dump(2) + "\n");

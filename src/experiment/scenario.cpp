@@ -8,6 +8,7 @@
 #include "experiment/sha256.hpp"
 #include "experiment/trajectory_spec.hpp"
 #include "experiment/yaml_reader.hpp"
+#include "runtime/motion_capture.hpp"
 #include "runtime/nominal_vehicle.hpp"
 #include "sim/model/input_file.hpp"
 #include "sim/model/model_error.hpp"
@@ -129,6 +130,11 @@ void read_controller(YamlReader r, Scenario& s) {
   }
   r.read("compensation", p.compensate_estimated_wrench);
   r.read("allow_unstable_gains", s.allow_unstable_gains);
+  r.read("min_damping_ratio", s.min_damping_ratio);
+  if (!(s.min_damping_ratio >= 0.0 && s.min_damping_ratio < 1.0)) {
+    r.fail("min_damping_ratio",
+           std::to_string(s.min_damping_ratio) + ": expected a damping ratio in [0, 1)");
+  }
   p.position = control::paper_position_gains(c.nominal.mass_kg);
   s.fit_gains_to_vehicle = preset == "realizable" && !r.has("position") && !r.has("attitude");
   YamlReader position = r.child("position");
@@ -365,6 +371,10 @@ control::GainCheckInput gain_check_input(const Scenario& s) {
   input.timing.control_period_s = s.sim.controller.period_s;
   input.timing.motor_time_constant_s = s.motor_time_constant_s;
   input.timing.delay_periods = s.sim.controller.delay_periods;
+  input.timing.measurement_latency_s =
+      s.sensors.noise_free
+          ? 0.0
+          : runtime::mean_sample_age_s(s.sensors.motion_capture, s.sim.controller.period_s);
   input.estimator = s.sim.controller.estimator;
   input.include_estimator = true;
   return input;

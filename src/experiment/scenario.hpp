@@ -39,7 +39,8 @@ struct Scenario {
   double duration_s = 0.0;      // [s]; 0: the trajectory's duration
   runtime::CoSimulationConfig sim;
   double motor_time_constant_s = 0.025;  // τ_m for the gain check [s] (the vehicle's slowest)
-  bool allow_unstable_gains = false;     // fly a gain set that the check flags
+  bool allow_unstable_gains = false;     // fly a gain set that the check flags (with a warning)
+  double min_damping_ratio = 0.1;        // the check flags a closed-loop mode damped less, [0, 1)
   // The default gains (realizable preset, no gains given) are fitted to the vehicle: every rate
   // slowed by gain_time_scale κ <= 1 until the gain check passes (control::fit_gains_to_loop).
   bool fit_gains_to_vehicle = false;

@@ -1,5 +1,6 @@
 #include "runtime/motion_capture.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -86,6 +87,31 @@ MotionCapture::Sample MotionCapture::truth_at(double t_s) const {
     }
   }
   return history_.back();
+}
+
+double mean_sample_age_s(const MotionCaptureParams& params, double period_s) {
+  params.validate();
+  check::require_positive("period_s", period_s);
+  constexpr int kSamples = 10000;
+  const double r = params.update_rate_hz, J = params.jitter_s, p = params.drop_rate;
+  // The controller samples at t_j = j T from t = 0; counted from the first frame on.
+  const double first = std::ceil(params.latency_s / period_s - 1e-9) + 1.0;
+  double sum_age_s = 0.0;
+  for (int j = 0; j < kSamples; ++j) {
+    const double t_s = (first + j) * period_s;
+    const double newest = std::floor((t_s - params.latency_s) * r + 1e-9);
+    // Frame k is there if it was not lost and its jitter u ~ U[0, J) is at most
+    // t − L − k/r; the newest frame there is the one read.
+    double none_newer = 1.0;  // probability that no frame after k is there
+    for (double k = newest; k >= 0.0 && none_newer > 1e-15; k -= 1.0) {
+      const double slack_s = t_s - params.latency_s - k / r;
+      const double arrived = J > 0.0 ? std::clamp(slack_s / J, 0.0, 1.0) : 1.0;
+      const double there = (1.0 - p) * arrived;
+      sum_age_s += none_newer * there * (t_s - k / r);
+      none_newer *= 1.0 - there;
+    }
+  }
+  return sum_age_s / kSamples;
 }
 
 BodyStateWorld MotionCapture::measure(double t_s, const BodyStateWorld& truth) {

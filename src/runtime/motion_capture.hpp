@@ -57,6 +57,14 @@ struct MotionCaptureParams {
   void validate(std::string_view prefix = "sensors.motion_capture") const;
 };
 
+// The mean age t − (exposure time) of the frame a controller sampling every `period_s` reads,
+// over 10⁴ samples: for each, the expected age of the newest frame there — not lost
+// (probability 1 − p) and arrived (its jitter at most t − latency − exposure). Without jitter
+// and drops, the latency plus the mean wait on the grid of sample times: 120 Hz frames read at
+// 100 Hz with 5 ms latency are 8.33 ms old on average. The gain check's measurement latency
+// (control::LoopTiming). Validates params; period_s > 0.
+double mean_sample_age_s(const MotionCaptureParams& params, double period_s);
+
 class MotionCapture final : public StateSensor {
  public:
   // Validates params. `rng` is this sensor's own stream (sim::make_stream), `link_rng` its

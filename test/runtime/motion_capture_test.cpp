@@ -210,6 +210,36 @@ TEST(MotionCapture, JitteredFramesArriveLater) {
   EXPECT_GT(oldest_s, 0.01);  // some frame came late enough that its predecessor was held on
 }
 
+// The gain check's latency is the mean age of the frames the sensor gives at the control
+// rate: measured on a ramp over 2·10⁴ periods, for the default (120 Hz, 5 ms), frames on the
+// sample grid with a latency between, and a WiFi-like link with jitter and lost frames.
+TEST(MotionCapture, MeanSampleAgeIsTheMeanAgeOfTheFramesRead) {
+  MotionCaptureParams wifi = noiseless(120.0, 0.02);
+  wifi.jitter_s = 0.006;
+  wifi.drop_rate = 0.05;
+  for (const MotionCaptureParams& p : {noiseless(120.0, 0.005), noiseless(100.0, 0.005), wifi}) {
+    MotionCapture mocap(p, sim::Rng(3), sim::Rng(4));
+    const int n = 20000;
+    double sum_age_s = 0.0;
+    int counted = 0;
+    for (int k = 0; k < n; ++k) {
+      const double t = k * kPeriod_s;
+      const double age_s = frame_age_s(t, mocap.measure(t, ramp(t)));
+      if (t >= p.latency_s + p.jitter_s + 0.05) {  // after the first frames have arrived
+        sum_age_s += age_s;
+        ++counted;
+      }
+    }
+    // Random parts: the age's spread is below a frame period (8.3 ms), so the mean of 2·10⁴
+    // is within 0.06 ms (1σ) of its expectation; 0.25 ms is 4 of those.
+    const bool random = p.jitter_s > 0 || p.drop_rate > 0;
+    EXPECT_NEAR(sum_age_s / counted, mean_sample_age_s(p, kPeriod_s), random ? 2.5e-4 : 1e-9)
+        << p.update_rate_hz << " Hz, " << p.latency_s << " s";
+  }
+  EXPECT_NEAR(mean_sample_age_s(noiseless(120.0, 0.005), kPeriod_s), 0.005 + 0.4 / 120.0, 1e-12);
+  EXPECT_NEAR(mean_sample_age_s(noiseless(100.0, 0.005), kPeriod_s), 0.010, 1e-12);
+}
+
 // With jitter and drops, two sensors with the same streams give the same frames bit for bit.
 TEST(MotionCapture, TheLinkIsDeterministic) {
   MotionCaptureParams p;
