@@ -290,6 +290,20 @@ void check_run_length(const YamlReader& r, const Scenario& s) {
   }
 }
 
+// The gain check models the motion capture's mean sample age as a latency of up to 100 control
+// periods (control::LoopTiming).
+void check_sample_age(const YamlReader& sensors, const Scenario& s) {
+  if (s.sensors.noise_free) return;
+  const double period_s = s.sim.controller.period_s;
+  const double age_s = runtime::mean_sample_age_s(s.sensors.motion_capture, period_s);
+  if (age_s <= 100.0 * period_s) return;
+  sensors.fail("motion_capture",
+               "its frames would be " + std::to_string(age_s) +
+                   " s old on average (latency_s, jitter_s, drop_rate and update_rate_hz): "
+                   "expected at most 100 control periods (" +
+                   std::to_string(100.0 * period_s) + " s)");
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::path& file,
@@ -334,6 +348,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   read_failure(r.child("failure"), s.sim.failure);
   YamlReader sensors = r.child("sensors");
   s.sensors = read_sensors(sensors);
+  check_sample_age(sensors, s);
   s.disturbances = read_disturbances(r);
   s.sim.faults = read_faults(r, s.sim.vehicle_path);
   s.sim.fault_detection = read_fault_detection(r.child("fault_detection"));

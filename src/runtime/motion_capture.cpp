@@ -101,13 +101,20 @@ double mean_sample_age_s(const MotionCaptureParams& params, double period_s) {
     const double t_s = (first + j) * period_s;
     const double newest = std::floor((t_s - params.latency_s) * r + 1e-9);
     // Frame k is there if it was not lost and its jitter u ~ U[0, J) is at most
-    // t − L − k/r; the newest frame there is the one read.
+    // t − L − k/r; the newest frame there is the one read. J <= 1/r: within two frames of the
+    // newest, every frame has arrived; from there on, frame k − i is read with probability
+    // (1 − p) pⁱ: a mean age of (t − k/r) + p / ((1 − p) r).
     double none_newer = 1.0;  // probability that no frame after k is there
-    for (double k = newest; k >= 0.0 && none_newer > 1e-15; k -= 1.0) {
-      const double slack_s = t_s - params.latency_s - k / r;
+    for (double k = newest;; k -= 1.0) {
+      const double age_s = t_s - k / r;
+      const double slack_s = age_s - params.latency_s;
       const double arrived = J > 0.0 ? std::clamp(slack_s / J, 0.0, 1.0) : 1.0;
+      if (arrived >= 1.0) {
+        sum_age_s += none_newer * (age_s + p / ((1.0 - p) * r));
+        break;
+      }
       const double there = (1.0 - p) * arrived;
-      sum_age_s += none_newer * there * (t_s - k / r);
+      sum_age_s += none_newer * there * age_s;
       none_newer *= 1.0 - there;
     }
   }

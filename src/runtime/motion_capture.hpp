@@ -59,7 +59,8 @@ struct MotionCaptureParams {
 
 // The mean age t − (exposure time) of the frame a controller sampling every `period_s` reads,
 // over 10⁴ samples: for each, the expected age of the newest frame there — not lost
-// (probability 1 − p) and arrived (its jitter at most t − latency − exposure). Without jitter
+// (probability 1 − p) and arrived (its jitter at most t − latency − exposure), with a past of
+// frames long enough that the first frame's start plays no part. Without jitter
 // and drops, the latency plus the mean wait on the grid of sample times: 120 Hz frames read at
 // 100 Hz with 5 ms latency are 8.33 ms old on average. The gain check's measurement latency
 // (control::LoopTiming). Validates params; period_s > 0.

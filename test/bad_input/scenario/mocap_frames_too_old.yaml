@@ -1,0 +1,9 @@
+name: bad
+robot:
+  urdf: ../../../urdf/pelican.urdf
+trajectory:
+  segments:
+    - {type: hover, duration_s: 1.0, label: hold}
+sensors:
+  motion_capture:
+    drop_rate: 0.999999
