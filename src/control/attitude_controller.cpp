@@ -10,7 +10,8 @@ namespace aerowrench::control {
 
 AttitudeControlResult attitude_control(const Vec3& eta_rad, const Vec3& eta_dot_radps,
                                        const AttitudeReference& reference, const Vec3& tau_hat_u_Nm,
-                                       const AttitudeGains& gains, const Mat3& inertia_body_kgm2) {
+                                       const AttitudeGains& gains, const Mat3& inertia_body_kgm2,
+                                       CoriolisMatrixFn coriolis) {
   const double nu = gains.coupling_per_s;
   AttitudeControlResult result;
   result.e_eta_rad = eta_rad - reference.eta_d_rad;
@@ -21,7 +22,7 @@ AttitudeControlResult attitude_control(const Vec3& eta_rad, const Vec3& eta_dot_
   result.v_eta_radps = result.e_eta_dot_radps + nu * result.e_eta_rad;                // (15)
 
   const Mat3 M = euler_inertia_matrix(eta_rad, inertia_body_kgm2);
-  const Mat3 C = euler_coriolis_matrix(eta_rad, eta_dot_radps, inertia_body_kgm2);
+  const Mat3 C = coriolis(eta_rad, eta_dot_radps, inertia_body_kgm2);
   const Vec3 euler_torque = M * eta_ddot_r + C * eta_dot_r - tau_hat_u_Nm -
                             gains.damping_Nms_per_rad.cwiseProduct(result.v_eta_radps) -
                             gains.stiffness_Nm_per_rad.cwiseProduct(result.e_eta_rad);  // (15)

@@ -10,6 +10,7 @@
 
 #include "control/attitude_reference_filter.hpp"
 #include "control/controller_params.hpp"
+#include "control/nominal_model.hpp"
 #include "control/types.hpp"
 
 namespace aerowrench::control {
@@ -22,9 +23,12 @@ struct AttitudeControlResult {
 };
 
 // eta_rad, eta_dot_radps: measured η, η̇. tau_hat_u_Nm: τ̂_u of (12) in Euler coordinates
-// (pass zero to drop the compensation, Remark 4). inertia_body_kgm2: nominal I_b.
+// (pass zero to drop the compensation, Remark 4). inertia_body_kgm2: nominal I_b. coriolis: the
+// C of (15); only a demonstration of the paper's misprint passes the printed one
+// (docs/passivity.md: it breaks the passivity of (20b)).
 AttitudeControlResult attitude_control(const Vec3& eta_rad, const Vec3& eta_dot_radps,
                                        const AttitudeReference& reference, const Vec3& tau_hat_u_Nm,
-                                       const AttitudeGains& gains, const Mat3& inertia_body_kgm2);
+                                       const AttitudeGains& gains, const Mat3& inertia_body_kgm2,
+                                       CoriolisMatrixFn coriolis = &euler_coriolis_matrix);
 
 }  // namespace aerowrench::control

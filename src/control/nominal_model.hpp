@@ -14,6 +14,11 @@
 
 namespace aerowrench::control {
 
+// A factorization C(η, η̇) [kg m²/s] of (4b): euler_coriolis_matrix, or, only to demonstrate the
+// paper's misprint, euler_coriolis_matrix_as_printed.
+using CoriolisMatrixFn = Mat3 (*)(const Vec3& eta_rad, const Vec3& eta_dot_radps,
+                                  const Mat3& inertia_body_kgm2);
+
 // M(η) = Qᵀ I_b Q, (4b).
 Mat3 euler_inertia_matrix(const Vec3& eta_rad, const Mat3& inertia_body_kgm2);
 

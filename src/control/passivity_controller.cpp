@@ -37,10 +37,12 @@ AttitudeReferenceFilter make_filter(const ControllerParams& params, double perio
 }  // namespace
 
 PassivityController::PassivityController(const VehicleParams& nominal,
-                                         const ControllerParams& params, double period_s)
+                                         const ControllerParams& params, double period_s,
+                                         CoriolisMatrixFn coriolis)
     : nominal_(nominal),
       params_(params),
       period_s_(period_s),
+      coriolis_(coriolis),
       filter_(make_filter(params, period_s)) {
   nominal.validate();
   check::require_positive("controller.period_s", period_s);
@@ -126,7 +128,7 @@ ControllerOutput PassivityController::update(const ControllerInput& input) {
   const Vec3 tau_hat_u = compensate ? Vec3(input.wrench_estimate.tail<3>()) : Vec3::Zero();
   const AttitudeControlResult attitude =
       attitude_control(x.eta_rad, x.eta_dot_radps, attitude_reference, tau_hat_u, params_.attitude,
-                       nominal_.inertia_body_kgm2);  // (14)–(15)
+                       nominal_.inertia_body_kgm2, coriolis_);  // (14)–(15)
   out.torque_B_Nm = attitude.torque_B_Nm;
   out.e_eta_rad = attitude.e_eta_rad;
   out.e_eta_dot_radps = attitude.e_eta_dot_radps;

@@ -19,6 +19,7 @@
 
 #include "control/attitude_reference_filter.hpp"
 #include "control/controller_params.hpp"
+#include "control/nominal_model.hpp"
 #include "control/thrust_attitude_inversion.hpp"
 #include "control/types.hpp"
 #include "control/vehicle_params.hpp"
@@ -83,9 +84,9 @@ struct ControllerOutput {
 class PassivityController {
  public:
   // Validates nominal, params and period_s (> 0, finite); throws check::ParameterError.
-  // Starts as after reset(MeasuredState{}).
-  PassivityController(const VehicleParams& nominal, const ControllerParams& params,
-                      double period_s);
+  // Starts as after reset(MeasuredState{}). coriolis: the C of (15) (attitude_controller.hpp).
+  PassivityController(const VehicleParams& nominal, const ControllerParams& params, double period_s,
+                      CoriolisMatrixFn coriolis = &euler_coriolis_matrix);
 
   // Filter at rest at state.eta (φ, θ, ψ); fallback roll/pitch = state's; last valid reference =
   // hold state's position and yaw. A non-finite state resets to the zero state.
@@ -109,6 +110,7 @@ class PassivityController {
   VehicleParams nominal_;
   ControllerParams params_;
   double period_s_;
+  CoriolisMatrixFn coriolis_;
   AttitudeReferenceFilter filter_;
   FlatReference last_reference_;
   double fallback_roll_rad_ = 0.0;

@@ -109,8 +109,7 @@ class WrenchEstimator {
  public:
   // The factorization of C(η, η̇) used in the Cᵀη̇ term of (9). The default satisfies (8);
   // euler_coriolis_matrix_as_printed may be passed only to demonstrate the paper's misprint.
-  using CoriolisMatrixFn = Mat3 (*)(const Vec3& eta_rad, const Vec3& eta_dot_radps,
-                                    const Mat3& inertia_body_kgm2);
+  using CoriolisMatrixFn = control::CoriolisMatrixFn;
 
   // Validates nominal and params and requires 0 < period_s and ω_n,i period_s < π (below the
   // Nyquist frequency); throws check::ParameterError. Not reset: see the file comment.

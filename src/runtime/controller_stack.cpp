@@ -45,7 +45,7 @@ ControllerStack::ControllerStack(const ControllerStackConfig& config, const Body
                                  double initial_thrust_N)
     : config_(config),
       estimator_(config.nominal, config.estimator, config.period_s),
-      controller_(config.nominal, config.controller, config.period_s),
+      controller_(config.nominal, config.controller, config.period_s, config.controller_coriolis),
       allocation_(config.allocation_rotors(), config.mixer_priority),
       history_(static_cast<std::size_t>(checked_delay(config.delay_periods) + 1),
                Command{initial_thrust_N, control::Vec3::Zero()}) {

@@ -48,6 +48,9 @@ struct ControllerStackConfig {
   control::MixerPriority mixer_priority = control::MixerPriority::thrust_roll_pitch_yaw;
   double period_s = 0.01;  // control period T [s]
   int delay_periods = 0;   // compute delay d, >= 0
+  // The C of the controller's (15). Only tests change it, to show what the misprinted C under
+  // (4b) does to the passivity of (20b) (docs/passivity.md); the estimator keeps the correct one.
+  control::CoriolisMatrixFn controller_coriolis = &control::euler_coriolis_matrix;
 
   // `rotors`, or the "+" Pelican of `nominal` and `rotor_limits` when it is empty.
   std::vector<control::RotorGeometry> allocation_rotors() const;
