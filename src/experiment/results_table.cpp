@@ -30,6 +30,13 @@ const std::vector<std::string> kScalarMetrics = {
     "estimator_fidelity_rms",
     "estimator_fidelity_rel_rms",
     "saturation_fraction",
+    // The energy balance of (20) (docs/passivity.md).
+    "passivity_wrench_energy_J",
+    "passivity_port_energy_J",
+    "passivity_dissipated_energy_J",
+    "passivity_residual_energy_J",
+    "passivity_residual_rms_W",
+    "passivity_residual_ratio",
     // Scenarios with tasks (null, an empty field, without): whether every task ended ok, and
     // how far and when the grasped object moved in the gripper.
     "tasks_ok",

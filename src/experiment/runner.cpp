@@ -144,6 +144,9 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
       compute_run_metrics(rows, outcome.metrics_begin_s, outcome.metrics_end_s,
                           scenario.sim.controller.estimator, scenario.sim.controller.period_s);
 
+  outcome.passivity = compute_passivity_metrics(
+      rows, outcome.metrics_begin_s, outcome.metrics_end_s, scenario.sim.controller.period_s);
+
   nlohmann::json& j = outcome.summary;
   j["status"] = outcome.status.status;
   j["reason"] = outcome.status.reason;
@@ -164,6 +167,15 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   j["estimator_fidelity_rel_rms"] = m.estimator_fidelity_rel_rms;
   j["saturation_fraction"] = m.saturation_fraction;
   j["rows_in_metrics_window"] = m.rows_in_window;
+  const PassivityMetrics& e = outcome.passivity;
+  j["passivity_port_energy_J"] = e.port_energy_J;
+  j["passivity_wrench_energy_J"] = e.wrench_energy_J;
+  j["passivity_dissipated_energy_J"] = e.dissipated_energy_J;
+  j["passivity_residual_energy_J"] = e.residual_energy_J;
+  j["passivity_residual_rms_W"] = e.residual_rms_W;
+  j["passivity_residual_worst_W"] = e.residual_worst_W;
+  j["passivity_residual_worst_t_s"] = e.residual_worst_t_s;
+  j["passivity_residual_ratio"] = e.residual_ratio;
   if (scenario.hold) {
     const auto& segment =
         scenario.trajectory.segments()[*scenario.trajectory.find_segment(scenario.hold->segment)];

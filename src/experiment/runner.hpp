@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "experiment/metrics.hpp"
+#include "experiment/passivity_metrics.hpp"
 #include "experiment/scenario.hpp"
 #include "runtime/co_simulation.hpp"
 
@@ -27,6 +28,7 @@ struct RunOptions {
 struct RunOutcome {
   runtime::RunStatus status;
   RunMetrics metrics;
+  PassivityMetrics passivity;  // the energy balance over the metrics window (docs/passivity.md)
   double wall_time_s = 0.0;
   double metrics_begin_s = 0.0, metrics_end_s = 0.0;   // the window used [s]
   std::optional<Eigen::Vector3d> hold_mean_f_hat_W_N;  // over the hold window, if any

@@ -194,7 +194,9 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
                          rotor_hubs_B_m, plant.servo_joints());
   std::optional<TaskDriver> tasks;
   if (plant.sequencer()) tasks.emplace(plant, cfg, reference);
-  PeriodLog log;
+  PeriodLog log(control::passivity_params(cfg.controller.controller, nominal.mass_kg,
+                                          nominal.inertia_body_kgm2),
+                T);
   const auto emit = [&](const ControlResponse& response) {
     const LogRow row = log.complete(response);
     detector.observe_estimate(row.t_s, response.wrench_estimate);

@@ -56,6 +56,12 @@ std::vector<std::string> CsvLogWriter::column_names(int rotor_count,
   for (const auto& j : joint_names) names.push_back("q_" + j);
   for (const auto& j : joint_names) names.push_back("tau_" + j);
   if (tool_columns) add_vector(names, "p_tool", "_W_m", xyz);
+  for (const char* name :
+       {"storage_translational_J", "storage_rotational_J", "port_power_translational_W",
+        "port_power_rotational_W", "port_power_wrench_W", "dissipation_translational_W",
+        "dissipation_rotational_W", "residual_translational_W", "residual_rotational_W"}) {
+    names.push_back(name);
+  }
   return names;
 }
 
@@ -107,6 +113,14 @@ void CsvLogWriter::write(const LogRow& row) {
   for (std::size_t j = 0; j < joint_count_; ++j) append(line_, row.joint_tau.at(j));
   if (tool_columns_) {
     append<3>(line_, row.p_tool_W_m.value_or(Eigen::Vector3d::Constant(std::nan(""))));
+  }
+  const control::PassivityTerms& e = row.passivity;
+  for (const double value :
+       {e.storage_translational_J, e.storage_rotational_J, e.port_power_translational_W,
+        e.port_power_rotational_W, e.port_power_wrench_W, e.dissipation_translational_W,
+        e.dissipation_rotational_W, row.passivity_balance.residual_translational_W,
+        row.passivity_balance.residual_rotational_W}) {
+    append(line_, value);
   }
   line_.push_back('\n');
   std::fwrite(line_.data(), 1, line_.size(), file_);

@@ -18,7 +18,7 @@ class CsvLogWriter {
   // Throws std::runtime_error naming the path when it cannot be opened. rotor_count: the
   // columns rotor_cmd_<i>_radps, rotor_applied_<i>_radps, i = 1..rotor_count. tool_columns: also
   // write p_tool_{x,y,z}_W_m (LogRow::p_tool_W_m, NaN when a row has none) after the joint
-  // columns.
+  // columns. The energy balance's columns (LogRow::passivity, passivity_balance) come last.
   CsvLogWriter(std::filesystem::path path, int rotor_count,
                const std::vector<std::string>& joint_names, bool tool_columns = false,
                int flush_every = 100);

@@ -7,6 +7,8 @@
 #include <optional>
 #include <vector>
 
+#include "control/passivity_accounting.hpp"
+
 namespace aerowrench::runtime {
 
 struct LogRow {
@@ -34,6 +36,10 @@ struct LogRow {
   // τ in Euler coordinates).
   Eigen::Matrix<double, 6, 1> estimate_paper = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 1> truth_paper = Eigen::Matrix<double, 6, 1>::Zero();
+  // The energy balance of (20) (docs/passivity.md): its terms at t_k, and its residual over
+  // [t_{k−1}, t_k] (NaN in row 0).
+  control::PassivityTerms passivity;
+  control::PassivityBalance passivity_balance;
 };
 
 }  // namespace aerowrench::runtime

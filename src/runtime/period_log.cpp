@@ -4,6 +4,7 @@
 
 #include "control/angle_wrap.hpp"
 #include "control/euler_kinematics.hpp"
+#include "runtime/passivity_sample.hpp"
 
 namespace aerowrench::runtime {
 
@@ -17,6 +18,9 @@ Vec3 moment_world(const Vec3& tau_eta, const Vec3& eta_paper) {
   const control::Mat3 R_I_B = control::rotation_from_euler(eta_paper);
   return inertial_to_world(R_I_B * moment_Bp);
 }
+
+PeriodLog::PeriodLog(const control::PassivityParams& params, double period_s)
+    : params_(params), period_s_(period_s) {}
 
 void PeriodLog::begin(double t_s, const BodyStateWorld& truth, const BodyStatePaper& truth_paper,
                       const ReferenceWorld& reference,
@@ -43,12 +47,16 @@ void PeriodLog::begin(double t_s, const BodyStateWorld& truth, const BodyStatePa
     row.p_tool_W_m =
         plant.robot().base_pose_W() * arm->tool_position_B(plant.arm_joint_positions());
   }
-  pending_.push_back(std::move(row));
+  control::FlatReference reference_paper;
+  reference_paper.p_d_I_m = world_to_inertial(reference.p_W_m);
+  reference_paper.p_dot_d_I_mps = world_to_inertial(reference.v_W_mps);
+  pending_.push_back({std::move(row), truth_paper, reference_paper});
 }
 
 LogRow PeriodLog::complete(const ControlResponse& response) {
-  LogRow row = std::move(pending_.front());
+  Pending pending = std::move(pending_.front());
   pending_.pop_front();
+  LogRow& row = pending.row;
   const Vec3 eta_paper(row.eta_W_rad[0], -row.eta_W_rad[1], -row.eta_W_rad[2]);
   row.estimate_paper = response.wrench_estimate;
   row.f_hat_W_N = inertial_to_world(response.wrench_estimate.head<3>());
@@ -61,7 +69,14 @@ LogRow PeriodLog::complete(const ControlResponse& response) {
   row.rotor_cmd_radps = response.rotor_speed_cmd_radps;
   row.thrust_cmd_N = response.thrust_cmd_N;
   row.mixer_saturated = response.allocation.saturated;
-  return row;
+  row.passivity = control::passivity_terms(
+      passivity_sample(pending.truth, pending.reference, response.controller,
+                       response.wrench_estimate, row.truth_paper),
+      params_);
+  row.passivity_balance = control::passivity_balance(previous_.value_or(row.passivity),
+                                                     row.passivity, previous_ ? period_s_ : 0.0);
+  previous_ = row.passivity;
+  return std::move(row);
 }
 
 }  // namespace aerowrench::runtime

@@ -1,11 +1,13 @@
 #pragma once
 // The log rows of a run (log_row.hpp): the state half of period k's row is taken at t_k; the
 // row waits until the controller's response to request k arrives (d periods later with a compute
-// delay d) and is completed with the estimate and the commands.
+// delay d) and is completed with the estimate and the commands, and with the energy balance of
+// (20) (docs/passivity.md), whose residual bridges the rows in the order they complete.
 
 #include <deque>
 #include <optional>
 
+#include "control/passivity_accounting.hpp"
 #include "control/types.hpp"
 #include "runtime/controller_stack.hpp"
 #include "runtime/frame_adapter.hpp"
@@ -22,6 +24,10 @@ control::Vec3 moment_world(const control::Vec3& tau_eta, const control::Vec3& et
 
 class PeriodLog {
  public:
+  // params: the controller's gains and nominal m, I_b (control::passivity_params); period_s: T
+  // [s].
+  PeriodLog(const control::PassivityParams& params, double period_s);
+
   // Starts the row of t_s [s]: the true state, the reference and the true unknown wrench of the
   // period that ended at t_s (none in the first period), the rotors, servos and tool point.
   void begin(double t_s, const BodyStateWorld& truth, const BodyStatePaper& truth_paper,
@@ -31,7 +37,15 @@ class PeriodLog {
   LogRow complete(const ControlResponse& response);
 
  private:
-  std::deque<LogRow> pending_;
+  struct Pending {
+    LogRow row;
+    BodyStatePaper truth;              // the true state at t_k, paper frames
+    control::FlatReference reference;  // p_d, ṗ_d at t_k, paper frames (the rest unused)
+  };
+  std::deque<Pending> pending_;
+  control::PassivityParams params_;
+  double period_s_;
+  std::optional<control::PassivityTerms> previous_;  // of the last completed row
 };
 
 }  // namespace aerowrench::runtime

@@ -161,7 +161,9 @@ TEST(ManipulationTable, CommandWritesTheTableOfItsSummaries) {
   cm << std::fixed << std::setprecision(1) << 100.0 * e << " cm |\n";
   EXPECT_NE(read_text(dir / "manipulation_table.md").find(cm.str()), std::string::npos);
   const std::string header = read_text(dir / "pick_and_place" / "with" / "log.csv").substr(0, 4000);
-  EXPECT_NE(header.find(",p_tool_x_W_m,p_tool_y_W_m,p_tool_z_W_m\n"), std::string::npos);
+  // The tool point after the joints, then the energy balance's columns (docs/log-format.md).
+  EXPECT_NE(header.find(",p_tool_x_W_m,p_tool_y_W_m,p_tool_z_W_m,storage_translational_J,"),
+            std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
