@@ -10,6 +10,9 @@ from CsvLogWriter::column_names) and writes PNGs:
   PREFIX_wrench.png  (e)/(f) estimated force [N] and moment [N m] (solid) with the ground truth
                      (dashed), of the compensated log (or the only one)
   PREFIX_joints.png  joint positions and servo torques, only if the log has q_<joint> columns
+  PREFIX_passivity.png  the energy balance of (20) (docs/passivity.md): storages S_p, S_o [J],
+                     port powers and the unknown wrench's share [W], and the balance residual
+                     [W], both logs overlaid; only if the log has the passivity columns
 
 Run with Debian's interpreter (the pyenv python3 on PATH has no matplotlib):
   /usr/bin/python3 scripts/plot_run.py --compensated DIR --uncompensated DIR \
@@ -205,6 +208,38 @@ def plot_joints(log, caption, title, path):
     finish(fig, title, path)
 
 
+PASSIVITY_COLUMNS = ["storage_translational_J", "storage_rotational_J",
+                     "port_power_translational_W", "port_power_rotational_W",
+                     "port_power_wrench_W", "residual_translational_W", "residual_rotational_W"]
+
+
+def plot_passivity(logs, title, path):
+    fig, (ax_s, ax_p, ax_r) = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+    for log, style, caption in logs:
+        t = log.column("t_s")
+        colour = style["color"]
+        ax_s.plot(t, log.column("storage_translational_J"), color=colour, linewidth=1.0,
+                  label=f"S_p, {caption}")
+        ax_s.plot(t, log.column("storage_rotational_J"), color=colour, linewidth=1.0,
+                  linestyle="--", label=f"S_o, {caption}")
+        ports = log.column("port_power_translational_W") + log.column("port_power_rotational_W")
+        ax_p.plot(t, ports, color=colour, linewidth=1.0, label=f"ports, {caption}")
+        ax_p.plot(t, log.column("port_power_wrench_W"), color=colour, linewidth=1.0,
+                  linestyle=":", label=f"unknown wrench's share, {caption}")
+        residual = log.column("residual_translational_W") + log.column("residual_rotational_W")
+        ax_r.plot(t, residual, color=colour, linewidth=1.0, label=caption)
+    ax_s.set_ylabel("storage [J]")
+    ax_s.set_yscale("symlog", linthresh=1e-4)
+    ax_p.set_ylabel("port power [W]")
+    ax_r.set_ylabel("dS/dt − (ports − dissipation) [W]")
+    ax_r.set_xlabel("t [s]")
+    ax_s.set_title("energy balance of (20): storages, port powers, residual", fontsize="medium")
+    for ax in (ax_s, ax_p, ax_r):
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper right", fontsize="small")
+    finish(fig, title, path)
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--compensated", help="run directory (with log.csv) or CSV, "
@@ -238,6 +273,8 @@ def main(argv):
         plot_wrench(main_log, caption, args.title, f"{args.out}_wrench.png")
         if main_log.joints():
             plot_joints(main_log, caption, args.title, f"{args.out}_joints.png")
+        if all(c in log.columns for log, _, _ in logs for c in PASSIVITY_COLUMNS):
+            plot_passivity(logs, args.title, f"{args.out}_passivity.png")
     except InputError as e:
         print(f"plot_run.py: {e}", file=sys.stderr)
         return 2

@@ -1,7 +1,8 @@
 // `aerowrench paper [--out DIR] [--no-plots]`: the paper's case studies A, B and C (Section 7.2),
 // each with and without compensation. Writes DIR/<scenario>/{compensated,uncompensated}/ (log.csv,
 // summary.json), DIR/paper_table.md (our figures beside the paper's, and the targets), and the
-// plots of Fig. 3, 5 and 6 as DIR/case_<x>_{errors,rotors,wrench}.png, drawn by
+// plots of Fig. 3, 5 and 6 as DIR/case_<x>_{errors,rotors,wrench}.png and the energy balance of
+// (20) as DIR/case_<x>_passivity.png (docs/passivity.md), drawn by
 // scripts/plot_run.py with Debian's /usr/bin/python3 (matplotlib). Exit code 0 when all six
 // runs complete, 1 when one fails, 2 for bad input.
 
@@ -92,7 +93,8 @@ void add_paper_command(CLI::App& app) {
         for (const auto& runs : all) {
           if (plot_case(runs, out)) {
             std::cout << "wrote " << (out / "case_").string()
-                      << "*_{errors,rotors,wrench}.png for case " << runs.case_name << "\n";
+                      << "*_{errors,rotors,wrench,passivity}.png for case " << runs.case_name
+                      << "\n";
           }
         }
       }

@@ -20,6 +20,12 @@ std::string fixed(double value, int digits) {
   return out.str();
 }
 std::string newtons(double value) { return std::isfinite(value) ? fixed(value, 3) + " N" : "n/a"; }
+std::string millijoules(double joules) {
+  return std::isfinite(joules) ? fixed(1000.0 * joules, 2) + " mJ" : "n/a";
+}
+std::string percent(double share) {
+  return std::isfinite(share) ? fixed(100.0 * share, 1) + " %" : "n/a";
+}
 std::string cm(double metres) {
   return std::isfinite(metres) ? fixed(100.0 * metres, 1) + " cm" : "n/a";
 }
@@ -210,6 +216,12 @@ std::string manipulation_table_markdown(const std::vector<ManipulationCase>& cas
           cm(number(task(off, "after_drop"), "max_position_error_m")),
           cm(number(task(on, "after_drop"), "max_position_error_m")));
     }
+    const double wrench_off = number(off, "passivity_wrench_energy_J");
+    const double wrench_on = number(on, "passivity_wrench_energy_J");
+    row("energy the unknown wrench injected, ∫ max(0, ė_pᵀf̃ + v_ηᵀτ̃) dt", "—",
+        millijoules(wrench_off), millijoules(wrench_on));
+    row("share of it compensation removed, 1 − with/without", "—", "—",
+        percent(1.0 - wrench_on / wrench_off));
     row("estimator fidelity (rel. rms)", "—", fixed(number(off, "estimator_fidelity_rel_rms"), 4),
         fixed(number(on, "estimator_fidelity_rel_rms"), 4));
     row("real-time factor", "—", fixed(number(off, "real_time_factor"), 0) + "×",

@@ -16,6 +16,12 @@ std::string fixed(double value, int digits) {
 
 std::string cm(double metres) { return fixed(100.0 * metres, 1) + " cm"; }
 std::string deg(double degrees) { return fixed(degrees, 1) + "°"; }
+std::string millijoules(double joules) {
+  return std::isfinite(joules) ? fixed(1000.0 * joules, 2) + " mJ" : "n/a";
+}
+std::string percent(double share) {
+  return std::isfinite(share) ? fixed(100.0 * share, 1) + " %" : "n/a";
+}
 
 double ratio(double a, double b) { return b > 0 ? a / b : std::nan(""); }
 
@@ -80,7 +86,10 @@ std::string paper_table_markdown(const std::vector<PaperCaseRuns>& runs) {
   md << "# The paper's case studies, reproduced\n\n"
      << "Ruggiero et al., Section 7.2. Means over each scenario's metrics window (the paper "
         "leaves out take-off, landing and reaching the first point). Paper figures are read from "
-        "its text.\n\n"
+        "its text. The energy rows are the balance of (20) with the true unknown wrench "
+        "(docs/passivity.md): what the unknown wrench's estimation error f̃, τ̃ pushed into the "
+        "tracking error, and the energy the implementation added against what the controller "
+        "dissipated.\n\n"
      << "| case | quantity | paper, without | ours, without | paper, with | ours, with |\n"
      << "|---|---|---|---|---|---|\n";
   for (const PaperCaseRuns& r : runs) {
@@ -113,6 +122,15 @@ std::string paper_table_markdown(const std::vector<PaperCaseRuns>& runs) {
     md << "| " << name << " | estimator fidelity (rel. rms) | — | "
        << fixed(off.estimator_fidelity_rel_rms, 4) << " | — | "
        << fixed(on.estimator_fidelity_rel_rms, 4) << " |\n";
+    const double wrench_off = r.uncompensated.passivity.wrench_energy_J;
+    const double wrench_on = r.compensated.passivity.wrench_energy_J;
+    md << "| " << name << " | energy the unknown wrench injected, ∫ max(0, ė_pᵀf̃ + v_ηᵀτ̃) dt | — | "
+       << millijoules(wrench_off) << " | — | " << millijoules(wrench_on) << " |\n";
+    md << "| " << name << " | share of it compensation removed, 1 − with/without | — | — | — | "
+       << percent(1.0 - ratio(wrench_on, wrench_off)) << " |\n";
+    md << "| " << name << " | balance residual / dissipation (energy) | — | "
+       << fixed(r.uncompensated.passivity.residual_ratio, 3) << " | — | "
+       << fixed(r.compensated.passivity.residual_ratio, 3) << " |\n";
     md << "| " << name << " | real-time factor | — | "
        << fixed(r.uncompensated.summary.value("real_time_factor", 0.0), 0) << "× | — | "
        << fixed(r.compensated.summary.value("real_time_factor", 0.0), 0) << "× |\n";

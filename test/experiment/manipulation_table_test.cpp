@@ -67,12 +67,14 @@ TEST(ManipulationTable, TargetsComeFromTheScenario) {
 
 TEST(ManipulationTable, FiguresAreReadFromTheSummariesAndChecked) {
   const auto dir = fresh_dir("table");
-  write_summary(
-      dir / "arm_swing" / "with",
-      {{"status", "ok"}, {"mean_position_error_m", 0.0123}, {"tasks", nlohmann::json::array()}});
-  write_summary(
-      dir / "arm_swing" / "without",
-      {{"status", "ok"}, {"mean_position_error_m", 0.0410}, {"tasks", nlohmann::json::array()}});
+  write_summary(dir / "arm_swing" / "with", {{"status", "ok"},
+                                             {"mean_position_error_m", 0.0123},
+                                             {"passivity_wrench_energy_J", 0.05},
+                                             {"tasks", nlohmann::json::array()}});
+  write_summary(dir / "arm_swing" / "without", {{"status", "ok"},
+                                                {"mean_position_error_m", 0.0410},
+                                                {"passivity_wrench_energy_J", 0.8},
+                                                {"tasks", nlohmann::json::array()}});
   const double weight = 2.0;  // m g [N]
   write_summary(dir / "pick_and_place" / "with",
                 {{"status", "ok"},
@@ -114,7 +116,13 @@ TEST(ManipulationTable, FiguresAreReadFromTheSummariesAndChecked) {
         "-1.900 N",    // −4.9 − (−3.0)
         "| 24.7 cm | 7.3 cm |", "`lift` timeout (not done after 8 s)",
         "| pick_and_place | lift: −f_z / K_p,z (K_p,z = 100 N/m) | — | 5.0 cm | 5.0 cm |",
-        "| pick_and_place | lift: sag −(p − p_d)_z (settled half) | — | 5.2 cm | 0.4 cm |"}) {
+        "| pick_and_place | lift: sag −(p − p_d)_z (settled half) | — | 5.2 cm | 0.4 cm |",
+        // 0.8 J without, 0.05 J with: 1 − 0.05/0.8 = 93.75 % removed.
+        "| arm_swing | energy the unknown wrench injected, ∫ max(0, ė_pᵀf̃ + v_ηᵀτ̃) dt | — | "
+        "800.00 mJ | 50.00 mJ |",
+        "| arm_swing | share of it compensation removed, 1 − with/without | — | — | 93.8 % |",
+        // pick_and_place has no passivity keys (older summaries): n/a.
+        "| pick_and_place | share of it compensation removed, 1 − with/without | — | — | n/a |"}) {
     EXPECT_NE(md.find(expected), std::string::npos) << "missing '" << expected << "' in\n" << md;
   }
   const auto checks = check_manipulation_targets(cases);
