@@ -7,7 +7,10 @@ Reads DIR/results.csv and DIR/batch.json and writes DIR/plots/<metric>__<paramet
 dot per run with status ok, the mean per value as a line and the 5th-95th percentile band, one
 colour per compensation setting (on/off). Failed runs are counted in the legend. Parameters whose
 values are not numbers (lists, names) are plotted at evenly spaced positions, labelled with the
-value. `aerowrench report DIR` runs this script and links the plots from DIR/report.md.
+value. With two numeric swept parameters, the passivity metrics (passivity_*, docs/passivity.md)
+are also drawn against the first with one line per value of the second and one panel per
+compensation setting: DIR/plots/<metric>__<first>__by__<second>.png. `aerowrench report DIR`
+runs this script and links the plots from DIR/report.md.
 """
 
 import csv
@@ -40,6 +43,58 @@ def percentile(values, p):
     below = math.floor(rank)
     above = min(below + 1, len(values) - 1)
     return values[below] + (rank - below) * (values[above] - values[below])
+
+
+def r_status(rows):
+    """The statuses other than ok among rows, e.g. "diverged"."""
+    return ", ".join(sorted({r["status"] for r in rows if r["status"] != "ok"}))
+
+
+def plot_interaction(rows, manifest, parameters, metric, comp_key, out):
+    """metric against parameters[0], one line per value of parameters[1] (mean over the runs
+    with status ok), one panel per compensation setting. Runs that did not end ok are drawn as
+    crosses at their value over the window up to where they stopped."""
+    first, second = parameters
+    settings = sorted({r[comp_key] for r in rows}, reverse=True)
+    fig, axes = plt.subplots(1, len(settings), figsize=(5.0 * len(settings), 4.0), squeeze=False,
+                             sharey=True)
+    seconds = sorted({r[second] for r in rows}, key=number)
+    colours = plt.cm.viridis([i / max(1, len(seconds) - 1) for i in range(len(seconds))])
+    for ax, setting in zip(axes[0], settings):
+        for colour, value in zip(colours, seconds):
+            mine = [r for r in rows if r[comp_key] == setting and r[second] == value]
+            xs = sorted({number(r[first]) for r in mine})
+            points = []
+            for x in xs:
+                data = [number(r[metric]) for r in mine if number(r[first]) == x
+                        and r["status"] == "ok" and number(r[metric]) is not None]
+                if data:
+                    points.append((x, sum(data) / len(data)))
+            if points:
+                ax.plot([p[0] for p in points], [p[1] for p in points], "-o", color=colour,
+                        markersize=3, label=f"{second} = {value}")
+            # Runs that diverged: their value up to the divergence, as a cross.
+            failed = [(number(r[first]), number(r[metric])) for r in mine if r["status"] != "ok"
+                      and number(r[metric]) is not None]
+            if failed:
+                ax.plot([f[0] for f in failed], [f[1] for f in failed], "x", color=colour,
+                        markersize=7, label=f"{second} = {value}: {r_status(mine)}")
+        if metric == "passivity_residual_ratio":
+            ax.axhline(1.0, color="0.4", linestyle="--", linewidth=0.8,
+                       label="residual = dissipation")
+        if min(number(r[first]) for r in rows) > 0:
+            ax.set_xscale("log")
+        ax.set_xlabel(first)
+        ax.set_title({"true": "compensation on", "false": "compensation off"}.get(setting, setting),
+                     fontsize=9)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0][0].set_ylabel(metric)
+    fig.suptitle(f"{manifest.get('name', '')}: {metric}", fontsize=9)
+    fig.tight_layout()
+    name = re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{metric}__{first}__by__{second}") + ".png"
+    fig.savefig(os.path.join(out, name), dpi=90)
+    plt.close(fig)
 
 
 def main(argv):
@@ -108,6 +163,12 @@ def main(argv):
             name = re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{metric}__{parameter}") + ".png"
             fig.savefig(os.path.join(out, name), dpi=90)
             plt.close(fig)
+    numeric = [p for p in parameters if p != "seed"
+               and all(number(r[p]) is not None for r in rows)]
+    if len(numeric) == 2:
+        for metric in metrics:
+            if metric.startswith("passivity_"):
+                plot_interaction(rows, manifest, numeric, metric, comp_key, out)
     return 0
 
 
