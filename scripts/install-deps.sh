@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libqhull-dev  # mujocoConfig.cmake lists /usr/include/libqhull_r
   python3-matplotlib python3-numpy
+  slurm-wlm munge  # the local cluster of the slurm tests (scripts/with_slurm.sh)
 )
 
 missing=()
