@@ -10,7 +10,9 @@
 # included: there is no accounting database). CMD runs with SLURM_CONF set, so sbatch, squeue,
 # scontrol and scancel talk to this cluster, and SLURM_LOCAL_DIR the folder. On exit, whatever
 # CMD did: every job is cancelled, the daemons are stopped (killed if they do not stop within
-# 20 s), the folder removed; the exit code is CMD's.
+# 20 s), any other process with this SLURM_CONF in its environment (a job step, something CMD
+# left in the background) is killed, the folder removed; the exit code is CMD's, or 1 if a
+# process of the cluster is still there after that.
 #
 # Exit code 77 (nothing run) when the cluster cannot start: not root, a daemon missing, or the
 # node not idle within 30 s; the reason and the daemons' logs go to stderr. The slurm ctest
@@ -60,7 +62,7 @@ stop_cluster() {
     scancel --quiet --full --signal=KILL --state=RUNNING "--user=$(id -un)" 2>/dev/null
     scancel --quiet "--user=$(id -un)" 2>/dev/null
     for _ in $(seq 50); do
-      [[ -z $(squeue --noheader --states=all --user="$(id -un)" -t PD,R,CG,S 2>/dev/null) ]] && break
+      [[ -z $(squeue --noheader --user="$(id -un)" --states=PD,R,CG,S 2>/dev/null) ]] && break
       sleep 0.2
     done
     scontrol shutdown >/dev/null 2>&1
@@ -97,16 +99,12 @@ stop_cluster() {
   exit "$code"
 }
 
-# The pids of the processes whose environment has SLURM_CONF=<ours>, this shell aside.
+# The pids of the processes whose environment has SLURM_CONF=<ours>, this shell aside (and the
+# commands of this pipeline: they get another SLURM_CONF).
 cluster_processes() {
-  local pid
-  for environ in /proc/[0-9]*/environ; do
-    pid=${environ#/proc/}
-    pid=${pid%/environ}
-    [[ $pid == "$$" ]] && continue
-    grep -qzx "SLURM_CONF=$SLURM_CONF" "$environ" 2>/dev/null && echo "$pid"
-  done
-  true
+  local ours=SLURM_CONF=$SLURM_CONF
+  SLURM_CONF=- grep -lszx "$ours" /proc/[0-9]*/environ | SLURM_CONF=- cut -d/ -f3 |
+    SLURM_CONF=- grep -vx "$$" || true
 }
 trap stop_cluster EXIT
 trap 'exit 143' TERM
