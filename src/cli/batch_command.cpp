@@ -1,7 +1,8 @@
 // `aerowrench batch SWEEP.yaml --out DIR [--jobs N] [--shard I/N] [--resume [--retry failed]]
 // [--timeout S] [--set key.path=value]...`: every run of a sweep (experiment/sweep.hpp), each in a
 // child process (experiment/batch.hpp), rows in DIR/results.csv. Exit code 0 when every run of the
-// shard has its row (failed runs are results, not errors), 2 for bad input, 1 otherwise.
+// shard has its row (failed runs are results, not errors), 2 for bad input, 1 otherwise (a
+// SIGTERM that stopped it included: the runs it stopped have timeout rows).
 //
 // Also the hidden `aerowrench batch-run SCENARIO --out DIR [--set k=v]...` that the batch execs
 // for one run with --exec-per-run: `run` without the printout, plus the test-only fault hook
@@ -138,6 +139,11 @@ void add_batch_command(CLI::App& app) {
       if (batch_options.retry_failed) std::cout << ", " << result.retried << " retried";
       std::cout << "), " << result.failed << " not ok; "
                 << (std::filesystem::path(options->out_dir) / "results.csv").string() << "\n";
+      if (result.stopped) {
+        std::cerr << "batch: stopped by SIGTERM; the runs it stopped have status timeout: "
+                     "--resume --retry failed runs them\n";
+        return kExitRunFailed;
+      }
       return kExitOk;
     });
     if (code != kExitOk) throw CLI::RuntimeError(code);

@@ -18,6 +18,7 @@
 #include "experiment/run_pool.hpp"
 #include "experiment/runner.hpp"
 #include "experiment/scenario.hpp"
+#include "experiment/sigterm_stop.hpp"
 #include "experiment/yaml_reader.hpp"
 #include "runtime/lockstep_worker.hpp"
 
@@ -240,11 +241,6 @@ bool holds_this_batch(const BatchOptions& options, const nlohmann::json& manifes
   return true;
 }
 
-// Whether a row's status says that the run's process failed, not the run (docs/batch.md).
-bool process_failed(const std::string& status) {
-  return status == "crashed_process" || status == "timeout" || status == "error";
-}
-
 // DIR/results.csv as recorded, a partial last line dropped; a file that does not read is bad
 // input (ScenarioError).
 ResultsTable read_recorded_table(const std::filesystem::path& results) {
@@ -263,7 +259,7 @@ std::size_t drop_failed_rows(const std::filesystem::path& results,
   const std::size_t status = table.column("status");
   std::vector<std::vector<std::string>> kept;
   for (auto& row : table.rows) {
-    if (process_failed(row[status])) {
+    if (process_failure(row[status])) {
       std::filesystem::remove(run_directory(out_dir, row[1]) / "summary.json");
     } else {
       kept.push_back(std::move(row));
@@ -351,8 +347,18 @@ std::vector<std::string> batch_run_argv(const Sweep& sweep, const SweepRun& run,
   return argv;
 }
 
-// Runs `to_run`, options.jobs at a time, and records each run as it ends.
-void run_all(const Sweep& sweep, const BatchOptions& options, double timeout_s,
+// The rows of the runs a SIGTERM stopped: those it killed and those it never started.
+Finished stopped_run(bool started) {
+  return {"timeout",
+          std::string(started ? "killed: " : "not started: ") +
+              "the batch got SIGTERM (a scheduler's time limit or cancel)",
+          nullptr};
+}
+
+// Runs `to_run`, options.jobs at a time, and records each run as it ends. On SIGTERM, kills the
+// runs in progress and records them and the runs not started as timeouts; returns whether it
+// did.
+bool run_all(const Sweep& sweep, const BatchOptions& options, double timeout_s,
              const std::vector<const SweepRun*>& to_run, Recorder& record, BatchResult& result,
              Progress& progress) {
   // Each run's share of the CPUs: with a job per core, the controller thread of a run has no
@@ -368,7 +374,7 @@ void run_all(const Sweep& sweep, const BatchOptions& options, double timeout_s,
     return run_here(sweep, *to_run[index], dir, cpus_per_run);
   });
   std::uint32_t next = 0;
-  while (next < to_run.size() || pool.running() > 0) {
+  while ((next < to_run.size() || pool.running() > 0) && !SigtermStop::requested()) {
     for (; !pool.full() && next < to_run.size(); ++next) {
       const std::filesystem::path dir = dir_of(next);
       std::filesystem::create_directories(dir);
@@ -387,6 +393,16 @@ void run_all(const Sweep& sweep, const BatchOptions& options, double timeout_s,
     }
     progress.update(pool.running());
   }
+  if (!SigtermStop::requested()) return false;
+  for (const std::uint32_t index : pool.kill_all()) {
+    record(*to_run[index], stopped_run(true));
+    ++result.ran;
+  }
+  for (; next < to_run.size(); ++next) {
+    record(*to_run[next], stopped_run(false));
+    ++result.ran;
+  }
+  return true;
 }
 
 // Rewrites results.csv sorted by run index, so that the file does not depend on the order the
@@ -422,6 +438,10 @@ void apply_test_fault(std::vector<std::string>& overrides) {
   }
 }
 
+bool process_failure(const std::string& status) {
+  return status == "crashed_process" || status == "timeout" || status == "error";
+}
+
 std::filesystem::path run_directory(const std::filesystem::path& out_dir, const std::string& id) {
   return out_dir / "runs" / id;
 }
@@ -437,6 +457,7 @@ nlohmann::json read_batch_manifest(const std::filesystem::path& out_dir) {
 }
 
 BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
+  const SigtermStop sigterm;
   check_options(options);
   const double timeout_s = options.timeout_s.value_or(sweep.timeout_s);
   const std::vector<SweepRun> runs = shard_runs(sweep, options.shard_index, options.shard_count);
@@ -461,7 +482,7 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
   Recorder record(results, columns, result);
   const std::vector<const SweepRun*> to_run = recover_finished(pending, options, record, result);
   Progress progress(sweep.name, result, options.progress);
-  run_all(sweep, options, timeout_s, to_run, record, result, progress);
+  result.stopped = run_all(sweep, options, timeout_s, to_run, record, result, progress);
   progress.finish();
   sort_results(results, runs);
   return result;

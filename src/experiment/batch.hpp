@@ -21,6 +21,11 @@
 // or error — are dropped first (and their summary.json, if any), so those runs run again; the
 // other rows, a run's own verdict (ok, nan, diverged, crashed, saturated) included, stay. At the
 // end the file is rewritten sorted by run index.
+//
+// SIGTERM (a scheduler's time limit or cancel: Slurm sends it to every process of the job, then
+// SIGKILL after KillWait) stops the batch: the runs in progress are killed and they and the runs
+// not started get status "timeout" (reason: the SIGTERM), so the shard still has a row per run;
+// --resume --retry failed runs them again. The children ignore SIGTERM (run_pool.hpp).
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -54,6 +59,7 @@ struct BatchResult {
   std::size_t retried = 0;    // rows of failed processes dropped to run again (--retry failed)
   std::size_t ran = 0;        // run now
   std::size_t failed = 0;     // rows with a status other than ok, over the whole shard
+  bool stopped = false;       // by SIGTERM: the runs it stopped have timeout rows
 };
 
 // Throws ScenarioError for bad input (a run whose scenario does not parse, a DIR that holds
@@ -64,6 +70,10 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options);
 // debug.test_fault=VALUE and, for crash, kills the process with SIGSEGV, for hang, never
 // returns. Without the variable it does nothing (the scenario parser then rejects the key).
 void apply_test_fault(std::vector<std::string>& overrides);
+
+// Whether a row's status says that the run's process failed, not the run: crashed_process,
+// timeout, error (the rows --retry failed runs again).
+bool process_failure(const std::string& status);
 
 // The per-run directory of a run.
 std::filesystem::path run_directory(const std::filesystem::path& out_dir, const std::string& id);

@@ -73,11 +73,19 @@ RunPool::RunPool(std::size_t jobs, double timeout_s, WorkerRun worker_run)
     : jobs_(jobs), timeout_s_(timeout_s), worker_run_(std::move(worker_run)) {}
 
 RunPool::~RunPool() {
+  kill_all();
+  for (const Process& p : idle_) retire(p, nullptr);
+}
+
+std::vector<std::uint32_t> RunPool::kill_all() {
+  std::vector<std::uint32_t> killed;
   for (const Running& r : running_) {
     ::kill(r.process.pid, SIGKILL);
     retire(r.process, nullptr);
+    killed.push_back(r.index);
   }
-  for (const Process& p : idle_) retire(p, nullptr);
+  running_.clear();
+  return killed;
 }
 
 void RunPool::start_in_worker(std::uint32_t index) { add_running(hand_to_worker(index), index); }
@@ -145,7 +153,8 @@ RunPool::Ended RunPool::collect(const Running& r) {
   return {r.index, wait_status, r.timed_out};
 }
 
-// Forks a child with stdin from /dev/null, SIGPIPE's default action and death with the parent,
+// Forks a child with stdin from /dev/null, SIGPIPE's default action, SIGTERM ignored (an exec
+// keeps that) and death with the parent,
 // that closes the parent's ends of the other children's pipes (a copy held there would hide
 // their end) and runs `body(commands, reports)` (its ends of its two pipes; commands is -1
 // without `with_commands`), which must not return.
@@ -168,6 +177,7 @@ RunPool::Process RunPool::spawn(const std::function<void(int, int)>& body,
     if (with_commands) ::close(commands[1]);
     if (in >= 0) ::dup2(in, STDIN_FILENO);
     ::signal(SIGPIPE, SIG_DFL);
+    ::signal(SIGTERM, SIG_IGN);
     body(commands[0], reports[1]);
     ::_exit(127);
   }

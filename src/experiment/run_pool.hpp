@@ -6,9 +6,10 @@
 // index of the caller's; the pool knows nothing else about them.
 //
 // The process that owns a pool must be single-threaded: the pool forks it. Children die with it
-// (PR_SET_PDEATHSIG). SIGPIPE is ignored while the pool exists, so that a run handed to a worker
-// that died since its last run fails the write (a fresh worker takes the run) instead of killing
-// this process.
+// (PR_SET_PDEATHSIG) and ignore SIGTERM, which a scheduler sends to every process of a job at its
+// time limit or cancel: the owner decides what becomes of them (kill_all). SIGPIPE is ignored while
+// the pool exists, so that a run handed to a worker that died since its last run fails the write (a
+// fresh worker takes the run) instead of killing this process.
 
 #include <signal.h>
 #include <sys/types.h>
@@ -57,6 +58,9 @@ class RunPool {
   // Sleeps until a run ends, the nearest deadline or `longest` from now, kills the runs past
   // their deadline and returns the runs that ended, in the order they started.
   std::vector<Ended> wait(Clock::duration longest);
+  // Kills the runs still running (SIGKILL), waits for them and returns their indices, in the
+  // order they started.
+  std::vector<std::uint32_t> kill_all();
 
  private:
   // A child: a worker (reads run indices from `commands`, writes one byte per finished run, its

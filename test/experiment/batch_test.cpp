@@ -1,7 +1,7 @@
 // End-to-end tests of `aerowrench batch`, `merge` and `report` through the CLI binary: identical
 // results for --jobs 1, --jobs 2, --exec-per-run and merged shards, kill -9 then --resume,
-// killed workers then --resume --retry failed, crash and hang isolation through the test-only
-// fault hook (AEROWRENCH_TEST_FAULTS, docs/batch.md).
+// killed workers then --resume --retry failed, SIGTERM (a scheduler's time limit), crash and
+// hang isolation through the test-only fault hook (AEROWRENCH_TEST_FAULTS, docs/batch.md).
 
 #include "experiment/batch.hpp"
 
@@ -296,6 +296,49 @@ TEST(Batch, RetryFailedRunsAgainOnlyTheRunsWhoseProcessDied) {
   }
   ASSERT_EQ(run_cli({"batch", sweep_file, "--out", dir / "straight", "--jobs", "2"}, &out), 0);
   EXPECT_EQ(read_text(out_dir / "results.csv"), read_text(dir / "straight" / "results.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+// What a scheduler's time limit or cancel does (Slurm: SIGTERM to every process of the job): the
+// workers ignore it, the batch kills the runs in progress and writes a timeout row for them and
+// for the runs it had not started, and exits 1.
+TEST(Batch, SigtermGivesEveryRunARowAndStopsTheRuns) {
+  ::setenv("AEROWRENCH_TEST_FAULTS", "1", 1);
+  const auto dir = fresh_dir("sigterm");
+  const auto sweep_file = write_sweep(dir,
+                                      "timeout_s: 0\n"
+                                      "axes:\n"
+                                      "  - {key: debug.test_fault, values: [none, hang]}\n"
+                                      "repetitions: {seeds: [1, 2, 3]}\n");
+  const auto out_dir = dir / "batch";
+  const pid_t batch =
+      start_cli({"batch", sweep_file, "--out", out_dir, "--jobs", "2"}, dir / "first.txt");
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (data_rows(out_dir / "results.csv") < 3 && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_EQ(data_rows(out_dir / "results.csv"), 3u) << "the three runs without a hang";
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // two hangs started
+  const std::vector<pid_t> workers = children_of(batch);
+  EXPECT_EQ(workers.size(), 2u);
+  for (pid_t worker : workers) ::kill(worker, SIGTERM);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(data_rows(out_dir / "results.csv"), 3u) << "a worker died of SIGTERM";
+  ASSERT_EQ(::kill(batch, SIGTERM), 0);
+  EXPECT_EQ(wait_exit_code(batch), 1) << read_text(dir / "first.txt");
+  ::unsetenv("AEROWRENCH_TEST_FAULTS");
+  for (pid_t worker : workers) EXPECT_NE(::kill(worker, 0), 0) << "worker " << worker << " lives";
+  EXPECT_NE(read_text(dir / "first.txt").find("stopped by SIGTERM"), std::string::npos);
+
+  const ResultsTable table = read_results(out_dir / "results.csv");
+  ASSERT_EQ(table.rows.size(), 6u);
+  const std::size_t status = table.column("status"), reason = table.column("reason");
+  std::vector<std::string> reasons;
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(table.rows[i][status], i < 3 ? "ok" : "timeout") << i;
+    if (i >= 3) reasons.push_back(table.rows[i][reason].substr(0, table.rows[i][reason].find(':')));
+  }
+  EXPECT_EQ(reasons, (std::vector<std::string>{"killed", "killed", "not started"}));
+  EXPECT_NE(table.rows[5][reason].find("SIGTERM"), std::string::npos) << table.rows[5][reason];
   std::filesystem::remove_all(dir);
 }
 
