@@ -44,6 +44,17 @@ MergeResult merge_batches(const std::vector<std::filesystem::path>& inputs,
       throw ScenarioError("merge: " + (input / "results.csv").string() +
                           ": its header is not the columns of batch.json");
     merged.header = table.header;
+    MergeInput summary;
+    summary.dir = input;
+    summary.shard_index = manifest["shard"].value("index", std::size_t{1});
+    summary.shard_count = manifest["shard"].value("count", std::size_t{1});
+    summary.shard_runs = manifest.value("shard_runs", std::size_t{0});
+    summary.rows = table.rows.size();
+    const std::size_t status = table.column("status");
+    for (const auto& row : table.rows) {
+      if (process_failure(row[status])) ++summary.process_failed;
+    }
+    result.inputs.push_back(summary);
     for (auto& row : table.rows) {
       const unsigned long long index = std::stoull(row.at(0));
       const auto found = rows.find(index);

@@ -8,10 +8,21 @@
 
 namespace aerowrench::experiment {
 
+// What one input holds, to tell which shard to run again.
+struct MergeInput {
+  std::filesystem::path dir;
+  std::size_t shard_index = 1, shard_count = 1;  // its batch.json's shard
+  std::size_t shard_runs = 0;                    // runs of that shard
+  std::size_t rows = 0;                          // rows in its results.csv
+  // Rows whose process failed (timeout, crashed_process, error): what --retry failed runs again.
+  std::size_t process_failed = 0;
+};
+
 struct MergeResult {
   std::size_t rows = 0;        // distinct runs in the merged table
   std::size_t total_runs = 0;  // runs of the sweep
   std::size_t duplicates = 0;  // identical rows found in more than one input
+  std::vector<MergeInput> inputs;
 };
 
 // Throws ScenarioError when an input is not a batch directory, the inputs are of different
