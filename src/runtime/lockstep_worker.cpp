@@ -2,6 +2,9 @@
 
 #include <sched.h>
 
+#include <algorithm>
+#include <cstdlib>
+
 namespace aerowrench::runtime {
 
 HandoffMode parse_handoff_mode(const std::string& name) {
@@ -15,7 +18,20 @@ int cpus_of_this_process() {
   cpu_set_t set;
   CPU_ZERO(&set);
   if (sched_getaffinity(0, sizeof set, &set) != 0) return 1;
-  return CPU_COUNT(&set);
+  int cpus = CPU_COUNT(&set);
+  // A Slurm job whose cluster sets no affinity (TaskPlugin=task/none) sees the whole node in its
+  // mask; its allocation is in the environment.
+  for (const char* name : {"SLURM_CPUS_PER_TASK", "SLURM_CPUS_ON_NODE"}) {
+    const char* text = std::getenv(name);
+    if (text == nullptr) continue;
+    char* end = nullptr;
+    const long allocated = std::strtol(text, &end, 10);
+    if (end != text && *end == '\0' && allocated >= 1) {
+      cpus = std::min(cpus, static_cast<int>(std::min<long>(allocated, CPU_SETSIZE)));
+      break;
+    }
+  }
+  return cpus;
 }
 
 const char* to_string(HandoffMode mode) {

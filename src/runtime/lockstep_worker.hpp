@@ -63,8 +63,10 @@ enum class HandoffMode { kSpin, kFutex, kHybrid };
 HandoffMode parse_handoff_mode(const std::string& name);  // "spin", "futex", "hybrid"
 const char* to_string(HandoffMode mode);
 
-// The CPUs this process may run on (its affinity mask: taskset, a cgroup cpuset, a Slurm
-// allocation); 1 if the mask cannot be read.
+// The CPUs this process may run on: its affinity mask (taskset, a cgroup cpuset, a Slurm
+// allocation with task/affinity or task/cgroup), 1 if the mask cannot be read; inside a Slurm job
+// at most SLURM_CPUS_PER_TASK, or SLURM_CPUS_ON_NODE without it (a cluster with task/none sets no
+// mask).
 int cpus_of_this_process();
 
 namespace detail {

@@ -5,7 +5,10 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
+#include <optional>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -115,6 +118,33 @@ TEST(CpusOfThisProcess, FollowsTheAffinityMask) {
   });
   pinned.join();
   EXPECT_EQ(in_pinned_thread, 1);
+}
+
+// Slurm's allocation without an affinity mask (task/none): the environment caps the count.
+TEST(CpusOfThisProcess, AtMostTheSlurmAllocation) {
+  cpu_set_t all;
+  ASSERT_EQ(sched_getaffinity(0, sizeof all, &all), 0);
+  const int mask = CPU_COUNT(&all);
+  std::vector<std::pair<const char*, std::optional<std::string>>> saved;
+  for (const char* name : {"SLURM_CPUS_PER_TASK", "SLURM_CPUS_ON_NODE"}) {
+    const char* value = std::getenv(name);
+    saved.emplace_back(name, value ? std::optional<std::string>(value) : std::nullopt);
+    unsetenv(name);
+  }
+  EXPECT_EQ(cpus_of_this_process(), mask);
+  setenv("SLURM_CPUS_ON_NODE", "1", 1);
+  EXPECT_EQ(cpus_of_this_process(), 1);
+  setenv("SLURM_CPUS_PER_TASK", "1000", 1);  // more than the mask: the mask
+  EXPECT_EQ(cpus_of_this_process(), mask);
+  setenv("SLURM_CPUS_PER_TASK", "x", 1);  // not a count: ignored, the next variable counts
+  EXPECT_EQ(cpus_of_this_process(), 1);
+  for (const auto& [name, value] : saved) {
+    if (value) {
+      setenv(name, value->c_str(), 1);
+    } else {
+      unsetenv(name);
+    }
+  }
 }
 
 TEST(LockstepWorker, ExceptionInStepIsRethrownOnReceive) {
