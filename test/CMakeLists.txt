@@ -48,3 +48,11 @@ add_test(NAME install.consumer
                  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600)
+# experiments/slurm/ on a live local Slurm (scripts/with_slurm.sh starts and stops it; root): the
+# sweep as an array, a cancelled task resubmitted, a time limit. Skipped (77) where the cluster
+# cannot start, a failure there with AEROWRENCH_REQUIRE_SLURM=1 (.ci/run). ctest -L slurm.
+add_test(NAME slurm.sweep_on_slurm
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/with_slurm.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sweep_on_slurm.sh $<TARGET_FILE:aerowrench>
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
+set_tests_properties(slurm.sweep_on_slurm PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)
