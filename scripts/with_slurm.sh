@@ -52,7 +52,7 @@ export SLURM_LOCAL_DIR=$dir
 
 # The pid of a daemon from its pid file, empty when there is none.
 daemon_pid() {
-  [[ -s $dir/run/$1.pid ]] && cat "$dir/run/$1.pid" || true
+  if [[ -s $dir/run/$1.pid ]]; then cat "$dir/run/$1.pid"; fi
 }
 
 stop_cluster() {
@@ -84,16 +84,16 @@ stop_cluster() {
   # Anything else of this cluster (a step daemon or a job that outlived the cancel): the
   # processes with our SLURM_CONF in their environment, this shell aside.
   local left
-  left=$(cluster_processes)
-  if [[ -n $left ]]; then
-    echo "with_slurm: killing what is left of the cluster: $(echo $left)" >&2
-    kill -KILL $left 2>/dev/null
+  mapfile -t left < <(cluster_processes)
+  if ((${#left[@]} > 0)); then
+    echo "with_slurm: killing what is left of the cluster: ${left[*]}" >&2
+    kill -KILL "${left[@]}" 2>/dev/null
     sleep 0.5
   fi
-  left=$(cluster_processes)
+  mapfile -t left < <(cluster_processes)
   rm -rf "$dir"
-  if [[ -n $left ]]; then
-    echo "with_slurm: processes of the cluster still running: $(echo $left)" >&2
+  if ((${#left[@]} > 0)); then
+    echo "with_slurm: processes of the cluster still running: ${left[*]}" >&2
     [[ $code -eq 0 ]] && code=1
   fi
   exit "$code"

@@ -50,9 +50,11 @@ add_test(NAME install.consumer
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600)
 # experiments/slurm/ on a live local Slurm (scripts/with_slurm.sh starts and stops it; root): the
 # sweep as an array, a cancelled task resubmitted, a time limit. Skipped (77) where the cluster
-# cannot start, a failure there with AEROWRENCH_REQUIRE_SLURM=1 (.ci/run). ctest -L slurm.
+# cannot start, a failure there with AEROWRENCH_REQUIRE_SLURM=1 (.ci/run). ctest -L slurm. Its
+# waits are bounded (690 s in all) below TIMEOUT, so a stuck job fails the script, whose exit
+# stops the cluster; ctest's timeout would kill with SIGKILL and leave the daemons.
 add_test(NAME slurm.sweep_on_slurm
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/with_slurm.sh
                  ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sweep_on_slurm.sh $<TARGET_FILE:aerowrench>
                  ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
-set_tests_properties(slurm.sweep_on_slurm PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)
+set_tests_properties(slurm.sweep_on_slurm PROPERTIES LABELS slurm TIMEOUT 900 SKIP_RETURN_CODE 77)

@@ -81,12 +81,12 @@ for _ in $(seq 2400); do
   [[ -f $results ]] && (($(rows "$results") >= 1)) && break
   sleep 0.05
 done
-[[ -f $results ]] && (($(rows "$results") >= 1)) || fail "task 2 wrote no row in 120 s"
+if ! [[ -f $results ]] || (($(rows "$results") < 1)); then fail "task 2 wrote no row in 120 s"; fi
 before=$(rows "$results")
 scancel "${array}_2"
 note "cancelled task ${array}_2 after $before rows"
-wait_ended "$array" 300
-wait_ended "$merge" 120
+wait_ended "$array" 180
+wait_ended "$merge" 60
 state=$(field "${array}_2" JobState)
 [[ $state == CANCELLED ]] || fail "task 2 is $state, not CANCELLED (it ended before the cancel?)"
 for task in 1 3 4; do
@@ -122,7 +122,7 @@ done
 again=$(JOBS=1 "$submit" --cpus-per-task=2 "$sweep" "$work/mc" 4 2)
 again_array=$(job_id array <<<"$again")
 again_merge=$(job_id merge <<<"$again")
-wait_ended "$again_merge" 300
+wait_ended "$again_merge" 180
 [[ $(field "${again_array}_2" JobState) == COMPLETED ]] || fail "resubmitted task 2 failed"
 [[ $(field "$again_merge" JobState) == COMPLETED ]] || fail "the second merge failed"
 grep -q "in shard 2/4 ($stopped run now, $finished already recorded, 0 recovered, $stopped retried)" \
@@ -147,10 +147,10 @@ for dir in "$work"/mc/shard_2/runs/*/; do [[ -v kept[$dir] ]] || rerun+=("$dir/s
 two_cpus=$(handoff "${rerun[@]}")
 [[ $(echo "$two_cpus" | wc -l) -eq 1 && $two_cpus == *"$stopped thread (hybrid)" ]] ||
   fail "handoffs on 2 CPUs: $two_cpus"
-note "controller: $(echo $one_cpu) / $(echo $two_cpus)"
+note "controller: ${one_cpu//$'\n'/ } / ${two_cpus//$'\n'/ }"
 
 # 5. The time limit.
-wait_ended "$limit_merge" 240
+wait_ended "$limit_merge" 150
 limit_results=$work/limit/shard_1/results.csv
 [[ $(field "${limit_array}_1" JobState) == TIMEOUT ]] ||
   fail "the time-limit task is $(field "${limit_array}_1" JobState), not TIMEOUT"
