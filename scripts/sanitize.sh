@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The sanitizer builds CI runs after the Release suite (.ci/run):
 #   asan  AddressSanitizer + UndefinedBehaviorSanitizer (preset asan): the whole test suite, every
-#         label, so the parsers, the loader, the physics and the batch's forked children run
-#         instrumented; any report fails the test (UBSan does not recover).
+#         label but slurm, so the parsers, the loader, the physics and the batch's forked children
+#         run instrumented; any report fails the test (UBSan does not recover). The slurm test
+#         (a local cluster around the batch) would add scheduler waits, not code: the batch's
+#         SIGTERM handling it relies on is in the experiment tests.
 #   tsan  ThreadSanitizer (preset tsan): the tests labelled runtime, which run the controller
 #         thread against the physics in lockstep (spin, futex and hybrid hand-offs, random
 #         stalls). The other layers are single-threaded, so TSan would only repeat ASan there.
