@@ -355,9 +355,9 @@ Finished stopped_run(bool started) {
           nullptr};
 }
 
-// Runs `to_run`, options.jobs at a time, and records each run as it ends. On SIGTERM, kills the
-// runs in progress and records them and the runs not started as timeouts; returns whether it
-// did.
+// Runs `to_run`, options.jobs at a time, and records each run as it ends. On SIGTERM, records
+// the runs that have ended, kills the others in progress and records them and the runs not
+// started as timeouts; returns whether it did.
 bool run_all(const Sweep& sweep, const BatchOptions& options, double timeout_s,
              const std::vector<const SweepRun*>& to_run, Recorder& record, BatchResult& result,
              Progress& progress) {
@@ -373,6 +373,12 @@ bool run_all(const Sweep& sweep, const BatchOptions& options, double timeout_s,
     if (!redirect_output(dir / "run.log")) return 127;
     return run_here(sweep, *to_run[index], dir, cpus_per_run);
   });
+  const auto record_ended = [&](const std::vector<RunPool::Ended>& runs) {
+    for (const RunPool::Ended& ended : runs) {
+      record(*to_run[ended.index], finished_run(ended, timeout_s, dir_of(ended.index)));
+      ++result.ran;
+    }
+  };
   std::uint32_t next = 0;
   while ((next < to_run.size() || pool.running() > 0) && !SigtermStop::requested()) {
     for (; !pool.full() && next < to_run.size(); ++next) {
@@ -387,13 +393,11 @@ bool run_all(const Sweep& sweep, const BatchOptions& options, double timeout_s,
       }
     }
     // Until a run ends, a deadline passes or it is time for the next progress line.
-    for (const RunPool::Ended& ended : pool.wait(std::chrono::milliseconds(250))) {
-      record(*to_run[ended.index], finished_run(ended, timeout_s, dir_of(ended.index)));
-      ++result.ran;
-    }
+    record_ended(pool.wait(std::chrono::milliseconds(250)));
     progress.update(pool.running());
   }
   if (!SigtermStop::requested()) return false;
+  record_ended(pool.wait(RunPool::Clock::duration::zero()));  // they ended: their own rows
   for (const std::uint32_t index : pool.kill_all()) {
     record(*to_run[index], stopped_run(true));
     ++result.ran;
