@@ -1,0 +1,185 @@
+#!/usr/bin/env bash
+# Runs a command against a local single-node Slurm cluster started for it, then stops the cluster:
+#
+#   scripts/with_slurm.sh CMD [ARG]...      e.g.  scripts/with_slurm.sh bash   (an interactive one)
+#
+# Starts munged, slurmctld and slurmd (Debian's munge and slurm-wlm, scripts/install-deps.sh) on
+# this machine, as root, with everything in a fresh temporary folder: a munge key, slurm.conf (one
+# node of this machine's CPUs and memory as `slurmd -C` reports them, partition `debug`, free TCP
+# ports), state, spool, pid files, logs and jobcomp.txt (one line per ended job, JobState
+# included: there is no accounting database). CMD runs with SLURM_CONF set, so sbatch, squeue,
+# scontrol and scancel talk to this cluster, and SLURM_LOCAL_DIR the folder. On exit, whatever
+# CMD did: every job is cancelled, the daemons are stopped (killed if they do not stop within
+# 20 s), any other process with this SLURM_CONF in its environment (a job step, something CMD
+# left in the background) is killed, the folder removed; the exit code is CMD's, or 1 if a
+# process of the cluster is still there after that.
+#
+# Exit code 77 (nothing run) when the cluster cannot start: not root, a daemon missing, or the
+# node not idle within 30 s; the reason and the daemons' logs go to stderr. The slurm ctest
+# (test/slurm/) reports that as skipped. With AEROWRENCH_REQUIRE_SLURM=1 (.ci/run) it is exit
+# code 1 instead: a failure.
+set -euo pipefail
+
+if [[ $# -lt 1 ]]; then
+  echo "usage: $0 CMD [ARG]..." >&2
+  exit 2
+fi
+
+cannot_start() {
+  echo "with_slurm: cannot start a local Slurm cluster: $*" >&2
+  if [[ ${AEROWRENCH_REQUIRE_SLURM:-0} == 1 ]]; then
+    echo "with_slurm: AEROWRENCH_REQUIRE_SLURM=1: that is a failure" >&2
+    exit 1
+  fi
+  echo "with_slurm: ********** SKIPPED: nothing was run on Slurm **********" >&2
+  exit 77
+}
+
+[[ $(id -u) -eq 0 ]] || cannot_start "slurmd must run as root (this is uid $(id -u))"
+for daemon in munged mungekey slurmctld slurmd slurmstepd; do
+  [[ -x /usr/sbin/$daemon ]] || cannot_start "/usr/sbin/$daemon is missing (scripts/install-deps.sh)"
+done
+for client in sbatch squeue scontrol scancel; do
+  command -v "$client" >/dev/null || cannot_start "$client is missing (scripts/install-deps.sh)"
+done
+
+dir=$(mktemp -d /tmp/aerowrench-slurm.XXXXXX)
+chmod 755 "$dir"  # munged wants every folder above its socket searchable by all
+mkdir -p "$dir"/{key,run,log,state,spool}
+chmod 700 "$dir/key"
+export SLURM_CONF=$dir/slurm.conf
+export SLURM_LOCAL_DIR=$dir
+
+# The pid of a daemon from its pid file, empty when there is none.
+daemon_pid() {
+  if [[ -s $dir/run/$1.pid ]]; then cat "$dir/run/$1.pid"; fi
+}
+
+stop_cluster() {
+  local code=$?
+  set +e
+  if [[ -n $(daemon_pid slurmctld) ]]; then
+    scancel --quiet --full --signal=KILL --state=RUNNING "--user=$(id -un)" 2>/dev/null
+    scancel --quiet "--user=$(id -un)" 2>/dev/null
+    for _ in $(seq 50); do
+      [[ -z $(squeue --noheader --user="$(id -un)" --states=PD,R,CG,S 2>/dev/null) ]] && break
+      sleep 0.2
+    done
+    scontrol shutdown >/dev/null 2>&1
+  fi
+  local pids=()
+  for daemon in slurmctld slurmd munged; do
+    local pid
+    pid=$(daemon_pid "$daemon")
+    [[ -n $pid ]] && pids+=("$pid")
+  done
+  if ((${#pids[@]} > 0)); then
+    kill -TERM "${pids[@]}" 2>/dev/null
+    for _ in $(seq 100); do
+      kill -0 "${pids[@]}" 2>/dev/null || break
+      sleep 0.2
+    done
+    kill -KILL "${pids[@]}" 2>/dev/null
+  fi
+  # Anything else of this cluster (a step daemon or a job that outlived the cancel): the
+  # processes with our SLURM_CONF in their environment, this shell aside.
+  local left
+  mapfile -t left < <(cluster_processes)
+  if ((${#left[@]} > 0)); then
+    echo "with_slurm: killing what is left of the cluster: ${left[*]}" >&2
+    kill -KILL "${left[@]}" 2>/dev/null
+    sleep 0.5
+  fi
+  mapfile -t left < <(cluster_processes)
+  rm -rf "$dir"
+  if ((${#left[@]} > 0)); then
+    echo "with_slurm: processes of the cluster still running: ${left[*]}" >&2
+    [[ $code -eq 0 ]] && code=1
+  fi
+  exit "$code"
+}
+
+# The pids of the processes whose environment has SLURM_CONF=<ours>, this shell aside (and the
+# commands of this pipeline: they get another SLURM_CONF).
+cluster_processes() {
+  local ours=SLURM_CONF=$SLURM_CONF
+  SLURM_CONF=- grep -lszx "$ours" /proc/[0-9]*/environ | SLURM_CONF=- cut -d/ -f3 |
+    SLURM_CONF=- grep -vx "$$" || true
+}
+trap stop_cluster EXIT
+trap 'exit 143' TERM
+trap 'exit 130' INT
+
+# Three free TCP ports, for slurmctld and slurmd (a Slurm already on this machine keeps its own).
+read -r ctld_port slurmd_port _ < <(/usr/bin/python3 -c '
+import socket
+socks = [socket.socket() for _ in range(3)]
+for s in socks: s.bind(("127.0.0.1", 0))
+print(*[s.getsockname()[1] for s in socks])')
+
+host=$(hostname -s)
+node=$(/usr/sbin/slurmd -C | head -n 1)  # NodeName=HOST CPUs=... RealMemory=...
+cat >"$SLURM_CONF" <<EOF
+# Generated by scripts/with_slurm.sh for one command; removed with the cluster.
+ClusterName=aerowrench-local
+SlurmctldHost=$host
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
+SlurmUser=root
+SlurmdUser=root
+AuthType=auth/munge
+CredType=cred/munge
+AuthInfo=socket=$dir/run/munge.socket
+StateSaveLocation=$dir/state
+SlurmdSpoolDir=$dir/spool
+SlurmctldPidFile=$dir/run/slurmctld.pid
+SlurmdPidFile=$dir/run/slurmd.pid
+SlurmctldLogFile=$dir/log/slurmctld.log
+SlurmdLogFile=$dir/log/slurmd.log
+PlugStackConfig=$dir/plugstack.conf
+MpiDefault=none
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/affinity
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core_Memory
+ReturnToService=2
+SlurmctldTimeout=10
+SlurmdTimeout=10
+InactiveLimit=0
+KillWait=5
+MinJobAge=300
+JobCompType=jobcomp/filetxt
+JobCompLoc=$dir/log/jobcomp.txt
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+$node State=UNKNOWN
+PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
+EOF
+: >"$dir/plugstack.conf"  # no SPANK plugins (not /etc/slurm's)
+
+show_logs() {
+  for log in "$dir"/log/*.log; do
+    [[ -f $log ]] && { echo "--- $log" >&2; tail -n 20 "$log" >&2; }
+  done
+}
+
+/usr/sbin/mungekey --create --keyfile="$dir/key/munge.key" --bits=1024
+/usr/sbin/munged --key-file="$dir/key/munge.key" --socket="$dir/run/munge.socket" \
+  --pid-file="$dir/run/munged.pid" --log-file="$dir/log/munged.log" \
+  --seed-file="$dir/key/munged.seed" || { show_logs; cannot_start "munged did not start"; }
+/usr/sbin/slurmctld -f "$SLURM_CONF" || { show_logs; cannot_start "slurmctld did not start"; }
+/usr/sbin/slurmd -f "$SLURM_CONF" || { show_logs; cannot_start "slurmd did not start"; }
+
+for _ in $(seq 150); do
+  state=$(sinfo --noheader --nodes="$host" --format=%T 2>/dev/null || true)
+  [[ $state == idle ]] && break
+  sleep 0.2
+done
+if [[ $state != idle ]]; then
+  show_logs
+  cannot_start "node $host is '${state:-unknown}', not idle, after 30 s"
+fi
+echo "with_slurm: cluster up in $dir (node $host: ${node#* }); running: $*" >&2
+
+set +e
+"$@"
