@@ -32,6 +32,10 @@ target_compile_definitions(aerowrench_experiment_tests PRIVATE
 add_dependencies(aerowrench_experiment_tests aerowrench)
 # The CLI tests run build/<preset>/aerowrench on the bad-input corpus of test/bad_input/.
 aerowrench_add_layer_tests(cli yaml-cpp)
+# One test per line of the corpus list, discovered when the binary links: an edited list
+# rebuilds it, so that new cases are discovered.
+set_property(SOURCE cli/bad_input_test.cpp APPEND PROPERTY OBJECT_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/expected_messages.tsv)
 target_compile_definitions(aerowrench_cli_tests PRIVATE AEROWRENCH_BINARY="$<TARGET_FILE:aerowrench>")
 add_dependencies(aerowrench_cli_tests aerowrench)
 # Each layer sees its own headers and those below only (cmake/aerowrench_layers.cmake).
