@@ -1,10 +1,12 @@
 // `aerowrench paper [--out DIR] [--no-plots]`: the paper's case studies A, B and C (Section 7.2),
-// each with and without compensation. Writes DIR/<scenario>/{compensated,uncompensated}/ (log.csv,
+// each with and without compensation, as shipped and in the variant of
+// experiments/paper/variants/realistic.yaml (the motion capture over WiFi). Writes
+// DIR/<scenario>/{compensated,uncompensated}/ and DIR/<scenario>_realistic/… (log.csv,
 // summary.json), DIR/paper_table.md (our figures beside the paper's, and the targets), and the
 // plots of Fig. 3, 5 and 6 as DIR/case_<x>_{errors,rotors,wrench}.png and the energy balance of
 // (20) as DIR/case_<x>_passivity.png (docs/passivity.md), drawn by
-// scripts/plot_run.py with Debian's /usr/bin/python3 (matplotlib). Exit code 0 when all six
-// runs complete, 1 when one fails, 2 for bad input.
+// scripts/plot_run.py with Debian's /usr/bin/python3 (matplotlib), for the shipped cases. Exit
+// code 0 when all twelve runs complete, 1 when one fails, 2 for bad input.
 
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include "cli/run_errors.hpp"
 #include "experiment/data_dir.hpp"
 #include "experiment/paper_table.hpp"
+#include "experiment/paper_variant.hpp"
 
 namespace aerowrench::cli {
 namespace {
@@ -26,6 +29,27 @@ struct PaperOptions {
 };
 
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+// Flies one case with and without compensation into out/<directory>/; false when a run failed.
+bool run_case(const experiment::Scenario& s, const std::filesystem::path& out,
+              const std::string& directory, const std::string& label,
+              experiment::PaperCaseRuns& runs) {
+  bool ok = true;
+  for (const bool compensate : {true, false}) {
+    experiment::RunOptions run_options;
+    run_options.compensation = compensate;
+    run_options.out_dir = out / directory / (compensate ? "compensated" : "uncompensated");
+    experiment::RunOutcome outcome = experiment::run_scenario(s, run_options);
+    std::cout << label << (compensate ? " with   " : " without")
+              << " compensation: " << outcome.status.status << ", mean |e_p| "
+              << 100.0 * outcome.metrics.mean_position_error_m << " cm, mean |e_eta| "
+              << outcome.metrics.mean_attitude_error_deg << " deg (" << outcome.wall_time_s
+              << " s)\n";
+    ok = ok && outcome.status.status == "ok";
+    (compensate ? runs.compensated : runs.uncompensated) = std::move(outcome);
+  }
+  return ok;
+}
 
 // Draws the case's figures; returns false (and says why) when they could not be drawn.
 bool plot_case(const experiment::PaperCaseRuns& runs, const std::filesystem::path& out) {
@@ -63,30 +87,29 @@ void add_paper_command(CLI::App& app) {
     const int code = guarded([&] {
       const std::filesystem::path out(options->out_dir);
       std::filesystem::create_directories(out);
-      std::vector<experiment::PaperCaseRuns> all;
+      const std::filesystem::path paper_dir = experiment::data_dir() / "experiments" / "paper";
+      const experiment::PaperVariant variant =
+          experiment::load_paper_variant(paper_dir / "variants" / "realistic.yaml");
+      std::vector<experiment::PaperCaseRuns> all, realistic;
       bool all_ok = true;
       for (const auto& [letter, scenario] :
            {std::pair{"A", "case_a_circle"}, std::pair{"B", "case_b_pendulum"},
             std::pair{"C", "case_c_fan"}}) {
-        const experiment::Scenario s = experiment::load_scenario(
-            experiment::data_dir() / "experiments" / "paper" / (std::string(scenario) + ".yaml"));
-        experiment::PaperCaseRuns runs{letter, scenario, {}, {}};
-        for (const bool compensate : {true, false}) {
-          experiment::RunOptions run_options;
-          run_options.compensation = compensate;
-          run_options.out_dir = out / scenario / (compensate ? "compensated" : "uncompensated");
-          experiment::RunOutcome outcome = experiment::run_scenario(s, run_options);
-          std::cout << "case " << letter << (compensate ? " with   " : " without")
-                    << " compensation: " << outcome.status.status << ", mean |e_p| "
-                    << 100.0 * outcome.metrics.mean_position_error_m << " cm, mean |e_eta| "
-                    << outcome.metrics.mean_attitude_error_deg << " deg (" << outcome.wall_time_s
-                    << " s)\n";
-          all_ok = all_ok && outcome.status.status == "ok";
-          (compensate ? runs.compensated : runs.uncompensated) = std::move(outcome);
-        }
-        all.push_back(std::move(runs));
+        const std::filesystem::path file = paper_dir / (std::string(scenario) + ".yaml");
+        experiment::PaperCaseRuns& ideal = all.emplace_back();
+        ideal.case_name = letter;
+        ideal.scenario = scenario;
+        all_ok = run_case(experiment::load_scenario(file), out, scenario,
+                          std::string("case ") + letter, ideal) &&
+                 all_ok;
+        experiment::PaperCaseRuns& gap = realistic.emplace_back();
+        gap.case_name = letter;
+        gap.scenario = std::string(scenario) + "_" + variant.name;
+        all_ok = run_case(experiment::load_scenario(file, variant.overrides), out, gap.scenario,
+                          std::string("case ") + letter + " " + variant.name, gap) &&
+                 all_ok;
       }
-      const std::string table = experiment::paper_table_markdown(all);
+      const std::string table = experiment::paper_table_markdown(all, realistic, variant);
       experiment::write_file_atomically(out / "paper_table.md", table);
       std::cout << "\n" << table << "\nwrote " << (out / "paper_table.md").string() << "\n";
       if (options->plots) {

@@ -35,6 +35,50 @@ void add(std::vector<PaperCheck>& checks, const std::string& c, std::string what
   checks.push_back({c, std::move(what), std::move(required), value, met && std::isfinite(value)});
 }
 
+double min_damping_ratio(const RunOutcome& outcome) {
+  const nlohmann::json& check = outcome.summary.value("gain_check", nlohmann::json::object());
+  return check.value("min_damping_ratio", std::nan(""));
+}
+
+// The shipped runs beside the variant's, case by case.
+std::string variant_section(const std::vector<PaperCaseRuns>& runs,
+                            const std::vector<PaperCaseRuns>& variant_runs,
+                            const PaperVariant& variant) {
+  std::ostringstream md;
+  md << "\n## The reality gap: " << variant.name << "\n\nThe same cases with";
+  for (std::size_t i = 0; i < variant.overrides.size(); ++i) {
+    md << (i == 0 ? " " : ", ") << "`" << variant.overrides[i] << "`";
+  }
+  md << " (experiments/paper/variants/" << variant.name
+     << ".yaml, where each setting's source is given). The targets above are held by the "
+        "shipped runs only.\n\n"
+     << "| case | quantity | shipped, without | " << variant.name << ", without | shipped, with | "
+     << variant.name << ", with |\n|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < runs.size() && i < variant_runs.size(); ++i) {
+    const PaperCaseRuns &a = runs[i], &b = variant_runs[i];
+    const std::string name = a.case_name + " (" + a.scenario + ")";
+    const auto row = [&](const std::string& quantity, auto format, auto value) {
+      md << "| " << name << " | " << quantity << " | " << format(value(a.uncompensated)) << " | "
+         << format(value(b.uncompensated)) << " | " << format(value(a.compensated)) << " | "
+         << format(value(b.compensated)) << " |\n";
+    };
+    row(
+        "status", [](const std::string& s) { return s; },
+        [](const RunOutcome& o) { return o.status.status; });
+    row("mean ‖e_p‖", cm, [](const RunOutcome& o) { return o.metrics.mean_position_error_m; });
+    row("mean ‖e_η‖", deg, [](const RunOutcome& o) { return o.metrics.mean_attitude_error_deg; });
+    row(
+        "estimator error, rms ‖f̂ − f‖ [N]", [](double v) { return fixed(v, 3); },
+        [](const RunOutcome& o) { return o.metrics.estimator_force_rms_error_N; });
+    row(
+        "estimator error, rms ‖τ̂ − τ‖ [N m]", [](double v) { return fixed(v, 4); },
+        [](const RunOutcome& o) { return o.metrics.estimator_moment_rms_error_Nm; });
+    row(
+        "gain check: least damping ratio", [](double v) { return fixed(v, 3); }, min_damping_ratio);
+  }
+  return md.str();
+}
+
 }  // namespace
 
 std::vector<PaperCheck> check_paper_targets(const std::vector<PaperCaseRuns>& runs) {
@@ -81,7 +125,9 @@ std::vector<PaperCheck> check_paper_targets(const std::vector<PaperCaseRuns>& ru
   return checks;
 }
 
-std::string paper_table_markdown(const std::vector<PaperCaseRuns>& runs) {
+std::string paper_table_markdown(const std::vector<PaperCaseRuns>& runs,
+                                 const std::vector<PaperCaseRuns>& variant_runs,
+                                 const PaperVariant& variant) {
   std::ostringstream md;
   md << "# The paper's case studies, reproduced\n\n"
      << "Ruggiero et al., Section 7.2. Means over each scenario's metrics window (the paper "
@@ -140,6 +186,7 @@ std::string paper_table_markdown(const std::vector<PaperCaseRuns>& runs) {
     md << "| " << c.case_name << " | " << c.what << " | " << c.required << " | "
        << fixed(c.value, 4) << " | " << (c.met ? "yes" : "**no**") << " |\n";
   }
+  if (!variant_runs.empty()) md << variant_section(runs, variant_runs, variant);
   return md.str();
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment/paper_variant.hpp"
 #include "experiment/runner.hpp"
 
 namespace aerowrench::experiment {
@@ -28,7 +29,11 @@ struct PaperCheck {
 // The targets of the paper reproduction, evaluated on the runs (A, B and C in any order).
 std::vector<PaperCheck> check_paper_targets(const std::vector<PaperCaseRuns>& runs);
 
-// The Markdown document: our figures beside the paper's, then the checks.
-std::string paper_table_markdown(const std::vector<PaperCaseRuns>& runs);
+// The Markdown document: our figures beside the paper's, then the checks; with `variant_runs`
+// (the same cases in the same order, flown with `variant`'s overrides), a section with the
+// variant beside the shipped runs. The targets are checked on the shipped runs only.
+std::string paper_table_markdown(const std::vector<PaperCaseRuns>& runs,
+                                 const std::vector<PaperCaseRuns>& variant_runs = {},
+                                 const PaperVariant& variant = {});
 
 }  // namespace aerowrench::experiment

@@ -36,6 +36,32 @@ TEST(PaperTable, EnergyRowsShowTheInjectedEnergyAndTheShareCompensationRemoved) 
   }
 }
 
+// The variant's section puts each case's variant runs beside its shipped ones, column by column
+// (without, variant without, with, variant with), and names the overrides.
+TEST(PaperTable, VariantSectionPutsTheVariantBesideTheShippedRuns) {
+  const auto with_error = [](double e_p_m, double damping) {
+    RunOutcome o = outcome(0.0, 0.0);
+    o.metrics.mean_position_error_m = e_p_m;
+    o.summary["gain_check"] = {{"min_damping_ratio", damping}};
+    return o;
+  };
+  const std::vector<PaperCaseRuns> shipped = {
+      {"A", "case_a_circle", with_error(0.0056, 0.338), with_error(0.0465, 0.346)}};
+  const std::vector<PaperCaseRuns> variant_runs = {
+      {"A", "case_a_circle_realistic", with_error(0.0146, 0.160), with_error(0.0475, 0.227)}};
+  const PaperVariant variant{"realistic", {"sensors.motion_capture.latency_s=0.02"}};
+  const std::string md = paper_table_markdown(shipped, variant_runs, variant);
+  for (const char* expected :
+       {"## The reality gap: realistic",
+        "The same cases with `sensors.motion_capture.latency_s=0.02`",
+        "| A (case_a_circle) | mean ‖e_p‖ | 4.7 cm | 4.8 cm | 0.6 cm | 1.5 cm |",
+        "| A (case_a_circle) | gain check: least damping ratio | 0.346 | 0.227 | 0.338 | 0.160 "
+        "|"}) {
+    EXPECT_NE(md.find(expected), std::string::npos) << "missing '" << expected << "' in\n" << md;
+  }
+  EXPECT_EQ(paper_table_markdown(shipped).find("reality gap"), std::string::npos);
+}
+
 TEST(PaperTable, NoInjectedEnergyWithoutCompensationGivesNoShare) {
   const std::string md =
       paper_table_markdown({{"A", "case_a_circle", outcome(0.01, 0.1), outcome(0.0, 0.0)}});
