@@ -1,8 +1,9 @@
 // `aerowrench batch SWEEP.yaml --out DIR [--jobs N] [--shard I/N] [--resume [--retry failed]]
-// [--timeout S] [--set key.path=value]...`: every run of a sweep (experiment/sweep.hpp), each in a
-// child process (experiment/batch.hpp), rows in DIR/results.csv. Exit code 0 when every run of the
-// shard has its row (failed runs are results, not errors), 2 for bad input, 1 otherwise (a
-// SIGTERM that stopped it included: the runs it stopped have timeout rows).
+// [--timeout S] [--progress-every S] [--set key.path=value]...`: every run of a sweep
+// (experiment/sweep.hpp), each in a child process (experiment/batch.hpp), rows in DIR/results.csv.
+// Exit code 0 when every run of the shard has its row (failed runs are results, not errors), 2 for
+// bad input, 1 otherwise (a SIGTERM that stopped it included: the runs it stopped have timeout
+// rows).
 //
 // Also the hidden `aerowrench batch-run SCENARIO --out DIR [--set k=v]...` that the batch execs
 // for one run with --exec-per-run: `run` without the printout, plus the test-only fault hook
@@ -34,6 +35,7 @@ struct BatchCommandOptions {
   std::string retry;
   bool exec_per_run = false;
   double timeout_s = -1.0;
+  double progress_every_s = 10.0;
   std::vector<std::string> overrides;
 };
 
@@ -102,6 +104,9 @@ void add_batch_command(CLI::App& app) {
                     "or left no summary (their rows are replaced)");
   batch->add_option("--timeout", options->timeout_s,
                     "Per-run timeout [s] (default: the sweep's timeout_s, 600; 0: none)");
+  batch->add_option("--progress-every", options->progress_every_s,
+                    "Seconds between progress lines on stderr when it is not a terminal (default "
+                    "10); a terminal's line is redrawn every 0.25 s");
   batch->add_option("--set", options->overrides,
                     "Override a scenario key in every run: key.path=value (repeatable)");
   batch->add_flag("--exec-per-run", options->exec_per_run,
@@ -130,7 +135,10 @@ void add_batch_command(CLI::App& app) {
         batch_options.retry_failed = true;
       }
       if (options->timeout_s >= 0.0) batch_options.timeout_s = options->timeout_s;
-      batch_options.progress = ::isatty(STDERR_FILENO) == 1;
+      batch_options.progress = ::isatty(STDERR_FILENO) == 1
+                                   ? experiment::BatchOptions::Progress::terminal
+                                   : experiment::BatchOptions::Progress::lines;
+      batch_options.progress_interval_s = options->progress_every_s;
       const experiment::BatchResult result = experiment::run_batch(sweep, batch_options);
       std::cout << sweep.name << ": " << result.total << " runs";
       if (shard_count > 1) std::cout << " in shard " << shard_index << "/" << shard_count;

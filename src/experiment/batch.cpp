@@ -150,21 +150,28 @@ std::string duration_text(double seconds) {
   return buffer;
 }
 
-// The progress line on stderr, `NAME: done/total done, F failed, R running, ETA ...`, redrawn at
-// most every 250 ms, and a last one with the time taken. Nothing when not `enabled`.
+// The progress of BatchOptions::progress on stderr.
 class Progress {
  public:
-  Progress(const std::string& name, const BatchResult& result, bool enabled)
-      : name_(name), result_(result), enabled_(enabled) {}
+  using Style = BatchOptions::Progress;
+  Progress(const std::string& name, const BatchResult& result, Style style, double interval_s)
+      : name_(name),
+        result_(result),
+        style_(style),
+        lines_interval_(std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(interval_s))) {
+    // A terminal's line is drawn at once; the first of the lines comes after an interval.
+    last_ = style == Style::terminal ? start_ - interval() : start_;
+  }
 
   void update(std::size_t running) {
     const Clock::time_point now = Clock::now();
-    if (!enabled_ || now - last_ <= std::chrono::milliseconds(250)) return;
+    if (style_ == Style::none || now - last_ < interval()) return;
     print(running, false);
     last_ = now;
   }
   void finish() const {
-    if (enabled_) print(0, true);
+    if (style_ != Style::none) print(0, true);
   }
 
  private:
@@ -176,17 +183,23 @@ class Progress {
       eta = duration_text(elapsed / static_cast<double>(result_.ran) *
                           static_cast<double>(result_.total - done));
     }
-    std::cerr << "\r\x1b[K" << name_ << ": " << done << "/" << result_.total << " done, "
-              << result_.failed << " failed, " << running << " running, "
+    const bool terminal = style_ == Style::terminal;
+    std::cerr << (terminal ? "\r\x1b[K" : "") << name_ << ": " << done << "/" << result_.total
+              << " done, " << result_.failed << " failed, " << running << " running, "
               << (final_line ? "took " + duration_text(elapsed) : "ETA " + eta)
-              << (final_line ? "\n" : "") << std::flush;
+              << (final_line || !terminal ? "\n" : "") << std::flush;
+  }
+  Clock::duration interval() const {
+    if (style_ == Style::terminal) return std::chrono::milliseconds(250);
+    return lines_interval_;
   }
 
   const std::string& name_;
   const BatchResult& result_;
-  bool enabled_;
+  Style style_;
+  Clock::duration lines_interval_;
   Clock::time_point start_ = Clock::now();
-  Clock::time_point last_ = start_ - std::chrono::seconds(1);
+  Clock::time_point last_;
 };
 
 // Appends a run's row to results.csv (created with its header when absent) and counts the
@@ -212,6 +225,10 @@ class Recorder {
 void check_options(const BatchOptions& options) {
   if (options.out_dir.empty()) throw ScenarioError("batch: an output directory is required");
   if (options.jobs < 1) throw ScenarioError("batch: --jobs must be >= 1");
+  if (!(options.progress_interval_s > 0.0 && options.progress_interval_s <= 86400.0)) {
+    throw ScenarioError("batch: --progress-every " + std::to_string(options.progress_interval_s) +
+                        ": expected seconds in (0, 86400]");
+  }
   if (options.shard_count < 1 || options.shard_index < 1 ||
       options.shard_index > options.shard_count) {
     throw ScenarioError("batch: --shard " + std::to_string(options.shard_index) + "/" +
@@ -485,7 +502,7 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
 
   Recorder record(results, columns, result);
   const std::vector<const SweepRun*> to_run = recover_finished(pending, options, record, result);
-  Progress progress(sweep.name, result, options.progress);
+  Progress progress(sweep.name, result, options.progress, options.progress_interval_s);
   result.stopped = run_all(sweep, options, timeout_s, to_run, record, result, progress);
   progress.finish();
   sort_results(results, runs);

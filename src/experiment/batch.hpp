@@ -49,7 +49,13 @@ struct BatchOptions {
   bool resume = false;
   bool retry_failed = false;        // with resume: run again the runs whose process failed
   std::optional<double> timeout_s;  // [s] overrides the sweep's timeout_s; 0: none
-  bool progress = false;            // a progress line on stderr (the CLI: when it is a terminal)
+  // Progress on stderr, `NAME: done/total done, F failed, R running, ETA ...`: terminal, one
+  // line redrawn every 250 ms (the CLI, when stderr is a terminal); lines, a new line every
+  // progress_interval_s (Slurm logs, pipes: the CLI otherwise); both end with a line with the
+  // time taken.
+  enum class Progress { none, terminal, lines };
+  Progress progress = Progress::none;
+  double progress_interval_s = 10.0;  // [s] for lines, > 0
 };
 
 struct BatchResult {

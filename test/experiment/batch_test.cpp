@@ -14,6 +14,7 @@
 #include <chrono>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -162,6 +163,43 @@ TEST(Batch, MoreRunsThanAWorkerTakesAllGetTheirRows) {
   const ResultsTable table = read_results(dir / "out" / "results.csv");
   ASSERT_EQ(table.rows.size(), 205u);
   for (const auto& row : table.rows) EXPECT_EQ(row[table.column("status")], "ok") << row[1];
+  std::filesystem::remove_all(dir);
+}
+
+// With stderr not a terminal (a file here, a Slurm log or a pipe elsewhere), progress comes as
+// whole lines at the interval, without the terminal's carriage returns or escape codes, their
+// done counts never going back, and a last line with the time taken.
+TEST(Batch, ProgressComesAsLinesWhenStderrIsNotATerminal) {
+  const auto dir = fresh_dir("progress");
+  const auto sweep_file = write_sweep(dir, "repetitions: {count: 60, first_seed: 1}\n", 0.5);
+  std::string out;
+  ASSERT_EQ(run_cli({"batch", sweep_file, "--out", dir / "out", "--jobs", "1", "--progress-every",
+                     "0.02"},
+                    &out),
+            0)
+      << out;
+  EXPECT_EQ(out.find('\r'), std::string::npos) << out;
+  EXPECT_EQ(out.find('\x1b'), std::string::npos) << out;
+  const std::regex line("test_sweep: ([0-9]+)/60 done, 0 failed, [01] running, (ETA|took) .*");
+  std::istringstream lines(out);
+  int progress_lines = 0, last_done = -1;
+  std::string last_line;
+  for (std::string text; std::getline(lines, text);) {
+    std::smatch m;
+    if (!std::regex_match(text, m, line)) continue;
+    const int done = std::stoi(m[1]);
+    EXPECT_GE(done, last_done) << out;
+    last_done = done;
+    last_line = text;
+    ++progress_lines;
+  }
+  // 60 runs of 0.5 s simulated one at a time take well over 0.06 s on any machine (0.45 s here).
+  EXPECT_GE(progress_lines, 3) << out;
+  EXPECT_NE(last_line.find("60/60 done, 0 failed, 0 running, took "), std::string::npos) << out;
+  EXPECT_EQ(run_cli({"batch", sweep_file, "--out", dir / "bad", "--progress-every", "0"}, &out), 2);
+  EXPECT_NE(out.find("--progress-every 0.000000: expected seconds in (0, 86400]"),
+            std::string::npos)
+      << out;
   std::filesystem::remove_all(dir);
 }
 
