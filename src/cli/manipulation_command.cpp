@@ -41,6 +41,7 @@ bool plot_experiment(const std::string& name, const std::filesystem::path& out) 
                               quoted(out / name / "with") + " --without " +
                               quoted(out / name / "without") + " --out " + quoted(out / name) +
                               " --title '" + name + "'";
+  std::cout << "manipulation: plotting " << name << " (scripts/plot_manipulation.py) ...\n";
   std::cout.flush();  // before the script's own output
   if (std::system(command.c_str()) != 0) {
     std::cerr << "manipulation: plotting " << name << " failed: " << command << "\n";

@@ -68,6 +68,8 @@ bool plot_case(const experiment::PaperCaseRuns& runs, const std::filesystem::pat
                               quoted(dir / "uncompensated") + " --out " +
                               quoted(out / ("case_" + letter)) + " --title 'Case " +
                               runs.case_name + " (" + runs.scenario + ")'";
+  std::cout << "paper: plotting case " << runs.case_name << " (scripts/plot_run.py) ...\n";
+  std::cout.flush();  // before the script's own output
   if (std::system(command.c_str()) != 0) {
     std::cerr << "paper: plotting case " << runs.case_name << " failed: " << command << "\n";
     return false;

@@ -49,6 +49,8 @@ void add_report_command(CLI::App& app) {
         const std::filesystem::path script = experiment::data_dir() / "scripts" / "plot_batch.py";
         const std::string command =
             "/usr/bin/python3 " + shell_quote(script.string()) + " " + shell_quote(root.string());
+        std::cout << "report: plotting " << root.string() << "/plots (scripts/plot_batch.py) ...\n";
+        std::cout.flush();  // before the script's own output
         if (std::system(command.c_str()) != 0)
           std::cerr << "report: plotting failed (" << command << "); report without plots\n";
         if (std::filesystem::is_directory(root / "plots")) {
