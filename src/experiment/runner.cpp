@@ -43,8 +43,8 @@ std::string gain_check_problem(const control::GainCheckReport& report, double mi
 }
 
 // Refuses a loop the gain check flags, or warns when the scenario flies it anyway.
-control::GainCheckReport check_gains(const Scenario& scenario) {
-  const control::GainCheckInput input = gain_check_input(scenario);
+control::GainCheckReport check_gains(const Scenario& scenario,
+                                     const control::GainCheckInput& input) {
   const control::GainCheckReport report = control::check_gain_stability(input);
   const std::string problem = gain_check_problem(report, scenario.min_damping_ratio);
   if (problem.empty()) return report;
@@ -143,7 +143,8 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   if (options.compensation) {
     scenario.sim.controller.controller.compensate_estimated_wrench = *options.compensation;
   }
-  const control::GainCheckReport gains = check_gains(scenario);
+  const control::GainCheckInput gain_input = gain_check_input(scenario);
+  const control::GainCheckReport gains = check_gains(scenario, gain_input);
   scenario.sim.fault_sensors = scenario.sensors;
   scenario.sim.fault_seed = scenario.seed;
   if (options.cpus > 0) scenario.sim.cpus = options.cpus;
@@ -284,8 +285,7 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   j["bullet_version"] = sim::bullet_version();
   j["compensation"] = scenario.sim.controller.controller.compensate_estimated_wrench;
   j["gain_time_scale"] = scenario.gain_time_scale;
-  j["gain_check"] =
-      gain_check_json(gains, gain_check_input(scenario).timing, scenario.min_damping_ratio);
+  j["gain_check"] = gain_check_json(gains, gain_input.timing, scenario.min_damping_ratio);
   j["version"] = kVersion;
   if (!options.out_dir.empty()) {
     write_file_atomically(options.out_dir / "summary.json", j.dump(2) + "\n");

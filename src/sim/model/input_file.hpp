@@ -1,10 +1,10 @@
 #pragma once
 // Reading an input file whole, with a size limit checked before anything is read or allocated.
 //
-// yaml-cpp holds about 90 bytes of nodes per byte of a YAML list (a 0.5 MB scenario peaks at
-// 76 MB), so an input of any size would take memory without bound; the limits below are far
-// above any real file of each kind (the largest shipped URDF is 25 kB, scenario 3 kB) and keep
-// parsing within about 100 MB for YAML.
+// yaml-cpp holds about 130 bytes of nodes per byte of a YAML list (a 1.04 MB scenario of one
+// list of numbers peaks at 136 MB), so an input of any size would take memory without bound; the
+// limits below are far above any real file of each kind (the largest shipped URDF is 25 kB,
+// scenario 7.6 kB) and keep parsing a YAML file within about 140 MB.
 
 #include <cstdint>
 #include <filesystem>
