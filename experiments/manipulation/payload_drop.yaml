@@ -57,3 +57,6 @@ tasks:
 trajectory:                   # flown only until the first task's vehicle goal (t = 0)
   segments:
     - {type: hover, duration_s: 1.0, label: start}
+
+metrics:
+  physical_wrench: true        # log the physical wrench on the base by source (docs/log-format.md)

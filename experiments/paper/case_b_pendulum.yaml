@@ -30,5 +30,6 @@ trajectory:
       label: circle
     - {type: hover, duration_s: 2.0, label: end}
 metrics:
+  physical_wrench: true        # log the physical wrench on the base by source (docs/log-format.md)
   from_segment: circle
   to_segment: circle

@@ -36,6 +36,7 @@ trajectory:
     - {type: change_altitude, altitude_m: 1.1, speed_mps: 0.5, label: to_fan}
     - {type: hover, duration_s: 12.0, label: hold}
 metrics:
+  physical_wrench: true        # log the physical wrench on the base by source (docs/log-format.md)
   from_segment: up
   to_segment: hold
   hold_segment: hold

@@ -14,6 +14,13 @@ std::string fixed(double value, int digits) {
   return out.str();
 }
 
+std::string sci(double value) {
+  if (!std::isfinite(value)) return "n/a";
+  std::ostringstream out;
+  out << std::scientific << std::setprecision(1) << value;
+  return out.str();
+}
+
 std::string cm(double metres) { return fixed(100.0 * metres, 1) + " cm"; }
 std::string deg(double degrees) { return fixed(degrees, 1) + "°"; }
 std::string millijoules(double joules) {
@@ -125,6 +132,38 @@ std::vector<PaperCheck> check_paper_targets(const std::vector<PaperCaseRuns>& ru
   return checks;
 }
 
+namespace {
+
+// The physical wrench rows of one case (physical_wrench_metrics.hpp), without and with
+// compensation.
+std::string physical_wrench_rows(const std::string& name, const PhysicalWrenchMetrics& off,
+                                 const PhysicalWrenchMetrics& on) {
+  std::ostringstream md;
+  std::string parts_off, parts_on;
+  for (std::size_t i = 0; i < runtime::kWrenchSourceCount; ++i) {
+    const std::string sep = i == 0 ? "" : " / ";
+    parts_off += sep + fixed(off.sources[i].force_rms_N, 3);
+    parts_on += sep + fixed(on.sources[i].force_rms_N, 3);
+  }
+  md << "| " << name << " | unknown force by source, rms ‖f‖ [N]: joints / aero / contacts / "
+     << "actuator / mismatch | — | " << parts_off << " | — | " << parts_on << " |\n";
+  md << "| " << name << " | physical external force (joints + aero + contacts), rms | — | "
+     << fixed(off.external.force_rms_N, 3) << " N | — | " << fixed(on.external.force_rms_N, 3)
+     << " N |\n";
+  md << "| " << name << " | estimator error against it, rms ‖f̂ − f_ext‖ | — | "
+     << fixed(off.estimator_force_rms_error_vs_external_N, 3) << " N | — | "
+     << fixed(on.estimator_force_rms_error_vs_external_N, 3) << " N |\n";
+  md << "| " << name << " | estimator error against it, rms ‖τ̂ − τ_ext‖ | — | "
+     << fixed(off.estimator_moment_rms_error_vs_external_Nm, 4) << " N m | — | "
+     << fixed(on.estimator_moment_rms_error_vs_external_Nm, 4) << " N m |\n";
+  md << "| " << name << " | sources against the unknown wrench, max ‖f − Σ‖ (‖τ − Σ‖) | — | "
+     << sci(off.balance_force_max_N) << " N (" << sci(off.balance_moment_max_Nm) << " N m) | — | "
+     << sci(on.balance_force_max_N) << " N (" << sci(on.balance_moment_max_Nm) << " N m) |\n";
+  return md.str();
+}
+
+}  // namespace
+
 std::string paper_table_markdown(const std::vector<PaperCaseRuns>& runs,
                                  const std::vector<PaperCaseRuns>& variant_runs,
                                  const PaperVariant& variant) {
@@ -168,6 +207,10 @@ std::string paper_table_markdown(const std::vector<PaperCaseRuns>& runs,
     md << "| " << name << " | estimator fidelity (rel. rms) | — | "
        << fixed(off.estimator_fidelity_rel_rms, 4) << " | — | "
        << fixed(on.estimator_fidelity_rel_rms, 4) << " |\n";
+    if (r.compensated.physical_wrench && r.uncompensated.physical_wrench) {
+      md << physical_wrench_rows(name, *r.uncompensated.physical_wrench,
+                                 *r.compensated.physical_wrench);
+    }
     const double wrench_off = r.uncompensated.passivity.wrench_energy_J;
     const double wrench_on = r.compensated.passivity.wrench_energy_J;
     md << "| " << name << " | energy the unknown wrench injected, ∫ max(0, ė_pᵀf̃ + v_ηᵀτ̃) dt | — | "

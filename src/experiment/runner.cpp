@@ -109,6 +109,24 @@ void add_task_means(nlohmann::json& record, const std::vector<runtime::LogRow>& 
   record["max_position_error_m"] = max_e;
 }
 
+nlohmann::json physical_wrench_json(const PhysicalWrenchMetrics& m) {
+  nlohmann::json sources = nlohmann::json::object();
+  for (std::size_t i = 0; i < runtime::kWrenchSourceCount; ++i) {
+    sources[std::string(runtime::kWrenchSourceNames[i])] = {
+        {"force_rms_N", m.sources[i].force_rms_N}, {"moment_rms_Nm", m.sources[i].moment_rms_Nm}};
+  }
+  return {
+      {"sources", sources},
+      {"external",
+       {{"force_rms_N", m.external.force_rms_N}, {"moment_rms_Nm", m.external.moment_rms_Nm}}},
+      {"balance_force_max_N", m.balance_force_max_N},
+      {"balance_moment_max_Nm", m.balance_moment_max_Nm},
+      {"balance_force_rms_N", m.balance_force_rms_N},
+      {"balance_moment_rms_Nm", m.balance_moment_rms_Nm},
+      {"estimator_force_rms_error_vs_external_N", m.estimator_force_rms_error_vs_external_N},
+      {"estimator_moment_rms_error_vs_external_Nm", m.estimator_moment_rms_error_vs_external_Nm}};
+}
+
 }  // namespace
 
 std::pair<double, double> metrics_window(const Scenario& s, double sim_time_s) {
@@ -157,7 +175,8 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
     std::filesystem::create_directories(options.out_dir);
     if (scenario.write_log) {
       log.emplace(options.out_dir / "log.csv", co_simulation.rotor_count(),
-                  co_simulation.logged_joint_names(), co_simulation.logs_tool_position());
+                  co_simulation.logged_joint_names(), co_simulation.logs_tool_position(),
+                  scenario.sim.physical_wrench);
     }
   }
 
@@ -217,6 +236,11 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   j["passivity_residual_worst_W"] = e.residual_worst_W;
   j["passivity_residual_worst_t_s"] = e.residual_worst_t_s;
   j["passivity_residual_ratio"] = e.residual_ratio;
+  if (scenario.sim.physical_wrench) {
+    outcome.physical_wrench =
+        compute_physical_wrench_metrics(rows, outcome.metrics_begin_s, outcome.metrics_end_s);
+    j["physical_wrench"] = physical_wrench_json(*outcome.physical_wrench);
+  }
   if (scenario.hold) {
     const auto& segment =
         scenario.trajectory.segments()[*scenario.trajectory.find_segment(scenario.hold->segment)];

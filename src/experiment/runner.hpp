@@ -14,6 +14,7 @@
 
 #include "experiment/metrics.hpp"
 #include "experiment/passivity_metrics.hpp"
+#include "experiment/physical_wrench_metrics.hpp"
 #include "experiment/scenario.hpp"
 #include "runtime/co_simulation.hpp"
 
@@ -29,6 +30,8 @@ struct RunOutcome {
   runtime::RunStatus status;
   RunMetrics metrics;
   PassivityMetrics passivity;  // the energy balance over the metrics window (docs/passivity.md)
+  // The physical wrench split over the metrics window (with metrics.physical_wrench).
+  std::optional<PhysicalWrenchMetrics> physical_wrench;
   double wall_time_s = 0.0;
   double metrics_begin_s = 0.0, metrics_end_s = 0.0;   // the window used [s]
   std::optional<Eigen::Vector3d> hold_mean_f_hat_W_N;  // over the hold window, if any

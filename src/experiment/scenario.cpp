@@ -255,6 +255,7 @@ void read_metrics(YamlReader r, Scenario& s) {
   r.read("from_segment", s.metrics.from_segment);
   r.read("to_segment", s.metrics.to_segment);
   r.read("skip_s", s.metrics.skip_s);
+  r.read("physical_wrench", s.sim.physical_wrench);
   if (s.metrics.skip_s < 0) r.fail("skip_s", "expected a value >= 0");
   check_segment(r, "from_segment", s.metrics.from_segment, s.trajectory);
   check_segment(r, "to_segment", s.metrics.to_segment, s.trajectory);

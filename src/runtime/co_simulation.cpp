@@ -10,6 +10,7 @@
 #include "runtime/ground_truth_wrench.hpp"
 #include "runtime/nominal_vehicle.hpp"
 #include "runtime/period_log.hpp"
+#include "runtime/physical_wrench.hpp"
 #include "runtime/plant.hpp"
 #include "runtime/task_driver.hpp"
 
@@ -60,7 +61,9 @@ struct CoSimulation::Impl {
   std::unique_ptr<StateSensor> sensor;
   std::unique_ptr<Plant> plant;
   std::function<void(int)> hook;
-  std::vector<double> rotor_speeds;  // scratch: the disturbances' view of the rotors
+  std::vector<double> rotor_speeds;             // scratch: the disturbances' view of the rotors
+  std::optional<PhysicalWrenchSplit> physical;  // with config.physical_wrench
+  std::vector<sim::RotorLoad> rotor_loads;      // scratch: what the rotors applied in a step
 
   // 3. The physics steps of the period starting at t_k (truth: the state at t_k), the rotors
   // commanded rotor_command. Adds every step's state to the ground truth.
@@ -83,12 +86,14 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
     // ahead so that its wake-up overlaps the last physics step.
     if (config.controller.delay_periods == 0 && i == steps - kPrepareStepsAhead) channel.prepare();
     const BodyStateWorld state = i == 0 ? truth : base_state(robot);
-    ground_truth.add_step(i == 0 ? truth_paper : runtime::to_paper(state), dt);
+    const BodyStatePaper state_paper = i == 0 ? truth_paper : runtime::to_paper(state);
+    ground_truth.add_step(state_paper, dt);
     if (faults.acts_on_rotors()) faults.apply_to_rotors(t_k + i * dt, rotors);
     rotors.step(rotor_command, dt);
     rotors.apply(robot);
     if (sim::ServoSet* servos = plant->servos()) servos->apply(robot, dt);
     if (sim::GripperDrive* gripper = plant->gripper()) gripper->apply(robot, dt);
+    AppliedWrench aero;
     if (!disturbances.empty()) {
       const Eigen::VectorXd speeds = rotors.speeds_radps();
       for (std::size_t r = 0; r < rotor_speeds.size(); ++r) rotor_speeds[r] = speeds[int(r)];
@@ -97,8 +102,11 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
       for (auto& d : disturbances) total += d->wrench(t_k + i * dt, vehicle, rotor_speeds);
       robot.apply_force_W(0, total.force_W_N, state.p_W_m);
       robot.apply_torque_W(0, total.torque_W_Nm);
+      aero = {total.force_W_N, state.p_W_m, total.torque_W_Nm};
     }
+    if (physical) rotors.loads_W(robot, rotor_loads);
     plant->world().step(dt);
+    if (physical) physical->add_step(state_paper, rotor_loads, aero, plant->world(), robot, dt);
     // Its status is read once per period (the tasks, the attachment) and holds no memory of
     // earlier steps, so it is refreshed after the period's last step only.
     if (sim::GraspMonitor* monitor = plant->monitor(); monitor && i == steps - 1) {
@@ -135,6 +143,7 @@ CoSimulation::CoSimulation(const CoSimulationConfig& config,
                                 "): " + e.what());
   }
   s.rotor_speeds.resize(static_cast<std::size_t>(rotor_count));
+  if (s.config.physical_wrench) s.physical.emplace(s.config.world.gravity_W);
 }
 
 CoSimulation::~CoSimulation() = default;
@@ -211,13 +220,17 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
   Vec3 acting_torque = Vec3::Zero();
   double saturated_since_s = -1.0;
   std::optional<control::Vec6> truth_last_period;
+  std::optional<WrenchSplit> physical_last_period;
   const int periods = static_cast<int>(std::floor(duration_s / T + 1e-9));
   for (int k = 0; k <= periods; ++k) {
     // 0. Observe the state at t_k; the tasks and servo faults set the period's targets.
     const double t_k = k * T;
     truth = base_state(robot);
     const BodyStatePaper truth_paper = runtime::to_paper(truth);
-    if (k > 0) truth_last_period = ground_truth.end_period(truth_paper);
+    if (k > 0) {
+      truth_last_period = ground_truth.end_period(truth_paper);
+      if (s.physical) physical_last_period = s.physical->end_period(*truth_last_period);
+    }
     sim::ServoSet* servos = plant.servos();
     if (servos && faults.acts_on_servos()) faults.restore_commanded_targets(*servos);
     if (tasks) tasks->step(t_k);
@@ -246,7 +259,7 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
     request.measured = runtime::to_paper(measured);
     request.reference = to_paper(ref);
     channel.submit(request);
-    log.begin(t_k, truth, truth_paper, ref, truth_last_period, plant);
+    log.begin(t_k, truth, truth_paper, ref, truth_last_period, physical_last_period, plant);
 
     // 2. The command for [t_k, t_{k+1}): the response to request k − d.
     if (channel.in_flight() > delay) {
@@ -263,6 +276,7 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
       emit(response);
     }
     ground_truth.begin_period(truth_paper, acting_thrust, acting_torque);
+    if (s.physical) s.physical->begin_period(acting_thrust, acting_torque, robot);
 
     // 3. Physics over the period.
     s.physics_period(t_k, truth, truth_paper, rotor_command, faults, ground_truth, channel);

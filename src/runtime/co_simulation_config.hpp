@@ -65,6 +65,9 @@ struct CoSimulationConfig {
   HandoffMode handoff = HandoffMode::kHybrid;  // chosen by measurement: lockstep_worker.hpp
   bool controller_thread = true;               // false: the controller runs inline (for comparison)
   int cpus = 0;  // CPUs the run may count on (lockstep_worker.hpp); 0: the process's affinity mask
+  // Log the physical wrench on the base by source (physical_wrench.hpp, LogRow::physical_W);
+  // it reads every body's motion and the contact manifolds each physics step.
+  bool physical_wrench = false;
   Eigen::Vector3d initial_position_W_m = Eigen::Vector3d::Zero();  // base link origin
   double initial_yaw_rad = 0.0;
   std::vector<std::string> servo_joint_targets_names;  // servo joint → target (arm pose)

@@ -34,7 +34,8 @@ void add_vector(std::vector<std::string>& names, const std::string& stem, const 
 
 std::vector<std::string> CsvLogWriter::column_names(int rotor_count,
                                                     const std::vector<std::string>& joint_names,
-                                                    bool tool_columns) {
+                                                    bool tool_columns,
+                                                    bool physical_wrench_columns) {
   const std::vector<std::string> xyz{"x", "y", "z"}, rpy{"roll", "pitch", "yaw"};
   std::vector<std::string> rotors;
   for (int i = 1; i <= rotor_count; ++i) rotors.push_back(std::to_string(i));
@@ -62,24 +63,32 @@ std::vector<std::string> CsvLogWriter::column_names(int rotor_count,
         "dissipation_rotational_W", "residual_translational_W", "residual_rotational_W"}) {
     names.push_back(name);
   }
+  if (physical_wrench_columns) {
+    for (const std::string_view source : kWrenchSourceNames) {
+      add_vector(names, "f_" + std::string(source), "_W_N", xyz);
+      add_vector(names, "tau_" + std::string(source), "_W_Nm", xyz);
+    }
+  }
   return names;
 }
 
 CsvLogWriter::CsvLogWriter(std::filesystem::path path, int rotor_count,
                            const std::vector<std::string>& joint_names, bool tool_columns,
-                           int flush_every)
+                           bool physical_wrench_columns, int flush_every)
     : path_(std::move(path)),
       part_path_(path_.string() + ".part"),
       rotor_count_(rotor_count),
       joint_count_(joint_names.size()),
       tool_columns_(tool_columns),
+      physical_wrench_columns_(physical_wrench_columns),
       flush_every_(flush_every) {
   file_ = std::fopen(part_path_.c_str(), "w");
   if (file_ == nullptr) {
     throw std::runtime_error(part_path_.string() + ": cannot open the log for writing");
   }
   std::string header;
-  for (const auto& name : column_names(rotor_count, joint_names, tool_columns)) {
+  for (const auto& name :
+       column_names(rotor_count, joint_names, tool_columns, physical_wrench_columns)) {
     header += (header.empty() ? "" : ",") + name;
   }
   header.push_back('\n');
@@ -121,6 +130,12 @@ void CsvLogWriter::write(const LogRow& row) {
         e.dissipation_rotational_W, row.passivity_balance.residual_translational_W,
         row.passivity_balance.residual_rotational_W}) {
     append(line_, value);
+  }
+  if (physical_wrench_columns_) {
+    for (const LogRow::SourceWrench& part : row.physical_W) {
+      append<3>(line_, part.f_W_N);
+      append<3>(line_, part.tau_W_Nm);
+    }
   }
   line_.push_back('\n');
   std::fwrite(line_.data(), 1, line_.size(), file_);

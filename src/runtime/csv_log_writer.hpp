@@ -21,7 +21,7 @@ class CsvLogWriter {
   // columns. The energy balance's columns (LogRow::passivity, passivity_balance) come last.
   CsvLogWriter(std::filesystem::path path, int rotor_count,
                const std::vector<std::string>& joint_names, bool tool_columns = false,
-               int flush_every = 100);
+               bool physical_wrench_columns = false, int flush_every = 100);
   ~CsvLogWriter();
   CsvLogWriter(const CsvLogWriter&) = delete;
   CsvLogWriter& operator=(const CsvLogWriter&) = delete;
@@ -32,7 +32,8 @@ class CsvLogWriter {
 
   static std::vector<std::string> column_names(int rotor_count,
                                                const std::vector<std::string>& joint_names,
-                                               bool tool_columns = false);
+                                               bool tool_columns = false,
+                                               bool physical_wrench_columns = false);
 
  private:
   std::filesystem::path path_;
@@ -41,6 +42,7 @@ class CsvLogWriter {
   Eigen::Index rotor_count_;
   std::size_t joint_count_;
   bool tool_columns_;
+  bool physical_wrench_columns_;
   int flush_every_;
   int unflushed_ = 0;
   std::string line_;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "control/passivity_accounting.hpp"
+#include "runtime/wrench_source.hpp"
 
 namespace aerowrench::runtime {
 
@@ -38,6 +39,14 @@ struct LogRow {
   Eigen::Matrix<double, 6, 1> truth_paper = Eigen::Matrix<double, 6, 1>::Zero();
   // The energy balance of (20) (docs/passivity.md): its terms at t_k, and its residual over
   // [t_{k−1}, t_k] (NaN in row 0).
+  // The physical wrench on the base by source (physical_wrench.hpp), W, the mean over
+  // [t_{k−1}, t_k] like f_true/tau_true (zero in row 0); filled with
+  // CoSimulationConfig::physical_wrench only. Indexed by WrenchSource; they add up to the truth.
+  struct SourceWrench {
+    Eigen::Vector3d f_W_N = Eigen::Vector3d::Zero();
+    Eigen::Vector3d tau_W_Nm = Eigen::Vector3d::Zero();
+  };
+  std::array<SourceWrench, kWrenchSourceCount> physical_W{};
   control::PassivityTerms passivity;
   control::PassivityBalance passivity_balance;
 };

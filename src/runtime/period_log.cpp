@@ -24,7 +24,8 @@ PeriodLog::PeriodLog(const control::PassivityParams& params, double period_s)
 
 void PeriodLog::begin(double t_s, const BodyStateWorld& truth, const BodyStatePaper& truth_paper,
                       const ReferenceWorld& reference,
-                      const std::optional<control::Vec6>& truth_last_period, Plant& plant) {
+                      const std::optional<control::Vec6>& truth_last_period,
+                      const std::optional<WrenchSplit>& physical_last_period, Plant& plant) {
   LogRow row;
   row.t_s = t_s;
   row.p_W_m = truth.p_W_m;
@@ -35,6 +36,13 @@ void PeriodLog::begin(double t_s, const BodyStateWorld& truth, const BodyStatePa
     row.truth_paper = *truth_last_period;
     row.f_true_W_N = inertial_to_world(truth_last_period->head<3>());
     row.tau_true_W_Nm = moment_world(truth_last_period->tail<3>(), truth_paper.eta_rad);
+  }
+  if (physical_last_period) {
+    for (std::size_t i = 0; i < kWrenchSourceCount; ++i) {
+      const control::Vec6& part = (*physical_last_period)[i];
+      row.physical_W[i].f_W_N = inertial_to_world(part.head<3>());
+      row.physical_W[i].tau_W_Nm = moment_world(part.tail<3>(), truth_paper.eta_rad);
+    }
   }
   row.rotor_applied_radps = plant.rotors().speeds_radps();
   if (const sim::ServoSet* servos = plant.servos()) {

@@ -29,10 +29,11 @@ class PeriodLog {
   PeriodLog(const control::PassivityParams& params, double period_s);
 
   // Starts the row of t_s [s]: the true state, the reference and the true unknown wrench of the
-  // period that ended at t_s (none in the first period), the rotors, servos and tool point.
+  // period that ended at t_s (none in the first period) and its physical split (none without
+  // CoSimulationConfig::physical_wrench), the rotors, servos and tool point.
   void begin(double t_s, const BodyStateWorld& truth, const BodyStatePaper& truth_paper,
              const ReferenceWorld& reference, const std::optional<control::Vec6>& truth_last_period,
-             Plant& plant);
+             const std::optional<WrenchSplit>& physical_last_period, Plant& plant);
   // Completes the oldest open row with its response and returns it.
   LogRow complete(const ControlResponse& response);
 

@@ -16,6 +16,7 @@
 #include "experiment/runner.hpp"
 #include "experiment/scenario.hpp"
 #include "experiment/sweep.hpp"
+#include "support/log_columns.hpp"
 #include "support/temp_files.hpp"
 
 namespace aerowrench::experiment {
@@ -42,26 +43,6 @@ Scenario point(const Sweep& sweep, const std::vector<std::string>& settings) {
   throw std::runtime_error("no run of the sweep has these settings");
 }
 
-// The columns of a log.csv by name.
-std::map<std::string, std::vector<double>> read_log(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (const std::string& name : names) {
-      std::getline(row, cell, ',');
-      columns[name].push_back(std::strtod(cell.c_str(), nullptr));
-    }
-  }
-  return columns;
-}
-
 TEST(PassivityBandwidthDelay, DelayRaisesTheResidualAndTheSummaryMatchesTheLog) {
   const Sweep sweep = load_sweep(kSweep);
   std::vector<double> ratios;
@@ -79,7 +60,7 @@ TEST(PassivityBandwidthDelay, DelayRaisesTheResidualAndTheSummaryMatchesTheLog) 
 
     // ΔS − Σ ½T[(P − D)_{k−1} + (P − D)_k] over the window, from the storage, port and
     // dissipation columns (not the residual's).
-    auto log = read_log(out / "log.csv");
+    auto log = test_support::read_log_columns(out / "log.csv");
     const std::vector<double>& t = log["t_s"];
     const double T = t[1] - t[0];
     const auto supplied = [&](std::size_t k) {

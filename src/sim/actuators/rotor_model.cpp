@@ -141,16 +141,29 @@ void RotorSet::step(const Eigen::VectorXd& commands_radps, double dt_s) {
   }
 }
 
+RotorLoad RotorSet::load_W(const Robot& robot, int i) const {
+  const Rotor& rotor = rotors_[static_cast<std::size_t>(i)];
+  RotorLoad load;
+  load.link = links_[static_cast<std::size_t>(i)];
+  const Eigen::Isometry3d X_WL = robot.link_pose_W(load.link);  // the rotor links only
+  const Eigen::Vector3d z_W = X_WL.linear().col(2);
+  load.point_W_m = X_WL * hubs_L_[static_cast<std::size_t>(i)];
+  load.force_W_N = rotor.thrust_N() * z_W;              // (3a)
+  load.torque_W_Nm = rotor.reaction_torque_Nm() * z_W;  // (3d)
+  return load;
+}
+
 void RotorSet::apply(Robot& robot) const {
   for (int i = 0; i < size(); ++i) {
-    const Rotor& rotor = rotors_[static_cast<std::size_t>(i)];
-    const int link = links_[static_cast<std::size_t>(i)];
-    const Eigen::Isometry3d X_WL = robot.link_pose_W(link);  // the rotor links only
-    const Eigen::Vector3d z_W = X_WL.linear().col(2);
-    const Eigen::Vector3d hub_W = X_WL * hubs_L_[static_cast<std::size_t>(i)];
-    robot.apply_force_W(link, rotor.thrust_N() * z_W, hub_W);      // (3a)
-    robot.apply_torque_W(link, rotor.reaction_torque_Nm() * z_W);  // (3d)
+    const RotorLoad load = load_W(robot, i);
+    robot.apply_force_W(load.link, load.force_W_N, load.point_W_m);
+    robot.apply_torque_W(load.link, load.torque_W_Nm);
   }
+}
+
+void RotorSet::loads_W(const Robot& robot, std::vector<RotorLoad>& loads) const {
+  loads.resize(rotors_.size());
+  for (int i = 0; i < size(); ++i) loads[static_cast<std::size_t>(i)] = load_W(robot, i);
 }
 
 Eigen::VectorXd RotorSet::commanded_speeds_radps() const {

@@ -105,6 +105,14 @@ class Rotor {
 // declares no <inertial>.
 Eigen::Vector3d rotor_hub_in_link(const UrdfModel& model, const RotorParams& rotor);
 
+// What one rotor applies to its link in a step, in W.
+struct RotorLoad {
+  int link = 0;                                           // URDF link index
+  Eigen::Vector3d force_W_N = Eigen::Vector3d::Zero();    // thrust along the link's +z
+  Eigen::Vector3d point_W_m = Eigen::Vector3d::Zero();    // the hub
+  Eigen::Vector3d torque_W_Nm = Eigen::Vector3d::Zero();  // reaction torque about +z
+};
+
 // The rotors of one robot, in the order of the vehicle configuration (rotor 1 first).
 class RotorSet {
  public:
@@ -126,6 +134,8 @@ class RotorSet {
   // Adds each rotor's thrust (at its hub, along its link's +z) and reaction torque (about
   // its +z) to `robot`, as left by the last step()/reset(). Call before World::step().
   void apply(Robot& robot) const;
+  // What apply() adds, rotor by rotor, into `loads` (resized to size()).
+  void loads_W(const Robot& robot, std::vector<RotorLoad>& loads) const;
   // Rotor::set_efficiency of rotor i (0-based).
   void set_efficiency(int i, double efficiency) {
     rotors_.at(static_cast<std::size_t>(i)).set_efficiency(efficiency);
@@ -137,6 +147,8 @@ class RotorSet {
   Eigen::VectorXd reaction_torques_Nm() const;
 
  private:
+  RotorLoad load_W(const Robot& robot, int i) const;
+
   std::vector<Rotor> rotors_;
   std::vector<int> links_;
   std::vector<Eigen::Vector3d> hubs_L_;  // per rotor, in its link frame [m]

@@ -727,6 +727,27 @@ Eigen::Matrix3d Robot::inertia_about_com_W() const {
   return inertia;
 }
 
+std::vector<BodyMotion> Robot::body_motions_W() const {
+  const int n = multibody_->getNumLinks();
+  btAlignedObjectArray<btVector3> omega, vel;
+  omega.resize(n + 1);
+  vel.resize(n + 1);
+  multibody_->compTreeLinkVelocities(&omega[0], &vel[0]);  // in each body's COM frame
+  std::vector<BodyMotion> bodies(static_cast<std::size_t>(n + 1));
+  for (int k = -1; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k + 1);
+    const btTransform& X_WC = body_pose_W(*multibody_, i);
+    const Eigen::Matrix3d R_WC = to_eigen(X_WC.getBasis());
+    BodyMotion& b = bodies[i];
+    b.mass_kg = bullet_mass(*multibody_, k);
+    b.c_W_m = to_eigen(X_WC.getOrigin());
+    b.v_W_mps = R_WC * to_eigen(vel[k + 1]);
+    b.w_W_radps = R_WC * to_eigen(omega[k + 1]);
+    b.I_W_kgm2 = R_WC * to_eigen(bullet_inertia(*multibody_, k)).asDiagonal() * R_WC.transpose();
+  }
+  return bodies;
+}
+
 btMultiBodyLinkCollider& Robot::collider(int link) {
   return *colliders_[static_cast<std::size_t>(bullet_link_index(link) + 1)];
 }

@@ -86,6 +86,16 @@ struct RobotOptions {
   void validate() const;
 };
 
+// Motion of one Bullet body (a link and the links merged into it) in the world frame W, for
+// momentum bookkeeping (runtime/physical_wrench.hpp).
+struct BodyMotion {
+  double mass_kg = 0.0;
+  Eigen::Vector3d c_W_m = Eigen::Vector3d::Zero();      // centre of mass
+  Eigen::Vector3d v_W_mps = Eigen::Vector3d::Zero();    // velocity of the centre of mass
+  Eigen::Vector3d w_W_radps = Eigen::Vector3d::Zero();  // angular velocity
+  Eigen::Matrix3d I_W_kgm2 = Eigen::Matrix3d::Zero();   // inertia about c_W_m, world axes
+};
+
 // Kinematic state of a robot in the world frame.
 struct RobotState {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // root link frame pose
@@ -161,6 +171,8 @@ class Robot {
   double total_mass_kg() const;
   Eigen::Vector3d com_W() const;
   Eigen::Matrix3d inertia_about_com_W() const;  // [kg m²], world axes
+  // Every Bullet body, index = Bullet link index + 1 (0: the base), from one pass over the tree.
+  std::vector<BodyMotion> body_motions_W() const;
 
   // ---- Bullet access (for actuators, constraints, contact queries) -------------------------
   btMultiBody& multibody() { return *multibody_; }

@@ -1,0 +1,137 @@
+#include "runtime/physical_wrench.hpp"
+
+#include "control/euler_kinematics.hpp"
+#include "sim/world/contact_loads.hpp"
+
+namespace aerowrench::runtime {
+namespace {
+
+// A force and a moment about the base's centre of mass, W.
+struct WrenchAtBase {
+  Vec3 force_W_N = Vec3::Zero();
+  Vec3 moment_W_Nm = Vec3::Zero();
+
+  void add(const Vec3& f_W_N, const Vec3& p_W_m, const Vec3& c_W_m) {
+    force_W_N += f_W_N;
+    moment_W_Nm += (p_W_m - c_W_m).cross(f_W_N);
+  }
+};
+
+// [f Σi; Qᵀ τ_B] of a W force and moment, with R(η) and Q(η) of the base's attitude.
+control::Vec6 to_estimator_coordinates(const WrenchAtBase& w, const control::Mat3& R_I_B,
+                                       const control::Mat3& Q) {
+  control::Vec6 out;
+  out.head<3>() = world_to_inertial(w.force_W_N);
+  out.tail<3>() = Q.transpose() * (R_I_B.transpose() * world_to_inertial(w.moment_W_Nm));  // (9)
+  return out;
+}
+
+}  // namespace
+
+PhysicalWrenchSplit::PhysicalWrenchSplit(const Eigen::Vector3d& gravity_W_mps2)
+    : gravity_W_mps2_(gravity_W_mps2) {}
+
+void PhysicalWrenchSplit::begin_period(double thrust_cmd_N, const Vec3& torque_cmd_B_Nm,
+                                       const sim::Robot& robot) {
+  thrust_cmd_N_ = thrust_cmd_N;
+  torque_cmd_B_Nm_ = torque_cmd_B_Nm;
+  bodies_ = robot.body_motions_W();
+  for (control::Vec6& part : integral_) part.setZero();
+  commanded_integral_.setZero();
+  base_inertial_integral_.setZero();
+  duration_s_ = 0.0;
+}
+
+void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
+                                   const std::vector<sim::RotorLoad>& rotors,
+                                   const AppliedWrench& aero, sim::World& world,
+                                   const sim::Robot& robot, double dt_s) {
+  bodies_after_ = robot.body_motions_W();
+  const std::vector<sim::BodyLoad> contacts = sim::contact_loads_on_bodies(world, robot, dt_s);
+  const sim::BodyMotion& base0 = bodies_[0];
+  const sim::BodyMotion& base1 = bodies_after_[0];
+  const Vec3 c_W = base0.c_W_m;
+
+  // The base: rotors on it, the disturbances, its contacts; the rotors elsewhere load the links.
+  WrenchAtBase on_base_rotors, on_base_aero, on_base_contacts;
+  Vec3 children_external_force_W = Vec3::Zero();
+  Vec3 children_external_moment_O_W = Vec3::Zero();  // about the world origin
+  for (const sim::RotorLoad& rotor : rotors) {
+    if (robot.bullet_link_index(rotor.link) < 0) {
+      on_base_rotors.add(rotor.force_W_N, rotor.point_W_m, c_W);
+      on_base_rotors.moment_W_Nm += rotor.torque_W_Nm;
+    } else {
+      children_external_force_W += rotor.force_W_N;
+      children_external_moment_O_W += rotor.point_W_m.cross(rotor.force_W_N) + rotor.torque_W_Nm;
+    }
+  }
+  on_base_aero.add(aero.force_W_N, aero.point_W_m, c_W);
+  on_base_aero.moment_W_Nm += aero.torque_W_Nm;
+  on_base_contacts.force_W_N = contacts[0].force_W_N;
+  on_base_contacts.moment_W_Nm =
+      contacts[0].moment_about_W_origin_Nm - c_W.cross(contacts[0].force_W_N);
+
+  // The moving links: the base's load on them from their momentum over the step,
+  //   F = ΔP/dt − m g − F_ext,   M_c = ΔH_O/dt − Σ c_i × m_i g − M_ext,O − c × F,
+  // with ΔH_O = Σ m_i c_i × Δv_i + Δ(I_i ω_i) (positions at the step's start, where Bullet
+  // evaluates the loads); the joints part is its reaction on the base.
+  Vec3 momentum_change_W = Vec3::Zero();
+  Vec3 angular_momentum_change_O_W = Vec3::Zero();
+  Vec3 gravity_moment_O_W = Vec3::Zero();
+  double children_mass_kg = 0.0;
+  for (std::size_t i = 1; i < bodies_.size(); ++i) {
+    const sim::BodyMotion& b0 = bodies_[i];
+    const sim::BodyMotion& b1 = bodies_after_[i];
+    const Vec3 dv = b1.v_W_mps - b0.v_W_mps;
+    momentum_change_W += b0.mass_kg * dv;
+    angular_momentum_change_O_W +=
+        b0.mass_kg * b0.c_W_m.cross(dv) + (b1.I_W_kgm2 * b1.w_W_radps - b0.I_W_kgm2 * b0.w_W_radps);
+    gravity_moment_O_W += b0.c_W_m.cross(b0.mass_kg * gravity_W_mps2_);
+    children_mass_kg += b0.mass_kg;
+    children_external_force_W += contacts[i].force_W_N;
+    children_external_moment_O_W += contacts[i].moment_about_W_origin_Nm;
+  }
+  const Vec3 base_on_children_W =
+      momentum_change_W / dt_s - children_mass_kg * gravity_W_mps2_ - children_external_force_W;
+  WrenchAtBase on_base_joints;
+  on_base_joints.force_W_N = -base_on_children_W;
+  on_base_joints.moment_W_Nm = -(angular_momentum_change_O_W / dt_s - gravity_moment_O_W -
+                                 children_external_moment_O_W - c_W.cross(base_on_children_W));
+
+  // The base's own rigid-body terms b: m_b(p̈_c − g) and dH_b/dt about its centre of mass.
+  WrenchAtBase base_inertial;
+  base_inertial.force_W_N =
+      base0.mass_kg * ((base1.v_W_mps - base0.v_W_mps) / dt_s - gravity_W_mps2_);
+  base_inertial.moment_W_Nm =
+      (base1.I_W_kgm2 * base1.w_W_radps - base0.I_W_kgm2 * base0.w_W_radps) / dt_s;
+
+  const control::EulerTrig trig(state_at_start.eta_rad);
+  const control::Mat3 R_I_B = control::rotation_from_euler(trig);
+  const control::Mat3 Q = control::euler_rate_to_body_rate(trig);
+  control::Vec6 commanded;  // c = [−u R i₃; Qᵀ τ]
+  commanded.head<3>() = -thrust_cmd_N_ * R_I_B.col(2);
+  commanded.tail<3>() = Q.transpose() * torque_cmd_B_Nm_;
+  integral_[source_index(WrenchSource::joints)] +=
+      dt_s * to_estimator_coordinates(on_base_joints, R_I_B, Q);
+  integral_[source_index(WrenchSource::aero)] +=
+      dt_s * to_estimator_coordinates(on_base_aero, R_I_B, Q);
+  integral_[source_index(WrenchSource::contacts)] +=
+      dt_s * to_estimator_coordinates(on_base_contacts, R_I_B, Q);
+  integral_[source_index(WrenchSource::actuator)] +=
+      dt_s * (to_estimator_coordinates(on_base_rotors, R_I_B, Q) - commanded);
+  commanded_integral_ += dt_s * commanded;
+  base_inertial_integral_ += dt_s * to_estimator_coordinates(base_inertial, R_I_B, Q);
+  duration_s_ += dt_s;
+  bodies_.swap(bodies_after_);
+}
+
+WrenchSplit PhysicalWrenchSplit::end_period(const control::Vec6& unknown_wrench) const {
+  WrenchSplit parts;
+  for (std::size_t i = 0; i < kWrenchSourceCount; ++i) parts[i] = integral_[i] / duration_s_;
+  // mismatch = n − b, with n = w_u + c.
+  parts[source_index(WrenchSource::mismatch)] =
+      unknown_wrench + (commanded_integral_ - base_inertial_integral_) / duration_s_;
+  return parts;
+}
+
+}  // namespace aerowrench::runtime

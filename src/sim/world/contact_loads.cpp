@@ -1,0 +1,59 @@
+#include "sim/world/contact_loads.hpp"
+
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include "check/parameter_check.hpp"
+#include "sim/world/bullet_conversions.hpp"
+
+namespace aerowrench::sim {
+namespace {
+
+// The body index (Bullet link + 1) of a collision object of `robot`, or −1.
+int body_of(const btCollisionObject* object, const Robot& robot) {
+  const auto* collider = btMultiBodyLinkCollider::upcast(object);
+  if (collider == nullptr || collider->m_multiBody != &robot.multibody()) return -1;
+  return collider->m_link + 1;
+}
+
+void add_load(BodyLoad& load, const Eigen::Vector3d& f_W_N, const Eigen::Vector3d& p_W_m) {
+  load.force_W_N += f_W_N;
+  load.moment_about_W_origin_Nm += p_W_m.cross(f_W_N);
+}
+
+}  // namespace
+
+std::vector<BodyLoad> contact_loads_on_bodies(World& world, const Robot& robot, double dt_s) {
+  check::require_positive("contact_loads_on_bodies: dt_s", dt_s, "s");
+  std::vector<BodyLoad> loads(static_cast<std::size_t>(robot.multibody().getNumLinks() + 1));
+  btDispatcher* dispatcher = world.bullet_world().getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const int body0 = body_of(manifold->getBody0(), robot);
+    const int body1 = body_of(manifold->getBody1(), robot);
+    if (body0 < 0 && body1 < 0) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      const Eigen::Vector3d impulse_on_0_Ns =
+          to_eigen(point.m_normalWorldOnB) * point.m_appliedImpulse +
+          to_eigen(point.m_lateralFrictionDir1) * point.m_appliedImpulseLateral1 +
+          to_eigen(point.m_lateralFrictionDir2) * point.m_appliedImpulseLateral2;
+      const Eigen::Vector3d f_on_0_W_N = impulse_on_0_Ns / dt_s;
+      if (body0 >= 0) {
+        add_load(loads[static_cast<std::size_t>(body0)], f_on_0_W_N,
+                 to_eigen(point.getPositionWorldOnA()));
+      }
+      if (body1 >= 0) {
+        add_load(loads[static_cast<std::size_t>(body1)], -f_on_0_W_N,
+                 to_eigen(point.getPositionWorldOnB()));
+      }
+    }
+  }
+  return loads;
+}
+
+}  // namespace aerowrench::sim
