@@ -13,6 +13,10 @@ from CsvLogWriter::column_names) and writes PNGs:
   PREFIX_passivity.png  the energy balance of (20) (docs/passivity.md): storages S_p, S_o [J],
                      port powers and the unknown wrench's share [W], and the balance residual
                      [W], both logs overlaid; only if the log has the passivity columns
+  PREFIX_sources.png the unknown wrench by physical source (runtime/physical_wrench.hpp): the
+                     estimate against the physical external wrench (joints + aero + contacts),
+                     then joints, aero, contacts, actuator, mismatch; force [N] left, moment
+                     [N m] right, of the compensated log; only if the log has the source columns
 
 Run with Debian's interpreter (the pyenv python3 on PATH has no matplotlib):
   /usr/bin/python3 scripts/plot_run.py --compensated DIR --uncompensated DIR \
@@ -240,6 +244,52 @@ def plot_passivity(logs, title, path):
     finish(fig, title, path)
 
 
+SOURCES = ["joints", "aero", "contacts", "actuator", "mismatch"]
+EXTERNAL_SOURCES = ["joints", "aero", "contacts"]
+
+
+def source_columns():
+    return [f"{q}_{s}_{a}_W_{u}" for s in SOURCES for q, u in (("f", "N"), ("tau", "Nm"))
+            for a in AXES]
+
+
+def plot_sources(log, caption, title, path):
+    fig, axes = plt.subplots(len(SOURCES) + 1, 2, figsize=(11, 12), sharex=True)
+    t = log.column("t_s")
+    for col, (q, unit, name) in enumerate((("f", "N", "force [N]"), ("tau", "Nm", "moment [N m]"))):
+        top = axes[0][col]
+        hat = "f_hat" if q == "f" else "tau_hat"
+        for i, a in enumerate(AXES):
+            external = sum(log.column(f"{q}_{s}_{a}_W_{unit}") for s in EXTERNAL_SOURCES)
+            top.plot(t, log.column(f"{hat}_{a}_W_{unit}"), color=AXIS_COLOURS[i], linewidth=1.0,
+                     label=f"estimate {a}")
+            top.plot(t, external, color=AXIS_COLOURS[i], linewidth=1.0, linestyle="--",
+                     alpha=0.8, label=f"physical external {a}")
+        top.set_ylabel(f"estimate vs\nexternal, {name}", fontsize="small")
+        for row, source in enumerate(SOURCES, start=1):
+            ax = axes[row][col]
+            for i, a in enumerate(AXES):
+                ax.plot(t, log.column(f"{q}_{source}_{a}_W_{unit}"), color=AXIS_COLOURS[i],
+                        linewidth=1.0, label=a)
+            ax.set_ylabel(f"{source}, {name}", fontsize="small")
+        axes[-1][col].set_xlabel("t [s]")
+    for row in axes:
+        for ax in row:
+            ax.grid(True, alpha=0.3)
+    # Legends below the panels, never over the data: the top row's pairs, then the axes.
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    source_handles, source_labels = axes[1][0].get_legend_handles_labels()
+    fig.legend(handles + source_handles, labels + [f"source {a}" for a in source_labels],
+               loc="lower center", ncol=5, fontsize="small")
+    axes[0][0].set_title(f"unknown wrench by physical source (W), {caption}", fontsize="medium")
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout(rect=(0.0, 0.06, 1.0, 1.0))
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    print(path)
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--compensated", help="run directory (with log.csv) or CSV, "
@@ -275,6 +325,8 @@ def main(argv):
             plot_joints(main_log, caption, args.title, f"{args.out}_joints.png")
         if all(c in log.columns for log, _, _ in logs for c in PASSIVITY_COLUMNS):
             plot_passivity(logs, args.title, f"{args.out}_passivity.png")
+        if all(c in main_log.columns for c in source_columns()):
+            plot_sources(main_log, caption, args.title, f"{args.out}_sources.png")
     except InputError as e:
         print(f"plot_run.py: {e}", file=sys.stderr)
         return 2

@@ -10,6 +10,10 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitRunFailed = 1;
 inline constexpr int kExitBadInput = 2;
 
+// The override `paper` and `manipulation` fly their scenarios with: the physical wrench split
+// (runtime/physical_wrench.hpp; off in the scenario files, it costs ~1.5 µs per physics step).
+inline constexpr const char* kPhysicalWrench = "metrics.physical_wrench=true";
+
 // `aerowrench inspect FILE.urdf [--json]` (inspect_command.cpp).
 void add_inspect_command(CLI::App& app);
 

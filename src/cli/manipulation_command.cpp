@@ -67,7 +67,8 @@ void add_manipulation_command(CLI::App& app) {
       bool all_ok = true;
       for (const std::string name : {"arm_swing", "pick_and_place", "payload_drop"}) {
         const experiment::Scenario s = experiment::load_scenario(
-            experiment::data_dir() / "experiments" / "manipulation" / (name + ".yaml"));
+            experiment::data_dir() / "experiments" / "manipulation" / (name + ".yaml"),
+            {kPhysicalWrench});
         for (const bool compensate : {true, false}) {
           experiment::RunOptions run_options;
           run_options.compensation = compensate;

@@ -90,7 +90,7 @@ void add_paper_command(CLI::App& app) {
       const std::filesystem::path out(options->out_dir);
       std::filesystem::create_directories(out);
       const std::filesystem::path paper_dir = experiment::data_dir() / "experiments" / "paper";
-      const experiment::PaperVariant variant =
+      experiment::PaperVariant variant =
           experiment::load_paper_variant(paper_dir / "variants" / "realistic.yaml");
       std::vector<experiment::PaperCaseRuns> all, realistic;
       bool all_ok = true;
@@ -101,13 +101,15 @@ void add_paper_command(CLI::App& app) {
         experiment::PaperCaseRuns& ideal = all.emplace_back();
         ideal.case_name = letter;
         ideal.scenario = scenario;
-        all_ok = run_case(experiment::load_scenario(file), out, scenario,
+        all_ok = run_case(experiment::load_scenario(file, {kPhysicalWrench}), out, scenario,
                           std::string("case ") + letter, ideal) &&
                  all_ok;
         experiment::PaperCaseRuns& gap = realistic.emplace_back();
         gap.case_name = letter;
         gap.scenario = std::string(scenario) + "_" + variant.name;
-        all_ok = run_case(experiment::load_scenario(file, variant.overrides), out, gap.scenario,
+        std::vector<std::string> gap_overrides = variant.overrides;
+        gap_overrides.push_back(kPhysicalWrench);
+        all_ok = run_case(experiment::load_scenario(file, gap_overrides), out, gap.scenario,
                           std::string("case ") + letter + " " + variant.name, gap) &&
                  all_ok;
       }
@@ -118,7 +120,7 @@ void add_paper_command(CLI::App& app) {
         for (const auto& runs : all) {
           if (plot_case(runs, out)) {
             std::cout << "wrote " << (out / "case_").string()
-                      << "*_{errors,rotors,wrench,passivity}.png for case " << runs.case_name
+                      << "*_{errors,rotors,wrench,passivity,sources}.png for case " << runs.case_name
                       << "\n";
           }
         }

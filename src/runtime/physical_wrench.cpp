@@ -6,14 +6,15 @@
 namespace aerowrench::runtime {
 namespace {
 
-// A force and a moment about the base's centre of mass, W.
+// A force and a moment about the base link origin o (where the nominal model puts the centre of
+// mass), W.
 struct WrenchAtBase {
   Vec3 force_W_N = Vec3::Zero();
   Vec3 moment_W_Nm = Vec3::Zero();
 
-  void add(const Vec3& f_W_N, const Vec3& p_W_m, const Vec3& c_W_m) {
+  void add(const Vec3& f_W_N, const Vec3& p_W_m, const Vec3& o_W_m) {
     force_W_N += f_W_N;
-    moment_W_Nm += (p_W_m - c_W_m).cross(f_W_N);
+    moment_W_Nm += (p_W_m - o_W_m).cross(f_W_N);
   }
 };
 
@@ -50,7 +51,7 @@ void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
   const std::vector<sim::BodyLoad> contacts = sim::contact_loads_on_bodies(world, robot, dt_s);
   const sim::BodyMotion& base0 = bodies_[0];
   const sim::BodyMotion& base1 = bodies_after_[0];
-  const Vec3 c_W = base0.c_W_m;
+  const Vec3 o_W = inertial_to_world(state_at_start.p_I_m);
 
   // The base: rotors on it, the disturbances, its contacts; the rotors elsewhere load the links.
   WrenchAtBase on_base_rotors, on_base_aero, on_base_contacts;
@@ -58,21 +59,21 @@ void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
   Vec3 children_external_moment_O_W = Vec3::Zero();  // about the world origin
   for (const sim::RotorLoad& rotor : rotors) {
     if (robot.bullet_link_index(rotor.link) < 0) {
-      on_base_rotors.add(rotor.force_W_N, rotor.point_W_m, c_W);
+      on_base_rotors.add(rotor.force_W_N, rotor.point_W_m, o_W);
       on_base_rotors.moment_W_Nm += rotor.torque_W_Nm;
     } else {
       children_external_force_W += rotor.force_W_N;
       children_external_moment_O_W += rotor.point_W_m.cross(rotor.force_W_N) + rotor.torque_W_Nm;
     }
   }
-  on_base_aero.add(aero.force_W_N, aero.point_W_m, c_W);
+  on_base_aero.add(aero.force_W_N, aero.point_W_m, o_W);
   on_base_aero.moment_W_Nm += aero.torque_W_Nm;
   on_base_contacts.force_W_N = contacts[0].force_W_N;
   on_base_contacts.moment_W_Nm =
-      contacts[0].moment_about_W_origin_Nm - c_W.cross(contacts[0].force_W_N);
+      contacts[0].moment_about_W_origin_Nm - o_W.cross(contacts[0].force_W_N);
 
   // The moving links: the base's load on them from their momentum over the step,
-  //   F = ΔP/dt − m g − F_ext,   M_c = ΔH_O/dt − Σ c_i × m_i g − M_ext,O − c × F,
+  //   F = ΔP/dt − m g − F_ext,   M_o = ΔH_O/dt − Σ c_i × m_i g − M_ext,O − o × F,
   // with ΔH_O = Σ m_i c_i × Δv_i + Δ(I_i ω_i) (positions at the step's start, where Bullet
   // evaluates the loads); the joints part is its reaction on the base.
   Vec3 momentum_change_W = Vec3::Zero();
@@ -96,14 +97,16 @@ void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
   WrenchAtBase on_base_joints;
   on_base_joints.force_W_N = -base_on_children_W;
   on_base_joints.moment_W_Nm = -(angular_momentum_change_O_W / dt_s - gravity_moment_O_W -
-                                 children_external_moment_O_W - c_W.cross(base_on_children_W));
+                                 children_external_moment_O_W - o_W.cross(base_on_children_W));
 
-  // The base's own rigid-body terms b: m_b(p̈_c − g) and dH_b/dt about its centre of mass.
+  // The base's own rigid-body terms b about o: F_b = m_b(p̈_c − g) and
+  // dH_b/dt + (c − o) × F_b, H_b about its centre of mass c.
   WrenchAtBase base_inertial;
   base_inertial.force_W_N =
       base0.mass_kg * ((base1.v_W_mps - base0.v_W_mps) / dt_s - gravity_W_mps2_);
   base_inertial.moment_W_Nm =
-      (base1.I_W_kgm2 * base1.w_W_radps - base0.I_W_kgm2 * base0.w_W_radps) / dt_s;
+      (base1.I_W_kgm2 * base1.w_W_radps - base0.I_W_kgm2 * base0.w_W_radps) / dt_s +
+      (base0.c_W_m - o_W).cross(base_inertial.force_W_N);
 
   const control::EulerTrig trig(state_at_start.eta_rad);
   const control::Mat3 R_I_B = control::rotation_from_euler(trig);

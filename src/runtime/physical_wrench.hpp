@@ -6,8 +6,10 @@
 //   w_u = n − c,  n = [m(p̈ − g); Mη̈ + Cη̇] (nominal rigid-body terms),  c = [−u R i₃; Qᵀτ]
 // (what the controller believes its rotors apply). The simulated base, a rigid body of true mass
 // m_b and inertia I_b (the base link and the links merged into it, mismatch applied), obeys
-// Newton–Euler about its own centre of mass c_b:
-//   b = [m_b(p̈_c − g); Qᵀ Rᵀ dH_b/dt] = rotors + aero + contacts + joints.
+// Newton–Euler; with every moment taken about the base link origin o, the point the nominal
+// model takes for the centre of mass, and c the true one:
+//   b = [m_b(p̈_c − g); Qᵀ Rᵀ (dH_c/dt + (c − o) × m_b(p̈_c − g))] = rotors + aero + contacts +
+//   joints.
 // So w_u splits into five parts that add up to it, up to how well Bullet's step conserves the
 // base's momentum (the balance the tests check):
 //   joints    the reaction of the moving links (arm, gripper, pendulum) on the base, from their
@@ -18,7 +20,8 @@
 //   actuator  the rotor wrench applied minus the commanded one c (motor lag, saturation, lost
 //             thrust, wrong rotor constants);
 //   mismatch  n − b: the nominal rigid-body terms against the true base's (mass, inertia and
-//             centre of mass that the nominal model gets wrong).
+//             centre of mass that the nominal model gets wrong; a centre of mass off o puts
+//             the lever arm of the weight and the thrust here, not in actuator).
 // Every part is a mean over the control period of per-step values, each step's in the paper's
 // frames at the state at its start (force in Σi [N], moment in Euler coordinates [N m], as
 // LogRow::truth_paper), so that the five add up in the same coordinates as w_u.

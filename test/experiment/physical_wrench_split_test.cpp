@@ -26,12 +26,15 @@ const std::array<std::string, 5> kSources = {"joints", "aero", "contacts", "actu
 
 using Columns = std::map<std::string, std::vector<double>>;
 
+// Flies `scenario` with the split on (unless an override turns it off) and reads its log.
 Columns fly(const std::filesystem::path& scenario, const std::string& name,
             const std::vector<std::string>& overrides) {
   const auto out = test_support::fresh_dir("physical_wrench_split", name);
   RunOptions options;
   options.out_dir = out;
-  const RunOutcome outcome = run_scenario(load_scenario(scenario, overrides), options);
+  std::vector<std::string> with_split = overrides;
+  with_split.insert(with_split.begin(), "metrics.physical_wrench=true");
+  const RunOutcome outcome = run_scenario(load_scenario(scenario, with_split), options);
   EXPECT_EQ(outcome.status.status, "ok") << outcome.status.reason;
   return test_support::read_log_columns(out / "log.csv");
 }
