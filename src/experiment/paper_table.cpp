@@ -174,7 +174,10 @@ std::string paper_table_markdown(const std::vector<PaperCaseRuns>& runs,
         "its text. The energy rows are the balance of (20) with the true unknown wrench "
         "(docs/passivity.md): what the unknown wrench's estimation error f̃, τ̃ pushed into the "
         "tracking error, and the energy the implementation added against what the controller "
-        "dissipated.\n\n"
+        "dissipated. The source rows split the unknown wrench by what the simulator physically "
+        "applies to the base (docs/log-format.md): the estimate is built to find all of it, so "
+        "its error against the physical external wrench (joints + aero + contacts) is what it "
+        "attributes to the rotors and the model.\n\n"
      << "| case | quantity | paper, without | ours, without | paper, with | ours, with |\n"
      << "|---|---|---|---|---|---|\n";
   for (const PaperCaseRuns& r : runs) {

@@ -276,7 +276,11 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
       emit(response);
     }
     ground_truth.begin_period(truth_paper, acting_thrust, acting_torque);
-    if (s.physical) s.physical->begin_period(acting_thrust, acting_torque, robot);
+    if (s.physical) {
+      const sim::GraspMonitor* monitor = plant.monitor();
+      s.physical->begin_period(acting_thrust, acting_torque, robot, plant.objects(),
+                               monitor && monitor->attached() ? monitor->object() : -1);
+    }
 
     // 3. Physics over the period.
     s.physics_period(t_k, truth, truth_paper, rotor_command, faults, ground_truth, channel);

@@ -33,10 +33,14 @@ PhysicalWrenchSplit::PhysicalWrenchSplit(const Eigen::Vector3d& gravity_W_mps2)
     : gravity_W_mps2_(gravity_W_mps2) {}
 
 void PhysicalWrenchSplit::begin_period(double thrust_cmd_N, const Vec3& torque_cmd_B_Nm,
-                                       const sim::Robot& robot) {
+                                       const sim::Robot& robot, const sim::SceneObjects* objects,
+                                       int carried_object) {
   thrust_cmd_N_ = thrust_cmd_N;
   torque_cmd_B_Nm_ = torque_cmd_B_Nm;
   bodies_ = robot.body_motions_W();
+  objects_ = objects;
+  carried_index_ = objects != nullptr ? carried_object : -1;
+  if (carried_index_ >= 0) carried_ = objects->motion_W(carried_index_);
   for (control::Vec6& part : integral_) part.setZero();
   commanded_integral_.setZero();
   base_inertial_integral_.setZero();
@@ -80,17 +84,26 @@ void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
   Vec3 angular_momentum_change_O_W = Vec3::Zero();
   Vec3 gravity_moment_O_W = Vec3::Zero();
   double children_mass_kg = 0.0;
-  for (std::size_t i = 1; i < bodies_.size(); ++i) {
-    const sim::BodyMotion& b0 = bodies_[i];
-    const sim::BodyMotion& b1 = bodies_after_[i];
+  const auto add_moving_body = [&](const sim::BodyMotion& b0, const sim::BodyMotion& b1,
+                                   const sim::BodyLoad& contact) {
     const Vec3 dv = b1.v_W_mps - b0.v_W_mps;
     momentum_change_W += b0.mass_kg * dv;
     angular_momentum_change_O_W +=
         b0.mass_kg * b0.c_W_m.cross(dv) + (b1.I_W_kgm2 * b1.w_W_radps - b0.I_W_kgm2 * b0.w_W_radps);
     gravity_moment_O_W += b0.c_W_m.cross(b0.mass_kg * gravity_W_mps2_);
     children_mass_kg += b0.mass_kg;
-    children_external_force_W += contacts[i].force_W_N;
-    children_external_moment_O_W += contacts[i].moment_about_W_origin_Nm;
+    children_external_force_W += contact.force_W_N;
+    children_external_moment_O_W += contact.moment_about_W_origin_Nm;
+  };
+  for (std::size_t i = 1; i < bodies_.size(); ++i) {
+    add_moving_body(bodies_[i], bodies_after_[i], contacts[i]);
+  }
+  // An attached object moves with the links: its contacts (with the fingers they cancel) and its
+  // weight are theirs, and the attachment constraint is internal.
+  if (carried_index_ >= 0) {
+    const sim::BodyMotion carried_after = objects_->motion_W(carried_index_);
+    add_moving_body(carried_, carried_after, objects_->contact_load_W(carried_index_, dt_s));
+    carried_ = carried_after;
   }
   const Vec3 base_on_children_W =
       momentum_change_W / dt_s - children_mass_kg * gravity_W_mps2_ - children_external_force_W;

@@ -25,10 +25,10 @@
 // Every part is a mean over the control period of per-step values, each step's in the paper's
 // frames at the state at its start (force in Σi [N], moment in Euler coordinates [N m], as
 // LogRow::truth_paper), so that the five add up in the same coordinates as w_u.
-// Not separated: an attachment constraint (grasp.attach) acts on the moving links without being
-// counted in F_ext, so its load appears in joints and the balance does not close while attached;
-// Bullet's multibody velocity damping (world.linear_damping, angular_damping, 0 by default) is in
-// no part.
+// An object attached to the gripper (grasp.attach) counts as one of the moving links while
+// attached: its weight and its contacts with anything but the robot reach the base as joints.
+// Not in any part: Bullet's multibody velocity damping (world.linear_damping, angular_damping, 0 by
+// default) is in no part.
 
 #include <vector>
 
@@ -37,6 +37,7 @@
 #include "runtime/wrench_source.hpp"
 #include "sim/actuators/rotor_model.hpp"
 #include "sim/model/robot.hpp"
+#include "sim/objects/scene_objects.hpp"
 #include "sim/world/world.hpp"
 
 namespace aerowrench::runtime {
@@ -53,8 +54,11 @@ class PhysicalWrenchSplit {
   explicit PhysicalWrenchSplit(const Eigen::Vector3d& gravity_W_mps2);
 
   // At t_k, before the period's first step: the command held over it (as
-  // GroundTruthWrench::begin_period) and the robot's motion then.
-  void begin_period(double thrust_cmd_N, const Vec3& torque_cmd_B_Nm, const sim::Robot& robot);
+  // GroundTruthWrench::begin_period) and the robot's motion then; carried_object (>= 0): the
+  // object of `objects` attached to the robot over this period (grasp.attach), which moves
+  // with the links.
+  void begin_period(double thrust_cmd_N, const Vec3& torque_cmd_B_Nm, const sim::Robot& robot,
+                    const sim::SceneObjects* objects = nullptr, int carried_object = -1);
   // After each physics step of dt_s [s]: the base state at the step's start (paper frames), the
   // rotor loads and the disturbance wrench that were applied over it.
   void add_step(const BodyStatePaper& state_at_start, const std::vector<sim::RotorLoad>& rotors,
@@ -68,7 +72,10 @@ class PhysicalWrenchSplit {
   Vec3 torque_cmd_B_Nm_ = Vec3::Zero();
   std::vector<sim::BodyMotion> bodies_;  // the motion at the start of the next step
   std::vector<sim::BodyMotion> bodies_after_;
-  WrenchSplit integral_{};                                        // ∫ part dt (mismatch: unused)
+  const sim::SceneObjects* objects_ = nullptr;
+  int carried_index_ = -1;   // the attached object, or −1
+  sim::BodyMotion carried_;  // its motion at the start of the next step
+  WrenchSplit integral_{};   // ∫ part dt (mismatch: unused)
   control::Vec6 commanded_integral_ = control::Vec6::Zero();      // ∫ c dt
   control::Vec6 base_inertial_integral_ = control::Vec6::Zero();  // ∫ b dt
   double duration_s_ = 0.0;

@@ -1,7 +1,7 @@
 // The physical wrench on the base by source (runtime/physical_wrench.hpp), on shipped scenarios:
 // the five sources add up to the unknown wrench (the base's momentum balance in Bullet, with the
 // moving links' reaction measured from their own momentum and the contact loads from the
-// manifolds), each source shows up where the scenario puts it, the pendulum's reaction at hover
+// manifolds; an attached object counted with the links), each source shows up where the scenario puts it, the pendulum's reaction at hover
 // is its weight, and turning the split on changes nothing else in the log.
 
 #include <gtest/gtest.h>
@@ -122,6 +122,13 @@ TEST(PhysicalWrenchSplit, SourcesAddUpToTheUnknownWrenchOnArmSwing) {
 // arm only if the contact loads on the fingers (normal and friction) are counted.
 TEST(PhysicalWrenchSplit, SourcesAddUpToTheUnknownWrenchOnPickAndPlace) {
   const Columns log = fly(kExperiments / "manipulation/pick_and_place.yaml", "pick", {});
+  expect_sources_add_up(log);
+}
+
+// The latched box (grasp.attach) moves with the links while attached: its weight and its contacts
+// with the table reach the base through them, the attachment's constraint load is internal.
+TEST(PhysicalWrenchSplit, SourcesAddUpToTheUnknownWrenchWithAnAttachedPayload) {
+  const Columns log = fly(kExperiments / "manipulation/payload_drop.yaml", "payload_drop", {});
   expect_sources_add_up(log);
 }
 

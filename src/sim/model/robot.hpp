@@ -42,6 +42,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/model/body_motion.hpp"
 #include "sim/model/urdf_model.hpp"
 #include "sim/world/world_settings.hpp"
 
@@ -84,16 +85,6 @@ struct RobotOptions {
 
   // Throws std::invalid_argument naming the field, its value and the allowed range.
   void validate() const;
-};
-
-// Motion of one Bullet body (a link and the links merged into it) in the world frame W, for
-// momentum bookkeeping (runtime/physical_wrench.hpp).
-struct BodyMotion {
-  double mass_kg = 0.0;
-  Eigen::Vector3d c_W_m = Eigen::Vector3d::Zero();      // centre of mass
-  Eigen::Vector3d v_W_mps = Eigen::Vector3d::Zero();    // velocity of the centre of mass
-  Eigen::Vector3d w_W_radps = Eigen::Vector3d::Zero();  // angular velocity
-  Eigen::Matrix3d I_W_kgm2 = Eigen::Matrix3d::Zero();   // inertia about c_W_m, world axes
 };
 
 // Kinematic state of a robot in the world frame.

@@ -247,6 +247,27 @@ Eigen::Vector3d SceneObjects::angular_velocity_W(int i) const {
 
 Eigen::Matrix3d SceneObjects::inertia_O(int i) const { return object(i).mass.inertia_O_kgm2(); }
 
+BodyLoad SceneObjects::contact_load_W(int i, double dt_s) const {
+  return contact_load_on_object(world_, *object(i).body, dt_s);
+}
+
+BodyMotion SceneObjects::motion_W(int i) const {
+  const btRigidBody& b = *object(i).body;
+  BodyMotion m;
+  m.mass_kg = mass_kg(i);
+  m.c_W_m = to_eigen(b.getCenterOfMassPosition());
+  m.v_W_mps = to_eigen(b.getLinearVelocity());
+  m.w_W_radps = to_eigen(b.getAngularVelocity());
+  const Eigen::Matrix3d R_WC = to_eigen(b.getWorldTransform().getBasis());
+  const btVector3 inverse_principal = b.getInvInertiaDiagLocal();
+  Eigen::Vector3d principal = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; ++k) {
+    if (inverse_principal[k] > 0.0) principal[k] = 1.0 / inverse_principal[k];
+  }
+  m.I_W_kgm2 = R_WC * principal.asDiagonal() * R_WC.transpose();
+  return m;
+}
+
 void SceneObjects::set_pose_W(int i, const Eigen::Isometry3d& X_WO) {
   if (is_static(i)) {
     throw std::invalid_argument("object '" + spec(i).name + "' is a static fixture: cannot move");

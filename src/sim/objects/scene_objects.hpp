@@ -40,8 +40,10 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/model/body_motion.hpp"
 #include "sim/model/urdf_model.hpp"
 #include "sim/objects/object_mass_properties.hpp"
+#include "sim/world/contact_loads.hpp"
 #include "sim/world/world.hpp"
 
 class btRigidBody;
@@ -104,6 +106,9 @@ class SceneObjects {
   Eigen::Vector3d linear_velocity_W(int i) const;   // of O [m/s]
   Eigen::Vector3d angular_velocity_W(int i) const;  // [rad/s]
   Eigen::Matrix3d inertia_O(int i) const;           // about O, in O [kg m²]
+  BodyMotion motion_W(int i) const;                 // about C (a fixture: zero mass)
+  // The contact loads on object i in the step of dt_s [s] just taken (world/contact_loads.hpp).
+  BodyLoad contact_load_W(int i, double dt_s) const;
   // Both wake a sleeping object. Free objects only.
   void set_pose_W(int i, const Eigen::Isometry3d& X_WO);  // teleport
   void set_velocity_W(int i, const Eigen::Vector3d& v_WO, const Eigen::Vector3d& w_WO);

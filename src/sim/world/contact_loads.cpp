@@ -25,16 +25,15 @@ void add_load(BodyLoad& load, const Eigen::Vector3d& f_W_N, const Eigen::Vector3
   load.moment_about_W_origin_Nm += p_W_m.cross(f_W_N);
 }
 
-}  // namespace
-
-std::vector<BodyLoad> contact_loads_on_bodies(World& world, const Robot& robot, double dt_s) {
-  check::require_positive("contact_loads_on_bodies: dt_s", dt_s, "s");
-  std::vector<BodyLoad> loads(static_cast<std::size_t>(robot.multibody().getNumLinks() + 1));
+// Adds every manifold point's load to loads[index_of(body)] for the bodies with an index >= 0.
+template <typename IndexOf>
+void add_contact_loads(World& world, double dt_s, const IndexOf& index_of,
+                       std::vector<BodyLoad>& loads) {
   btDispatcher* dispatcher = world.bullet_world().getDispatcher();
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const int body0 = body_of(manifold->getBody0(), robot);
-    const int body1 = body_of(manifold->getBody1(), robot);
+    const int body0 = index_of(manifold->getBody0());
+    const int body1 = index_of(manifold->getBody1());
     if (body0 < 0 && body1 < 0) continue;
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const btManifoldPoint& point = manifold->getContactPoint(p);
@@ -53,7 +52,25 @@ std::vector<BodyLoad> contact_loads_on_bodies(World& world, const Robot& robot, 
       }
     }
   }
+}
+
+}  // namespace
+
+std::vector<BodyLoad> contact_loads_on_bodies(World& world, const Robot& robot, double dt_s) {
+  check::require_positive("contact_loads_on_bodies: dt_s", dt_s, "s");
+  std::vector<BodyLoad> loads(static_cast<std::size_t>(robot.multibody().getNumLinks() + 1));
+  add_contact_loads(
+      world, dt_s, [&](const btCollisionObject* object) { return body_of(object, robot); }, loads);
   return loads;
+}
+
+BodyLoad contact_load_on_object(World& world, const btCollisionObject& object, double dt_s) {
+  check::require_positive("contact_load_on_object: dt_s", dt_s, "s");
+  std::vector<BodyLoad> loads(1);
+  add_contact_loads(
+      world, dt_s, [&](const btCollisionObject* other) { return other == &object ? 0 : -1; },
+      loads);
+  return loads[0];
 }
 
 }  // namespace aerowrench::sim

@@ -16,6 +16,8 @@
 #include "sim/model/robot.hpp"
 #include "sim/world/world.hpp"
 
+class btCollisionObject;
+
 namespace aerowrench::sim {
 
 // The resultant of the loads on one body over a step, as a constant force and moment.
@@ -27,5 +29,7 @@ struct BodyLoad {
 // One entry per Bullet body of `robot` (index = Bullet link index + 1, as Robot::body_motions_W),
 // for the step of dt_s [s] (> 0) just taken.
 std::vector<BodyLoad> contact_loads_on_bodies(World& world, const Robot& robot, double dt_s);
+// The same for one collision object (a scene object's btRigidBody).
+BodyLoad contact_load_on_object(World& world, const btCollisionObject& object, double dt_s);
 
 }  // namespace aerowrench::sim
