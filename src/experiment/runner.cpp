@@ -138,46 +138,68 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   std::filesystem::rename(tmp, path);
 }
 
-RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
-  Scenario scenario = input;
+RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options) {
+  ScenarioRun run(scenario, options);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const runtime::RunStatus status =
+      run.co_simulation().run(run.duration_s(), run.reference(), run.sink());
+  const double wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return run.finish(status, wall_time_s);
+}
+
+ScenarioRun::ScenarioRun(const Scenario& input, const RunOptions& options)
+    : scenario_(input), options_(options) {
+  Scenario& scenario = scenario_;
   if (options.compensation) {
     scenario.sim.controller.controller.compensate_estimated_wrench = *options.compensation;
   }
-  const control::GainCheckInput gain_input = gain_check_input(scenario);
-  const control::GainCheckReport gains = check_gains(scenario, gain_input);
+  gain_input_ = gain_check_input(scenario);
+  gains_ = check_gains(scenario, gain_input_);
   scenario.sim.fault_sensors = scenario.sensors;
   scenario.sim.fault_seed = scenario.seed;
   if (options.cpus > 0) scenario.sim.cpus = options.cpus;
 
-  runtime::CoSimulation co_simulation(scenario.sim,
-                                      build_disturbances(scenario.disturbances, scenario.seed),
-                                      build_sensor(scenario.sensors, scenario.seed));
-  std::optional<runtime::CsvLogWriter> log;
+  co_simulation_ = std::make_unique<runtime::CoSimulation>(
+      scenario.sim, build_disturbances(scenario.disturbances, scenario.seed),
+      build_sensor(scenario.sensors, scenario.seed));
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
     if (scenario.write_log) {
-      log.emplace(options.out_dir / "log.csv", co_simulation.rotor_count(),
-                  co_simulation.logged_joint_names(), co_simulation.logs_tool_position());
+      log_ = std::make_unique<runtime::CsvLogWriter>(
+          options.out_dir / "log.csv", co_simulation_->rotor_count(),
+          co_simulation_->logged_joint_names(), co_simulation_->logs_tool_position());
     }
   }
-
-  std::vector<runtime::LogRow> rows;
-  const double duration_s =
-      scenario.duration_s > 0 ? scenario.duration_s : scenario.trajectory.duration_s();
+  duration_s_ = scenario.duration_s > 0 ? scenario.duration_s : scenario.trajectory.duration_s();
   // The co-simulation refuses a run longer than runtime::kMaxRunPeriods periods: the cast is safe.
-  runtime::check_run_length("duration_s", duration_s, scenario.sim.controller.period_s);
-  rows.reserve(static_cast<std::size_t>(duration_s / scenario.sim.controller.period_s) + 2);
-  const auto wall_start = std::chrono::steady_clock::now();
+  runtime::check_run_length("duration_s", duration_s_, scenario.sim.controller.period_s);
+  rows_.reserve(static_cast<std::size_t>(duration_s_ / scenario.sim.controller.period_s) + 2);
+}
+
+ScenarioRun::~ScenarioRun() = default;
+
+runtime::ReferenceFunction ScenarioRun::reference() const {
+  return [this](double t_s) { return reference_at(scenario_.trajectory, t_s); };
+}
+
+runtime::CoSimulation::RowSink ScenarioRun::sink() {
+  return [this](const runtime::LogRow& row) {
+    if (log_) log_->write(row);
+    rows_.push_back(row);
+  };
+}
+
+RunOutcome ScenarioRun::finish(const runtime::RunStatus& status, double wall_time_s) {
+  const Scenario& scenario = scenario_;
+  const RunOptions& options = options_;
+  const std::vector<runtime::LogRow>& rows = rows_;
+  const control::GainCheckInput& gain_input = gain_input_;
+  const control::GainCheckReport& gains = gains_;
   RunOutcome outcome;
-  outcome.status = co_simulation.run(
-      duration_s, [&](double t_s) { return reference_at(scenario.trajectory, t_s); },
-      [&](const runtime::LogRow& row) {
-        if (log) log->write(row);
-        rows.push_back(row);
-      });
-  outcome.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  if (log) log->close();
+  outcome.status = status;
+  outcome.wall_time_s = wall_time_s;
+  if (log_) log_->close();
 
   std::tie(outcome.metrics_begin_s, outcome.metrics_end_s) =
       metrics_window(scenario, outcome.status.sim_time_s);

@@ -9,13 +9,16 @@
 // renamed, so a run killed mid-way leaves log.csv.part and no summary.
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <vector>
 
 #include "experiment/metrics.hpp"
 #include "experiment/passivity_metrics.hpp"
 #include "experiment/scenario.hpp"
 #include "runtime/co_simulation.hpp"
+#include "runtime/csv_log_writer.hpp"
 
 namespace aerowrench::experiment {
 
@@ -40,6 +43,39 @@ struct RunOutcome {
 // it) and sim/runtime errors for bad models; a run that goes wrong is not an exception but a
 // status in the outcome.
 RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options);
+
+// run_scenario in three parts, for a caller that drives the co-simulation itself (step by step,
+// the Python module): the constructor checks the gains and builds the co-simulation and the log
+// (throwing as run_scenario), the caller runs co_simulation() with duration_s(), reference()
+// and sink(), then finish() computes the metrics and the summary (and writes DIR/summary.json).
+class ScenarioRun {
+ public:
+  ScenarioRun(const Scenario& scenario, const RunOptions& options);
+  ~ScenarioRun();
+  ScenarioRun(const ScenarioRun&) = delete;
+  ScenarioRun& operator=(const ScenarioRun&) = delete;
+
+  runtime::CoSimulation& co_simulation() { return *co_simulation_; }
+  // The scenario as flown (compensation, seeds and CPUs of the options applied).
+  const Scenario& scenario() const { return scenario_; }
+  double duration_s() const { return duration_s_; }
+  runtime::ReferenceFunction reference() const;
+  // Writes DIR/log.csv (with an out_dir) and keeps every row (rows()).
+  runtime::CoSimulation::RowSink sink();
+  const std::vector<runtime::LogRow>& rows() const { return rows_; }
+  // wall_time_s [s]: the time the run took, for summary.json.
+  RunOutcome finish(const runtime::RunStatus& status, double wall_time_s);
+
+ private:
+  Scenario scenario_;
+  RunOptions options_;
+  control::GainCheckInput gain_input_;
+  control::GainCheckReport gains_;
+  std::unique_ptr<runtime::CoSimulation> co_simulation_;
+  std::unique_ptr<runtime::CsvLogWriter> log_;
+  std::vector<runtime::LogRow> rows_;
+  double duration_s_ = 0.0;
+};
 
 // The time window [begin, end] [s] of the scenario's metrics.
 std::pair<double, double> metrics_window(const Scenario& scenario, double sim_time_s);

@@ -137,7 +137,9 @@ CoSimulation::CoSimulation(const CoSimulationConfig& config,
   s.rotor_speeds.resize(static_cast<std::size_t>(rotor_count));
 }
 
-CoSimulation::~CoSimulation() = default;
+const ControllerStackConfig& CoSimulation::controller_config() const {
+  return impl_->config.controller;
+}
 
 int CoSimulation::rotor_count() const { return impl_->plant->rotors().size(); }
 
@@ -151,8 +153,78 @@ void CoSimulation::set_controller_hook(std::function<void(int)> hook) {
   impl_->hook = std::move(hook);
 }
 
+// The locals of the period loop, kept between start() and finish().
+struct CoSimulation::Stepping {
+  Stepping(const CoSimulationConfig& cfg, Plant& plant, ReferenceFunction reference_fn,
+           RowSink row_sink, std::unique_ptr<ControllerStack> stack, bool threaded,
+           const std::function<void(int)>& hook)
+      : reference(std::move(reference_fn)),
+        sink(std::move(row_sink)),
+        channel(std::move(stack), threaded, cfg.handoff, cfg.controller.delay_periods, cfg.cpus,
+                hook),
+        ground_truth(cfg.controller.nominal),
+        faults(cfg.faults, cfg.fault_sensors, cfg.fault_seed, plant.servo_joints()),
+        detector(cfg.fault_detection, cfg.controller.period_s,
+                 nominal_sensor_noise(cfg.fault_sensors), hubs(cfg), plant.servo_joints()),
+        log(control::passivity_params(cfg.controller.controller, cfg.controller.nominal.mass_kg,
+                                      cfg.controller.nominal.inertia_body_kgm2),
+            cfg.controller.period_s) {}
+
+  static std::vector<Eigen::Vector2d> hubs(const CoSimulationConfig& cfg) {
+    std::vector<Eigen::Vector2d> rotor_hubs_B_m;
+    for (const control::RotorGeometry& r : cfg.controller.rotors) {
+      rotor_hubs_B_m.push_back(r.position_B_m.head<2>());
+    }
+    return rotor_hubs_B_m;
+  }
+
+  void emit(const ControlResponse& response) {
+    const LogRow row = log.complete(response);
+    detector.observe_estimate(row.t_s, response.wrench_estimate);
+    sink(row);
+  }
+
+  ReferenceFunction reference;
+  RowSink sink;
+  ControllerChannel channel;
+  GroundTruthWrench ground_truth;
+  FaultEffects faults;
+  FaultDetector detector;
+  std::optional<TaskDriver> tasks;
+  PeriodLog log;
+  RunStatus status;
+  Eigen::VectorXd rotor_command;
+  double acting_thrust = 0.0;
+  Vec3 acting_torque = Vec3::Zero();
+  double saturated_since_s = -1.0;
+  std::optional<control::Vec6> truth_last_period;
+  int periods = 0;
+  int k = 0;
+  bool estimates_ahead = false;  // step by step: the observation carries r_k
+  bool observed = false;         // begin_period() returned period k, end_period() is due
+  bool over = false;
+  PeriodObservation observation;
+  ControlRequest request;
+};
+
+CoSimulation::~CoSimulation() = default;
+
 RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& reference,
                             const RowSink& sink) {
+  start_run(duration_s, reference, sink, impl_->config.controller_thread);
+  const Eigen::VectorXd no_servo_targets;
+  while (begin_period()) end_period(std::nullopt, no_servo_targets);
+  return finish();
+}
+
+void CoSimulation::start(double duration_s, ReferenceFunction reference, RowSink sink) {
+  start_run(duration_s, std::move(reference), std::move(sink), false);
+  stepping_->estimates_ahead = true;
+}
+
+void CoSimulation::start_run(double duration_s, ReferenceFunction reference, RowSink sink,
+                             bool threaded) {
+  stepping_.reset();
   Impl& s = *impl_;
   const CoSimulationConfig& cfg = s.config;
   Plant& plant = *s.plant;
@@ -160,7 +232,6 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
   sim::RotorSet& rotors = plant.rotors();
   const double T = cfg.controller.period_s;
   check_run_length("duration_s", duration_s, T);
-  const int delay = cfg.controller.delay_periods;
   const control::VehicleParams& nominal = cfg.controller.nominal;
 
   // Rotors start at the speeds that hold the true vehicle (its mass, its rotors' constants) in
@@ -178,105 +249,152 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
                                              .mix(initial_thrust_N, Vec3::Zero())
                                              .rotor_speeds_radps;
 
-  BodyStateWorld truth = base_state(robot);
+  const BodyStateWorld truth = base_state(robot);
   auto stack =
       std::make_unique<ControllerStack>(cfg.controller, runtime::to_paper(truth), initial_thrust_N);
-  ControllerChannel channel(std::move(stack), cfg.controller_thread, cfg.handoff, delay, cfg.cpus,
-                            s.hook);
+  stepping_ = std::make_unique<Stepping>(cfg, plant, std::move(reference), std::move(sink),
+                                         std::move(stack), threaded, s.hook);
+  Stepping& run = *stepping_;
+  if (plant.sequencer()) run.tasks.emplace(plant, cfg, run.reference);
+  run.status.controller_handoff = run.channel.handoff();
+  run.status.handoff_fell_back = run.channel.spin_fell_back();
+  run.rotor_command = initial_speeds;
+  run.acting_thrust = initial_thrust_N;
+  run.periods = static_cast<int>(std::floor(duration_s / T + 1e-9));
+}
 
-  GroundTruthWrench ground_truth(nominal);
-  FaultEffects faults(cfg.faults, cfg.fault_sensors, cfg.fault_seed, plant.servo_joints());
-  std::vector<Eigen::Vector2d> rotor_hubs_B_m;
-  for (const control::RotorGeometry& r : cfg.controller.rotors) {
-    rotor_hubs_B_m.push_back(r.position_B_m.head<2>());
+const PeriodObservation* CoSimulation::begin_period() {
+  if (!stepping_ || stepping_->observed) {
+    throw std::logic_error("CoSimulation::begin_period: start() first, end_period() after");
   }
-  FaultDetector detector(cfg.fault_detection, T, nominal_sensor_noise(cfg.fault_sensors),
-                         rotor_hubs_B_m, plant.servo_joints());
-  std::optional<TaskDriver> tasks;
-  if (plant.sequencer()) tasks.emplace(plant, cfg, reference);
-  PeriodLog log(control::passivity_params(cfg.controller.controller, nominal.mass_kg,
-                                          nominal.inertia_body_kgm2),
-                T);
-  const auto emit = [&](const ControlResponse& response) {
-    const LogRow row = log.complete(response);
-    detector.observe_estimate(row.t_s, response.wrench_estimate);
-    sink(row);
-  };
+  Stepping& run = *stepping_;
+  if (run.over) return nullptr;
+  Impl& s = *impl_;
+  const CoSimulationConfig& cfg = s.config;
+  Plant& plant = *s.plant;
+  sim::Robot& robot = plant.robot();
+  const int k = run.k;
 
-  RunStatus status;
-  status.controller_handoff = channel.handoff();
-  status.handoff_fell_back = channel.spin_fell_back();
-  Eigen::VectorXd rotor_command = initial_speeds;
-  double acting_thrust = initial_thrust_N;
-  Vec3 acting_torque = Vec3::Zero();
-  double saturated_since_s = -1.0;
-  std::optional<control::Vec6> truth_last_period;
-  const int periods = static_cast<int>(std::floor(duration_s / T + 1e-9));
-  for (int k = 0; k <= periods; ++k) {
-    // 0. Observe the state at t_k; the tasks and servo faults set the period's targets.
-    const double t_k = k * T;
-    truth = base_state(robot);
-    const BodyStatePaper truth_paper = runtime::to_paper(truth);
-    if (k > 0) truth_last_period = ground_truth.end_period(truth_paper);
-    sim::ServoSet* servos = plant.servos();
-    if (servos && faults.acts_on_servos()) faults.restore_commanded_targets(*servos);
-    if (tasks) tasks->step(t_k);
-    if (servos) {
-      const ServoObservation seen = faults.apply_to_servos(t_k, *servos, robot);
-      detector.observe_servos(t_k, seen.commanded, seen.q, seen.qd);
-    }
-    const ReferenceWorld ref = tasks ? tasks->reference(t_k) : reference(t_k);
-    if (const auto failure =
-            check_failure(cfg.failure, t_k, truth, ref, saturated_since_s, plant.world(), robot)) {
-      status.status = failure->status;
-      status.reason = failure->reason;
-    }
-    if (status.status != "ok" || k == periods) {
-      status.sim_time_s = t_k;
-      break;
-    }
+  // 0. Observe the state at t_k; the tasks and servo faults set the period's targets.
+  const double t_k = k * cfg.controller.period_s;
+  const BodyStateWorld truth = base_state(robot);
+  const BodyStatePaper truth_paper = runtime::to_paper(truth);
+  if (k > 0) run.truth_last_period = run.ground_truth.end_period(truth_paper);
+  sim::ServoSet* servos = plant.servos();
+  if (servos && run.faults.acts_on_servos()) run.faults.restore_commanded_targets(*servos);
+  if (run.tasks) run.tasks->step(t_k);
+  if (servos) {
+    const ServoObservation seen = run.faults.apply_to_servos(t_k, *servos, robot);
+    run.detector.observe_servos(t_k, seen.commanded, seen.q, seen.qd);
+  }
+  const ReferenceWorld ref = run.tasks ? run.tasks->reference(t_k) : run.reference(t_k);
+  if (const auto failure = check_failure(cfg.failure, t_k, truth, ref, run.saturated_since_s,
+                                         plant.world(), robot)) {
+    run.status.status = failure->status;
+    run.status.reason = failure->reason;
+  }
+  if (run.status.status != "ok" || k == run.periods) {
+    run.status.sim_time_s = t_k;
+    run.over = true;
+    return nullptr;
+  }
 
-    // 1. Sample and hand over to the controller thread.
-    SampleFreshness freshness;
-    const BodyStateWorld measured =
-        faults.apply_to_sample(t_k, s.sensor ? s.sensor->measure(t_k, truth) : truth, freshness);
-    detector.observe_sample(t_k, measured, freshness);
-    ControlRequest request;
-    request.period_index = k;
-    request.measured = runtime::to_paper(measured);
-    request.reference = to_paper(ref);
-    channel.submit(request);
-    log.begin(t_k, truth, truth_paper, ref, truth_last_period, plant);
+  // 1. Sample.
+  SampleFreshness freshness;
+  const BodyStateWorld measured =
+      run.faults.apply_to_sample(t_k, s.sensor ? s.sensor->measure(t_k, truth) : truth, freshness);
+  run.detector.observe_sample(t_k, measured, freshness);
+  run.request = ControlRequest{};
+  run.request.period_index = k;
+  run.request.measured = runtime::to_paper(measured);
+  run.request.reference = to_paper(ref);
 
-    // 2. The command for [t_k, t_{k+1}): the response to request k − d.
-    if (channel.in_flight() > delay) {
-      const ControlResponse response = channel.receive();
-      rotor_command = response.rotor_speed_cmd_radps;
-      acting_thrust = response.thrust_cmd_N;
-      acting_torque = response.torque_cmd_B_Nm;
-      if (response.allocation.saturated) {
-        if (saturated_since_s < 0) saturated_since_s = t_k;
-        ++status.saturated_periods;
-      } else {
-        saturated_since_s = -1.0;
-      }
-      emit(response);
+  PeriodObservation& obs = run.observation;
+  obs.period_index = k;
+  obs.t_s = t_k;
+  obs.truth = truth;
+  obs.truth_paper = truth_paper;
+  obs.measured = measured;
+  obs.measured_paper = run.request.measured;
+  obs.reference = ref;
+  if (run.estimates_ahead) {
+    obs.wrench_estimate = run.channel.estimate(run.request);
+    obs.rotor_speeds_radps = plant.rotors().speeds_radps();
+    obs.joint_q.resize(servos ? servos->size() : 0);
+    for (int i = 0; i < obs.joint_q.size(); ++i) {
+      obs.joint_q[i] = robot.joint_position(servos->joint_index(i));
     }
-    ground_truth.begin_period(truth_paper, acting_thrust, acting_torque);
+  }
+  run.log.begin(t_k, truth, truth_paper, ref, run.truth_last_period, plant);
+  run.observed = true;
+  return &obs;
+}
 
-    // 3. Physics over the period.
-    s.physics_period(t_k, truth, truth_paper, rotor_command, faults, ground_truth, channel);
-    ++status.periods;
+void CoSimulation::end_period(const std::optional<ExternalCommand>& command,
+                              const Eigen::VectorXd& servo_targets) {
+  if (!stepping_ || !stepping_->observed) {
+    throw std::logic_error("CoSimulation::end_period: begin_period() first");
+  }
+  Stepping& run = *stepping_;
+  Impl& s = *impl_;
+  if (servo_targets.size() > 0) {
+    sim::ServoSet* servos = s.plant->servos();
+    if (!servos || servos->size() != servo_targets.size()) {
+      throw std::invalid_argument("servo targets: " + std::to_string(servo_targets.size()) +
+                                  " values for " + std::to_string(servos ? servos->size() : 0) +
+                                  " servos");
+    }
+    servos->set_targets(servo_targets);
+  }
+  run.observed = false;
+  const double t_k = run.observation.t_s;
+
+  // Hand over to the controller, which answers with `command` if set.
+  run.request.external = command;
+  run.channel.submit(run.request);
+
+  // 2. The command for [t_k, t_{k+1}): the response to request k − d.
+  if (run.channel.in_flight() > s.config.controller.delay_periods) {
+    const ControlResponse response = run.channel.receive();
+    run.rotor_command = response.rotor_speed_cmd_radps;
+    run.acting_thrust = response.thrust_cmd_N;
+    run.acting_torque = response.torque_cmd_B_Nm;
+    if (response.allocation.saturated) {
+      if (run.saturated_since_s < 0) run.saturated_since_s = t_k;
+      ++run.status.saturated_periods;
+    } else {
+      run.saturated_since_s = -1.0;
+    }
+    run.emit(response);
+  }
+  run.ground_truth.begin_period(run.observation.truth_paper, run.acting_thrust, run.acting_torque);
+
+  // 3. Physics over the period.
+  s.physics_period(t_k, run.observation.truth, run.observation.truth_paper, run.rotor_command,
+                   run.faults, run.ground_truth, run.channel);
+  ++run.status.periods;
+  ++run.k;
+}
+
+RunStatus CoSimulation::finish() {
+  if (!stepping_) throw std::logic_error("CoSimulation::finish: start() first");
+  Stepping& run = *stepping_;
+  Plant& plant = *impl_->plant;
+  if (!run.over) {  // stopped early by the caller
+    run.status.sim_time_s = run.k * impl_->config.controller.period_s;
+    run.over = true;
   }
   // Rows whose estimate is still in the pipeline get it now.
-  while (channel.in_flight() > 0) emit(channel.receive());
-  status.fault_events = detector.events();
-  status.faults = match_faults(cfg.faults, status.fault_events, cfg.fault_detection);
-  if (tasks) {
+  while (run.channel.in_flight() > 0) run.emit(run.channel.receive());
+  RunStatus status = run.status;
+  status.fault_events = run.detector.events();
+  status.faults =
+      match_faults(impl_->config.faults, status.fault_events, impl_->config.fault_detection);
+  if (run.tasks) {
     status.tasks = plant.sequencer()->records();
     status.tasks_ok = plant.sequencer()->succeeded();
-    status.max_grasp_drift_m = tasks->max_grasp_drift_m();
-    status.grasp_slip_s = tasks->slip_s();
+    status.max_grasp_drift_m = run.tasks->max_grasp_drift_m();
+    status.grasp_slip_s = run.tasks->slip_s();
   }
   if (sim::GraspMonitor* monitor = plant.monitor()) {
     status.object_final_p_W_m = plant.objects()->pose_W(monitor->object()).translation();

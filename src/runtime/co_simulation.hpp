@@ -33,10 +33,12 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "runtime/co_simulation_config.hpp"
+#include "runtime/controller_stack.hpp"
 #include "runtime/fault_detection.hpp"
 #include "runtime/log_row.hpp"
 #include "runtime/reference.hpp"
@@ -72,6 +74,20 @@ struct RunStatus {
   bool handoff_fell_back = false;
 };
 
+// What the step-by-step mode shows of period k at t_k (CoSimulation::begin_period).
+struct PeriodObservation {
+  int period_index = 0;           // k
+  double t_s = 0.0;               // t_k [s]
+  BodyStateWorld measured;        // the sensors' sample, W and the URDF body
+  BodyStatePaper measured_paper;  // the same in the paper's frames (what the controller sees)
+  control::Vec6 wrench_estimate = control::Vec6::Zero();  // r_k = [f̂ in Σi; τ̂ in Euler coords]
+  ReferenceWorld reference;  // the planner's (or the task's) reference at t_k, W
+  BodyStateWorld truth;      // ground truth at t_k
+  BodyStatePaper truth_paper;
+  Eigen::VectorXd rotor_speeds_radps;  // true rotor speeds at t_k (after lag and limits)
+  Eigen::VectorXd joint_q;             // true servo joint positions [rad or m], logged order
+};
+
 class CoSimulation {
  public:
   using ReferenceFunction = runtime::ReferenceFunction;
@@ -89,6 +105,27 @@ class CoSimulation {
   // Runs for duration_s [s] or until a failure; every period's row goes to `sink`.
   RunStatus run(double duration_s, const ReferenceFunction& reference, const RowSink& sink);
 
+  // Step by step (the Python module): start(), then for each period begin_period() and
+  // end_period() until begin_period() returns nullptr (duration reached or a failure), then
+  // finish(). run() is this same loop, so with no external commands both give the same rows.
+  // Step by step the controller stack always runs on the calling thread (the log is the same,
+  // ControllerChannel; summary "controller_handoff" says so). `reference` and `sink` are kept
+  // until finish().
+  void start(double duration_s, ReferenceFunction reference, RowSink sink);
+  // Observes, checks for failures and samples period k; nullptr when the run is over. The
+  // observation stays valid until end_period().
+  const PeriodObservation* begin_period();
+  // Hands request k over — with `command` instead of the passivity controller's when set — and
+  // runs the period's physics under the response to request k − d. `servo_targets` (size: the
+  // servos, logged_joint_names() order; empty: unchanged) are set at once, after the tasks'.
+  void end_period(const std::optional<ExternalCommand>& command,
+                  const Eigen::VectorXd& servo_targets);
+  // Completes the pending rows and returns the status; the run cannot be stepped after it.
+  RunStatus finish();
+
+  // The controller's configuration as flown: the nominal vehicle, and its rotors (filled in
+  // from the vehicle file when the config had none).
+  const ControllerStackConfig& controller_config() const;
   // Rotors of the vehicle (LogRow::rotor_cmd_radps entries).
   int rotor_count() const;
   // Names of the servo-driven joints, in LogRow::joint_q order.
@@ -100,7 +137,11 @@ class CoSimulation {
 
  private:
   struct Impl;
+  struct Stepping;  // the state of a run between start() and finish()
   std::unique_ptr<Impl> impl_;
+  std::unique_ptr<Stepping> stepping_;
+  // start() with the controller thread as configured (run()) or on the calling thread.
+  void start_run(double duration_s, ReferenceFunction reference, RowSink sink, bool threaded);
 };
 
 }  // namespace aerowrench::runtime

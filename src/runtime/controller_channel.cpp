@@ -1,5 +1,7 @@
 #include "runtime/controller_channel.hpp"
 
+#include <stdexcept>
+
 namespace aerowrench::runtime {
 namespace {
 
@@ -44,6 +46,11 @@ ControlResponse ControllerChannel::receive() {
   ControlResponse r = inline_.front();
   inline_.pop_front();
   return r;
+}
+
+const control::Vec6& ControllerChannel::estimate(const ControlRequest& request) {
+  if (worker_) throw std::logic_error("ControllerChannel::estimate: the stack runs on a thread");
+  return stack_->estimate(request);
 }
 
 ControlResponse ControllerChannel::step(const ControlRequest& request) {

@@ -32,6 +32,9 @@ class ControllerChannel {
     return worker_ ? worker_->in_flight() : static_cast<int>(inline_.size());
   }
   ControlResponse receive();
+  // The stack's estimate for `request` before it is submitted (ControllerStack::estimate); only
+  // without a worker thread (std::logic_error otherwise).
+  const control::Vec6& estimate(const ControlRequest& request);
 
   // Where the controller steps run: "thread (spin)", "thread (futex)", "thread (hybrid)", or
   // "sim thread" with the reason ("controller_thread false", "hybrid with 1 CPU", "spin with 1

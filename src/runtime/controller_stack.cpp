@@ -1,5 +1,6 @@
 #include "runtime/controller_stack.hpp"
 
+#include <Eigen/QR>
 #include <stdexcept>
 #include <string>
 
@@ -49,38 +50,71 @@ ControllerStack::ControllerStack(const ControllerStackConfig& config, const Body
       allocation_(config.allocation_rotors(), config.mixer_priority),
       history_(static_cast<std::size_t>(checked_delay(config.delay_periods) + 1),
                Command{initial_thrust_N, control::Vec3::Zero()}) {
+  full_pinv_ = allocation_.full_effectiveness().completeOrthogonalDecomposition().pseudoInverse();
   estimator_.reset(estimator_input(initial, initial_thrust_N, control::Vec3::Zero()));
   controller_.reset(measured_state(initial));
 }
 
-ControlResponse ControllerStack::step(const ControlRequest& request) {
+const control::Vec6& ControllerStack::estimate(const ControlRequest& request) {
+  if (estimated_period_ == request.period_index) return estimate_;
   // The command acting over [t_{k−1}, t_k] was computed at k − 1 − d: the oldest in the ring.
-  const std::size_t depth = history_.size();
-  const Command& acting = history_[static_cast<std::size_t>(steps_) % depth];
+  const Command& acting = history_[static_cast<std::size_t>(steps_) % history_.size()];
+  estimate_ = estimator_.update(
+      estimator_input(request.measured, acting.thrust_N, acting.torque_B_Nm));  // (12)
+  estimated_period_ = request.period_index;
+  return estimate_;
+}
 
+ControlResponse ControllerStack::step(const ControlRequest& request) {
+  const std::size_t depth = history_.size();
   ControlResponse response;
   response.period_index = request.period_index;
-  response.wrench_estimate = estimator_.update(
-      estimator_input(request.measured, acting.thrust_N, acting.torque_B_Nm));  // (12)
+  response.wrench_estimate = estimate(request);
 
-  control::ControllerInput input;
-  input.state = measured_state(request.measured);
-  input.reference = request.reference;
-  input.wrench_estimate = response.wrench_estimate;
-  response.controller = controller_.update(input);  // (14)–(21)
-  response.thrust_cmd_N = response.controller.thrust_N;
-  response.torque_cmd_B_Nm = response.controller.torque_B_Nm;
+  if (request.external) {
+    apply_external(*request.external, response);
+  } else {
+    control::ControllerInput input;
+    input.state = measured_state(request.measured);
+    input.reference = request.reference;
+    input.wrench_estimate = response.wrench_estimate;
+    response.controller = controller_.update(input);  // (14)–(21)
+    response.thrust_cmd_N = response.controller.thrust_N;
+    response.torque_cmd_B_Nm = response.controller.torque_B_Nm;
 
-  const control::AllocationOutput mixed =
-      allocation_.mix(response.thrust_cmd_N, response.torque_cmd_B_Nm);  // inverse of (3)
-  response.rotor_speed_cmd_radps = mixed.rotor_speeds_radps;
-  response.allocation = mixed.report;
+    const control::AllocationOutput mixed =
+        allocation_.mix(response.thrust_cmd_N, response.torque_cmd_B_Nm);  // inverse of (3)
+    response.rotor_speed_cmd_radps = mixed.rotor_speeds_radps;
+    response.allocation = mixed.report;
+  }
 
   // This command replaces the oldest one; it will act d periods from now.
   history_[static_cast<std::size_t>(steps_) % depth] =
       Command{response.thrust_cmd_N, response.torque_cmd_B_Nm};
   ++steps_;
   return response;
+}
+
+void ControllerStack::apply_external(const ExternalCommand& command,
+                                     ControlResponse& response) const {
+  if (command.kind != ExternalCommand::Kind::thrust_torque) {
+    if (command.kind == ExternalCommand::Kind::rotor_speeds) {
+      response.rotor_speed_cmd_radps = command.rotor_speeds_radps;
+    } else {
+      response.rotor_speed_cmd_radps = (full_pinv_ * command.wrench_B).cwiseMax(0.0).cwiseSqrt();
+    }
+    const control::Vec4 wrench = allocation_.wrench_from_speeds(response.rotor_speed_cmd_radps);
+    response.thrust_cmd_N = wrench[0];
+    response.torque_cmd_B_Nm = wrench.tail<3>();
+    response.allocation.requested = wrench;
+    response.allocation.achieved = wrench;
+    return;
+  }
+  response.thrust_cmd_N = command.thrust_N;
+  response.torque_cmd_B_Nm = command.torque_B_Nm;
+  const control::AllocationOutput mixed = allocation_.mix(command.thrust_N, command.torque_B_Nm);
+  response.rotor_speed_cmd_radps = mixed.rotor_speeds_radps;
+  response.allocation = mixed.report;
 }
 
 }  // namespace aerowrench::runtime

@@ -10,6 +10,7 @@
 // stack remembers its last d + 1 commands: at sample k that is the command computed at k − 1 − d
 // (before the first commands exist, the initial command, which the runtime applies too).
 
+#include <optional>
 #include <vector>
 
 #include "control/passivity_controller.hpp"
@@ -20,10 +21,25 @@
 
 namespace aerowrench::runtime {
 
+// A command from outside the stack (CoSimulation's step-by-step mode, the Python module): it
+// replaces the passivity controller's for one period; the estimator runs as always.
+struct ExternalCommand {
+  // wrench: the rotor speeds whose squares are the least-squares solution of
+  // full_effectiveness() s = [force; torque] (rotor_allocation.hpp), negative squares clamped to
+  // 0; for upright rotors the lateral force has no effect and u = −f_z.
+  enum class Kind { rotor_speeds, thrust_torque, wrench };
+  Kind kind = Kind::thrust_torque;
+  control::Vec6 wrench_B = control::Vec6::Zero();     // kind wrench: [f [N]; τ_b [N m]] in Σb
+  control::RotorVector rotor_speeds_radps;            // kind rotor_speeds: one per rotor [rad/s]
+  double thrust_N = 0.0;                              // kind thrust_torque: u [N]
+  control::Vec3 torque_B_Nm = control::Vec3::Zero();  // kind thrust_torque: τ_b, Σb [N m]
+};
+
 struct ControlRequest {
-  int period_index = 0;              // k
-  BodyStatePaper measured;           // from the sensors, paper frames
-  control::FlatReference reference;  // planner output, paper frames
+  int period_index = 0;                     // k
+  BodyStatePaper measured;                  // from the sensors, paper frames
+  control::FlatReference reference;         // planner output, paper frames
+  std::optional<ExternalCommand> external;  // set: this command instead of the controller's
 };
 
 struct ControlResponse {
@@ -63,9 +79,14 @@ class ControllerStack {
   ControllerStack(const ControllerStackConfig& config, const BodyStatePaper& initial,
                   double initial_thrust_N);
 
+  // The estimator, then the controller (or request.external), then the allocation.
   ControlResponse step(const ControlRequest& request);
+  // The estimator's r_k for request k ahead of step(request), which then uses it (the estimator
+  // runs once per period either way): what an external controller sees before it commands.
+  const control::Vec6& estimate(const ControlRequest& request);
 
   const ControllerStackConfig& config() const { return config_; }
+  const control::RotorAllocation& allocation() const { return allocation_; }
 
  private:
   struct Command {
@@ -73,12 +94,19 @@ class ControllerStack {
     control::Vec3 torque_B_Nm;
   };
 
+  // The response of an external command: rotor speeds as given (u, τ_b from (3) for the
+  // estimator's next input), or (u, τ_b) through the allocation.
+  void apply_external(const ExternalCommand& command, ControlResponse& response) const;
+
   ControllerStackConfig config_;
   control::WrenchEstimator estimator_;
   control::PassivityController controller_;
   control::RotorAllocation allocation_;
   std::vector<Command> history_;  // ring of the last d + 1 commands
   int steps_ = 0;
+  Eigen::Matrix<double, Eigen::Dynamic, 6, 0, control::kMaxRotors, 6> full_pinv_;  // of B_full
+  std::optional<int> estimated_period_;  // the request whose r_k estimate() computed
+  control::Vec6 estimate_ = control::Vec6::Zero();
 };
 
 // The estimator input for a measured state and the command acting over the last period.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/log_columns.hpp"
 #include "runtime/log_row.hpp"
 
 namespace aerowrench::runtime {
@@ -38,11 +39,10 @@ class CsvLogWriter {
   std::filesystem::path path_;
   std::filesystem::path part_path_;
   std::FILE* file_ = nullptr;
-  Eigen::Index rotor_count_;
-  std::size_t joint_count_;
-  bool tool_columns_;
+  LogLayout layout_;
   int flush_every_;
   int unflushed_ = 0;
+  std::vector<double> values_;  // scratch: one row
   std::string line_;
 };
 

@@ -59,7 +59,7 @@ IdealFlightResult fly_ideal(const IdealFlightConfig& config, const IdealPlantSta
     sample.reference = reference(sample.t_s);
     if (external) sample.wrench = external(plant.time_s(), plant.raw_state());
 
-    ControlRequest request{k, sample.state, sample.reference};
+    ControlRequest request{k, sample.state, sample.reference, std::nullopt};
     if (measurement) measurement(k, request.measured, request.reference);
     sample.response = stack.step(request);
 
