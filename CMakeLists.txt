@@ -13,6 +13,7 @@ option(AEROWRENCH_BUILD_FUZZ "Build the libFuzzer targets (clang; the fuzz prese
 # project). OFF leaves it and its tests out: stock Bullet classes only (world.contact_solver:
 # bullet), the way to build against another Bullet version (src/sim/bullet/README.md).
 option(AEROWRENCH_BULLET_EXTENSIONS "Build src/sim/bullet/ (needs Bullet 3.24)" ON)
+option(AEROWRENCH_BUILD_PYTHON "Build the Python module when pybind11 is found (python/)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
@@ -34,6 +35,9 @@ include(cmake/aerowrench_git_commit.cmake)  # AEROWRENCH_GIT_COMMIT for summary.
 configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/aerowrench/version.hpp @ONLY)
 
 include(GNUInstallDirs)
+if(AEROWRENCH_BUILD_PYTHON)
+  include(python/find_pybind11.cmake)  # AEROWRENCH_PYTHON_FOUND; position-independent libraries
+endif()
 include(cmake/aerowrench_layers.cmake)  # each layer's include root
 
 add_subdirectory(src)
@@ -50,6 +54,10 @@ endif()
 if(AEROWRENCH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(AEROWRENCH_PYTHON_FOUND)
+  add_subdirectory(python)  # the aerowrench module (docs/python.md)
 endif()
 
 if(AEROWRENCH_BUILD_FUZZ)

@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libqhull-dev  # mujocoConfig.cmake lists /usr/include/libqhull_r
   python3-matplotlib python3-numpy
+  pybind11-dev python3-pybind11 python3-pytest  # the Python module and its tests (python/)
   slurm-wlm munge  # the local cluster of the slurm tests (scripts/with_slurm.sh)
 )
 

@@ -16,6 +16,10 @@
 #     free" in every numeric inverse kinematics. glibc's and ASan's malloc align to 16 bytes,
 #     Eigen's alignment here (x86-64 without AVX), so the shortcut is sound.
 #   - scripts/lsan_suppressions.txt: leaks inside libassimp while it rejects a malformed mesh.
+#   The sanitizer presets build no Python module (AEROWRENCH_BUILD_PYTHON OFF), so the python
+#   tests are not in these runs: an instrumented module needs the ASan runtime preloaded into
+#   /usr/bin/python3 (LD_PRELOAD) and reports the uninstrumented interpreter's own allocations;
+#   the module's C++ below the bindings is the same code these suites already cover.
 #   scripts/sanitize.sh [asan|tsan]...   (default: both)
 # Clean-clone timings on this 2-core machine are in .ci/run.
 set -euo pipefail

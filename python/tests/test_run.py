@@ -1,0 +1,72 @@
+"""aerowrench.run against the CLI: same scenario and seed, the same log bit for bit."""
+
+import csv
+import subprocess
+
+import numpy as np
+
+import aerowrench
+
+SHORT = {"duration_s": 3.0}
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, values = rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
+    return {name: values[:, i] for i, name in enumerate(header)}
+
+
+def test_run_matches_cli_bit_for_bit(cli, case_b, tmp_path):
+    subprocess.run([cli, "run", case_b, "--out", str(tmp_path / "cli"), "--set", "duration_s=3",
+                    "--set", "seed=7"], check=True, capture_output=True)
+    scenario = aerowrench.load_scenario(case_b, overrides={"duration_s": 3, "seed": 7})
+    summary, log = aerowrench.run(scenario)
+    expected = read_csv(tmp_path / "cli" / "log.csv")
+    assert list(log) == list(expected)
+    assert len(log["t_s"]) == len(expected["t_s"]) == 300
+    for name, column in expected.items():
+        np.testing.assert_array_equal(log[name], column, err_msg=name)
+    assert summary["status"] == "ok"
+    assert summary["seed"] == 7
+    assert summary["scenario"] == "case_b_pendulum"
+
+
+def test_no_compensation_is_the_cli_flag(cli, case_b, tmp_path):
+    subprocess.run([cli, "run", case_b, "--out", str(tmp_path), "--set", "duration_s=3",
+                    "--no-compensation"], check=True, capture_output=True)
+    summary, log = aerowrench.run(aerowrench.load_scenario(case_b, overrides=SHORT),
+                                  compensation=False)
+    assert summary["compensation"] is False
+    np.testing.assert_array_equal(log["p_x_W_m"], read_csv(tmp_path / "log.csv")["p_x_W_m"])
+
+
+def test_seeds_give_different_noise_and_the_same_seed_the_same_log(case_b):
+    scenario = aerowrench.load_scenario(case_b, overrides=SHORT)
+    _, first = aerowrench.run(scenario)
+    _, again = aerowrench.run(scenario)
+    scenario.seed = 2
+    _, other = aerowrench.run(scenario)
+    np.testing.assert_array_equal(first["f_hat_x_W_N"], again["f_hat_x_W_N"])
+    assert not np.array_equal(first["f_hat_x_W_N"], other["f_hat_x_W_N"])
+
+
+def test_out_dir_writes_the_cli_files(case_b, tmp_path):
+    summary, _ = aerowrench.run(aerowrench.load_scenario(case_b, overrides=SHORT),
+                                out_dir=str(tmp_path))
+    assert (tmp_path / "log.csv").is_file()
+    assert (tmp_path / "summary.json").is_file()
+    assert summary["real_time_factor"] > 0
+
+
+def test_batch_runs_a_sweep(source_dir, tmp_path):
+    sweep = tmp_path / "sweep.yaml"
+    sweep.write_text(
+        f"name: py_sweep\nbase: {source_dir}/experiments/paper/case_b_pendulum.yaml\n"
+        "set: {duration_s: 1.0}\n"
+        "axes:\n  - key: estimator.natural_frequency_radps\n    values: [3, 15]\n")
+    result = aerowrench.batch(str(sweep), str(tmp_path / "out"), jobs=2)
+    assert result["total"] == 2 and result["ran"] == 2 and result["failed"] == 0
+    results = result["results"]
+    assert list(results["status"]) == ["ok", "ok"]
+    np.testing.assert_array_equal(results["estimator.natural_frequency_radps"], [3.0, 15.0])
