@@ -5,11 +5,13 @@ asserts nothing (ctest runs it short as a smoke test).
 
     PYTHONPATH=build/release/python /usr/bin/python3 bench/python/step_loop_bench.py
 
-Loops, each over the same scenario and seed:
-  run         aerowrench.run(): the whole run in C++ (the CLI's speed)
+Loops, each over the same scenario and seed, timed from the first period to the last (the
+scenario's build, ~0.1 s, is left out of all of them):
+  run         aerowrench.run(): the whole run in C++ (the CLI's speed; summary wall_time_s)
   step(None)  Simulation.step() with the built-in passivity controller
-  constant    a trivial Python controller: the same (u, tau) every period
-  pd          the PD controller of examples/python/pd_controller.py (numpy, ~20 operations)
+  replay      a trivial Python controller: a table lookup, the rotor speeds `run` commanded
+              (the same flight, through the rotor-speed command path)
+  pd          the PD controller of examples/python/pd_controller.py (~40 small numpy operations)
 """
 
 import argparse
@@ -17,6 +19,8 @@ import os
 import pathlib
 import sys
 import time
+
+import numpy as np
 
 import aerowrench
 
@@ -27,11 +31,11 @@ from pd_controller import PDController  # noqa: E402
 
 def step_loop(scenario, make_controller):
     sim = aerowrench.Simulation(scenario)
-    start = time.perf_counter()
     obs = sim.reset()
     controller = make_controller(sim)
     info = {"done": False}
     periods = 0
+    start = time.perf_counter()
     while not info["done"]:
         obs, info = sim.step(controller(obs))
         periods += 1
@@ -51,18 +55,20 @@ def main():
     scenario = aerowrench.load_scenario(path, overrides={"duration_s": args.duration})
 
     def run_loop():
-        start = time.perf_counter()
         summary, _ = aerowrench.run(scenario)
-        return time.perf_counter() - start, summary["sim_time_s"], summary["sim_time_s"] / scenario.period_s
+        return summary["wall_time_s"], summary["sim_time_s"], summary["sim_time_s"] / scenario.period_s
 
-    def hover_command(sim):
-        command = (sim.nominal_mass_kg * sim.gravity_mps2, (0.0, 0.0, 0.0))
-        return lambda obs: command
+    _, reference_log = aerowrench.run(scenario)
+    rotors = sorted(k for k in reference_log if k.startswith("rotor_cmd_"))
+    replayed = np.column_stack([reference_log[k] for k in rotors])
+
+    def replay(sim):
+        return lambda obs: replayed[obs["period_index"]]
 
     loops = {
         "run": run_loop,
         "step(None)": lambda: step_loop(scenario, lambda sim: (lambda obs: None)),
-        "constant": lambda: step_loop(scenario, hover_command),
+        "replay": lambda: step_loop(scenario, replay),
         "pd": lambda: step_loop(scenario, PDController.for_simulation),
     }
     print(f"case B, {args.duration:g} s simulated, control period {scenario.period_s * 1e3:g} ms, "

@@ -1,6 +1,6 @@
 #include "observation.hpp"
 
-#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
 
 #include "runtime/period_log.hpp"
 
@@ -9,7 +9,10 @@ namespace py = pybind11;
 namespace aerowrench::python {
 namespace {
 
-py::array vector(const Eigen::VectorXd& v) { return py::cast(v); }
+// A new float64 array holding a copy of v.
+py::array_t<double> vector(const Eigen::VectorXd& v) {
+  return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
+}
 
 // A body state in both conventions: W and the URDF body (z up), and the paper's Σi, Σb (z down).
 py::dict state_dict(const runtime::BodyStateWorld& w, const runtime::BodyStatePaper& p) {

@@ -16,6 +16,9 @@ foreach(file ${test_files})
                    ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
   set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 300)
 endforeach()
+# Without gymnasium (not in Debian 12) test_gym.py skips itself: pytest then collects nothing
+# and exits 5, which ctest reports as skipped.
+set_tests_properties(python.test_gym PROPERTIES SKIP_RETURN_CODE 5)
 
 set(work ${CMAKE_CURRENT_BINARY_DIR}/smoke)
 add_test(NAME python.bench_step_loop

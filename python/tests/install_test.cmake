@@ -21,7 +21,7 @@ scenario = aerowrench.load_scenario(aerowrench.data_path("experiments/paper/case
                                     overrides={"duration_s": 1.0})
 summary, log = aerowrench.run(scenario)
 assert summary["status"] == "ok", summary["status"]
-assert len(log["t_s"]) == 101, len(log["t_s"])
+assert len(log["t_s"]) == 100, len(log["t_s"])  # floor(D / T) rows (docs/log-format.md)
 print("installed package ok:", package)
 ]=])
 file(WRITE ${WORK_DIR}/check_install.py "${script}")

@@ -97,6 +97,11 @@ ControlResponse ControllerStack::step(const ControlRequest& request) {
 
 void ControllerStack::apply_external(const ExternalCommand& command,
                                      ControlResponse& response) const {
+  // No passivity-controller terms this period (η_d = 0 in the log) but the command itself.
+  const auto record = [&response] {
+    response.controller.thrust_N = response.thrust_cmd_N;
+    response.controller.torque_B_Nm = response.torque_cmd_B_Nm;
+  };
   if (command.kind != ExternalCommand::Kind::thrust_torque) {
     if (command.kind == ExternalCommand::Kind::rotor_speeds) {
       response.rotor_speed_cmd_radps = command.rotor_speeds_radps;
@@ -108,6 +113,7 @@ void ControllerStack::apply_external(const ExternalCommand& command,
     response.torque_cmd_B_Nm = wrench.tail<3>();
     response.allocation.requested = wrench;
     response.allocation.achieved = wrench;
+    record();
     return;
   }
   response.thrust_cmd_N = command.thrust_N;
@@ -115,6 +121,7 @@ void ControllerStack::apply_external(const ExternalCommand& command,
   const control::AllocationOutput mixed = allocation_.mix(command.thrust_N, command.torque_B_Nm);
   response.rotor_speed_cmd_radps = mixed.rotor_speeds_radps;
   response.allocation = mixed.report;
+  record();
 }
 
 }  // namespace aerowrench::runtime
