@@ -16,7 +16,7 @@ std::string expected_values(int n, const char* what) {
   return "expected " + std::to_string(n) + " finite " + what;
 }
 
-// Exactly n finite numbers (n = -1: any count), from a sequence or array.
+// Exactly n finite numbers, from a sequence or array.
 Eigen::VectorXd read_vector(const py::handle& value, int n, const std::string& name,
                             const char* what) {
   py::array_t<double, py::array::c_style | py::array::forcecast> array;
@@ -24,7 +24,7 @@ Eigen::VectorXd read_vector(const py::handle& value, int n, const std::string& n
     array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
   } catch (const py::error_already_set&) {
   }
-  if (!array || array.ndim() != 1 || (n >= 0 && array.shape(0) != n)) {
+  if (!array || array.ndim() != 1 || array.shape(0) != n) {
     const std::string got =
         array ? "shape " + py::str(py::object(array.attr("shape"))).cast<std::string>()
               : py::repr(value).cast<std::string>();

@@ -70,3 +70,27 @@ def test_batch_runs_a_sweep(source_dir, tmp_path):
     results = result["results"]
     assert list(results["status"]) == ["ok", "ok"]
     np.testing.assert_array_equal(results["estimator.natural_frequency_radps"], [3.0, 15.0])
+
+
+def test_the_gil_is_released_while_the_run_is_in_cpp(case_b):
+    """A Python thread keeps running in the middle of run(): with the GIL held it could not."""
+    import threading
+    import time
+
+    scenario = aerowrench.load_scenario(case_b, overrides={"duration_s": 10.0})
+    ticks, stop = [], threading.Event()
+
+    def tick():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.0005)
+
+    thread = threading.Thread(target=tick)
+    thread.start()
+    start = time.perf_counter()
+    aerowrench.run(scenario)
+    end = time.perf_counter()
+    stop.set()
+    thread.join()
+    middle = [t for t in ticks if start + 0.25 * (end - start) < t < end - 0.25 * (end - start)]
+    assert len(middle) >= 10, (len(middle), end - start)
