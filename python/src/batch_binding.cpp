@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -35,10 +36,10 @@ py::object results_column(const experiment::ResultsTable& table, std::size_t c) 
     if (end != field.c_str() + field.size()) {
       py::list texts;
       for (const auto& row : table.rows) texts.append(py::str(row[c]));
-      return std::move(texts);
+      return texts;
     }
   }
-  return std::move(numbers);
+  return numbers;
 }
 
 }  // namespace
@@ -46,8 +47,9 @@ py::object results_column(const experiment::ResultsTable& table, std::size_t c) 
 void bind_batch(py::module_& m) {
   m.def(
       "batch",
-      [](const std::string& sweep_path, const std::string& out_dir, std::size_t jobs,
-         const py::object& overrides, bool resume, std::optional<double> timeout_s) {
+      [](const std::filesystem::path& sweep_path, const std::filesystem::path& out_dir,
+         std::size_t jobs, const py::object& overrides, bool resume,
+         std::optional<double> timeout_s) {
         const std::vector<std::string> sets = overrides_from_dict(overrides);
         experiment::BatchResult result;
         experiment::ResultsTable table;
@@ -61,7 +63,7 @@ void bind_batch(py::module_& m) {
           options.resume = resume;
           options.timeout_s = timeout_s;
           result = experiment::run_batch(sweep, options);
-          table = experiment::read_results(std::filesystem::path(out_dir) / "results.csv");
+          table = experiment::read_results(out_dir / "results.csv");
         }
         py::dict results;
         for (std::size_t c = 0; c < table.header.size(); ++c) {

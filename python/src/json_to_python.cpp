@@ -9,12 +9,12 @@ py::object to_python(const nlohmann::json& value) {
     case nlohmann::json::value_t::object: {
       py::dict d;
       for (const auto& [key, item] : value.items()) d[py::str(key)] = to_python(item);
-      return std::move(d);
+      return d;
     }
     case nlohmann::json::value_t::array: {
       py::list l;
       for (const auto& item : value) l.append(to_python(item));
-      return std::move(l);
+      return l;
     }
     case nlohmann::json::value_t::string:
       return py::str(value.get<std::string>());

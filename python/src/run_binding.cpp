@@ -1,6 +1,7 @@
 // aerowrench.run(): one scenario, as `aerowrench run` flies it (experiment::run_scenario).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <chrono>
 #include <optional>
@@ -18,7 +19,7 @@ void bind_run(py::module_& m) {
   m.def(
       "run",
       [](const experiment::Scenario& scenario, std::optional<bool> compensation,
-         const std::optional<std::string>& out_dir, int cpus) {
+         const std::optional<std::filesystem::path>& out_dir, int cpus) {
         experiment::RunOptions options;
         options.compensation = compensation;
         if (out_dir) options.out_dir = *out_dir;

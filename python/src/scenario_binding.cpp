@@ -1,6 +1,7 @@
 // aerowrench.Scenario (a loaded scenario, experiment/scenario.hpp) and load_scenario().
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include "bindings.hpp"
 #include "experiment/scenario.hpp"
@@ -55,7 +56,7 @@ void bind_scenario(py::module_& m) {
 
   m.def(
       "load_scenario",
-      [](const std::string& path, const py::object& overrides) {
+      [](const std::filesystem::path& path, const py::object& overrides) {
         const std::vector<std::string> sets = overrides_from_dict(overrides);
         py::gil_scoped_release release;
         return experiment::load_scenario(path, sets);

@@ -53,7 +53,7 @@ def test_seeds_give_different_noise_and_the_same_seed_the_same_log(case_b):
 
 def test_out_dir_writes_the_cli_files(case_b, tmp_path):
     summary, _ = aerowrench.run(aerowrench.load_scenario(case_b, overrides=SHORT),
-                                out_dir=str(tmp_path))
+                                out_dir=tmp_path)  # a pathlib.Path
     assert (tmp_path / "log.csv").is_file()
     assert (tmp_path / "summary.json").is_file()
     assert summary["real_time_factor"] > 0
