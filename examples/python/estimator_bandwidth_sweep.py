@@ -6,7 +6,9 @@ with and without compensation. Plots both against omega_n.
     PYTHONPATH=build/release/python /usr/bin/python3 examples/python/estimator_bandwidth_sweep.py
 
 --batch runs the sweep over the batch machinery instead (aerowrench.batch: a child process per
-run, results.csv, --jobs at once); the plain loop calls aerowrench.run in this process.
+run, results.csv, --jobs at once); the plain loop calls aerowrench.run in this process. A value
+the pre-flight gain check refuses (ScenarioError; in a batch, status "error") is left out of the
+plot.
 """
 
 import argparse
@@ -25,7 +27,12 @@ def sweep_in_process(base, values, overrides):
     for compensation in (True, False):
         for omega in values:
             scenario = aerowrench.load_scenario(base, overrides={**overrides, KEY: omega})
-            summary, _ = aerowrench.run(scenario, compensation=compensation)
+            try:
+                summary, _ = aerowrench.run(scenario, compensation=compensation)
+            except aerowrench.ScenarioError as refused:  # e.g. the gain check's verdict
+                print(f"omega_n {omega:g}: {refused}")
+                results[compensation].append((np.nan, np.nan))
+                continue
             results[compensation].append((summary["estimator_force_rms_error_N"],
                                           summary["mean_position_error_m"]))
     return {c: np.array(r, dtype=float) for c, r in results.items()}
@@ -41,7 +48,8 @@ def sweep_in_batch(base, values, overrides, out, jobs):
     table = aerowrench.batch(str(sweep), str(out / "batch"), jobs=jobs)["results"]
     results = {}
     for compensation in (True, False):
-        rows = [i for i, c in enumerate(table["compensation"]) if bool(c) == compensation]
+        flag = "true" if compensation else "false"  # the swept key's text in results.csv
+        rows = [i for i, c in enumerate(table["controller.compensation"]) if c == flag]
         order = np.argsort(table[KEY][rows])
         rows = np.array(rows)[order]
         results[compensation] = np.column_stack([table["estimator_force_rms_error_N"][rows],

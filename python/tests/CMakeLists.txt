@@ -32,8 +32,13 @@ add_test(NAME python.example_bandwidth_sweep
          COMMAND ${CMAKE_COMMAND} -E env ${python_env} ${Python3_EXECUTABLE}
                  ${PROJECT_SOURCE_DIR}/examples/python/estimator_bandwidth_sweep.py --duration 3
                  --values 3 15 --out ${work}/bandwidth_sweep)
+add_test(NAME python.example_bandwidth_sweep_batch
+         COMMAND ${CMAKE_COMMAND} -E env ${python_env} ${Python3_EXECUTABLE}
+                 ${PROJECT_SOURCE_DIR}/examples/python/estimator_bandwidth_sweep.py --batch
+                 --jobs 2 --duration 1 --values 3 15 --out ${work}/bandwidth_sweep_batch)
 set_tests_properties(python.bench_step_loop python.example_pd_vs_passivity
-                     python.example_bandwidth_sweep PROPERTIES LABELS python TIMEOUT 300)
+                     python.example_bandwidth_sweep python.example_bandwidth_sweep_batch
+                     PROPERTIES LABELS python TIMEOUT 300)
 # The package installed into a scratch prefix imports and runs from there.
 add_test(NAME python.install
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${work}/install
