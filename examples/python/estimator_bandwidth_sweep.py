@@ -13,6 +13,7 @@ plot.
 
 import argparse
 import pathlib
+import shutil
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -45,7 +46,9 @@ def sweep_in_batch(base, values, overrides, out, jobs):
                      f"set: {{{sets}}}\nwrite_logs: false\n"
                      f"axes:\n  - key: {KEY}\n    values: {list(values)}\n"
                      "compensation: [true, false]\n")
-    table = aerowrench.batch(str(sweep), str(out / "batch"), jobs=jobs)["results"]
+    batch_dir = out / "batch"
+    shutil.rmtree(batch_dir, ignore_errors=True)  # a batch folder takes one sweep, or --resume
+    table = aerowrench.batch(sweep, batch_dir, jobs=jobs)["results"]
     results = {}
     for compensation in (True, False):
         flag = "true" if compensation else "false"  # the swept key's text in results.csv
