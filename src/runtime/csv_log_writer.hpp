@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/log_columns.hpp"
 #include "runtime/log_row.hpp"
 
 namespace aerowrench::runtime {
@@ -18,7 +19,8 @@ class CsvLogWriter {
   // Throws std::runtime_error naming the path when it cannot be opened. rotor_count: the
   // columns rotor_cmd_<i>_radps, rotor_applied_<i>_radps, i = 1..rotor_count. tool_columns: also
   // write p_tool_{x,y,z}_W_m (LogRow::p_tool_W_m, NaN when a row has none) after the joint
-  // columns. The energy balance's columns (LogRow::passivity, passivity_balance) come last.
+  // columns. The energy balance's columns (LogRow::passivity, passivity_balance) follow;
+  // physical_wrench_columns: then those of LogRow::physical_W (log_columns.hpp).
   CsvLogWriter(std::filesystem::path path, int rotor_count,
                const std::vector<std::string>& joint_names, bool tool_columns = false,
                bool physical_wrench_columns = false, int flush_every = 100);
@@ -39,12 +41,10 @@ class CsvLogWriter {
   std::filesystem::path path_;
   std::filesystem::path part_path_;
   std::FILE* file_ = nullptr;
-  Eigen::Index rotor_count_;
-  std::size_t joint_count_;
-  bool tool_columns_;
-  bool physical_wrench_columns_;
+  LogLayout layout_;
   int flush_every_;
   int unflushed_ = 0;
+  std::vector<double> values_;  // scratch: one row
   std::string line_;
 };
 
