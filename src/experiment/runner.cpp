@@ -8,7 +8,9 @@
 
 #include "aerowrench/version.hpp"
 #include "experiment/inputs_digest.hpp"
+#include "experiment/pose_log.hpp"
 #include "runtime/csv_log_writer.hpp"
+#include "runtime/pose_log_writer.hpp"
 #include "sim/world/bullet_info.hpp"
 
 namespace aerowrench::experiment {
@@ -160,6 +162,14 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
                   co_simulation.logged_joint_names(), co_simulation.logs_tool_position());
     }
   }
+  std::optional<runtime::PoseLogWriter> poses;
+  if (!options.out_dir.empty() && writes_pose_log(scenario, co_simulation)) {
+    poses.emplace(options.out_dir / "poses.bin", pose_log_header(scenario, co_simulation),
+                  static_cast<int>(co_simulation.pose_bodies().size()));
+    co_simulation.set_pose_sink(
+        pose_log_every_periods(scenario),
+        [&](double t_s, const std::vector<Eigen::Isometry3d>& X_W) { poses->write(t_s, X_W); });
+  }
 
   std::vector<runtime::LogRow> rows;
   const double duration_s =
@@ -178,6 +188,7 @@ RunOutcome run_scenario(const Scenario& input, const RunOptions& options) {
   outcome.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (log) log->close();
+  if (poses) poses->close();
 
   std::tie(outcome.metrics_begin_s, outcome.metrics_end_s) =
       metrics_window(scenario, outcome.status.sim_time_s);

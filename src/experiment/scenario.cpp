@@ -1,5 +1,7 @@
 #include "experiment/scenario.hpp"
 
+#include <cmath>
+
 #include "check/parameter_check.hpp"
 #include "control/gain_presets.hpp"
 #include "experiment/data_dir.hpp"
@@ -304,6 +306,24 @@ void check_sample_age(const YamlReader& sensors, const Scenario& s) {
                    std::to_string(100.0 * period_s) + " s)");
 }
 
+// log.poses and log.pose_rate_hz: the rate must divide the control rate 1/T.
+void read_pose_log(YamlReader& log, Scenario& s) {
+  log.read("poses", s.pose_log);
+  if (s.pose_log != "auto" && s.pose_log != "on" && s.pose_log != "off") {
+    log.fail("poses", "'" + s.pose_log + "': expected one of auto, on, off");
+  }
+  const double control_rate_hz = 1.0 / s.sim.controller.period_s;
+  s.pose_rate_hz = control_rate_hz;
+  log.read("pose_rate_hz", s.pose_rate_hz);
+  const double every = control_rate_hz / s.pose_rate_hz;
+  if (!(s.pose_rate_hz > 0.0) || s.pose_rate_hz > control_rate_hz * (1.0 + 1e-9) ||
+      std::abs(every - std::round(every)) > 1e-6 * every) {
+    log.fail("pose_rate_hz", std::to_string(s.pose_rate_hz) + ": expected the control rate " +
+                                 std::to_string(control_rate_hz) +
+                                 " Hz divided by a whole number >= 1 (1/runtime.control_period_s)");
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::path& file,
@@ -360,6 +380,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   read_metrics(r.child("metrics"), s);
   YamlReader log = r.child("log");
   log.read("csv", s.write_log);
+  read_pose_log(log, s);
   log.finish();
   r.finish();
   r.located([&] { s.sim.validate(); });

@@ -52,6 +52,10 @@ struct Scenario {
   MetricsWindow metrics;
   std::optional<HoldWindow> hold;  // "hold" metrics: mean f̂, f_true over this segment
   bool write_log = true;
+  // The pose log poses.bin (log.poses, log.pose_rate_hz; docs/log-format.md): "auto" writes it
+  // when the robot has a moving joint or the scene has objects; "on", "off".
+  std::string pose_log = "auto";
+  double pose_rate_hz = 0.0;  // [Hz]; 0: the control rate 1/T
 };
 
 // Reads a scenario file; `overrides` are "key.path=value" (--set). Throws ScenarioError naming

@@ -61,6 +61,10 @@ struct CoSimulation::Impl {
   std::unique_ptr<Plant> plant;
   std::function<void(int)> hook;
   std::vector<double> rotor_speeds;  // scratch: the disturbances' view of the rotors
+  std::unique_ptr<PoseSampler> poses;
+  PoseSink pose_sink;
+  int pose_every_periods = 1;
+  std::vector<Eigen::Isometry3d> pose_scratch;
 
   // 3. The physics steps of the period starting at t_k (truth: the state at t_k), the rotors
   // commanded rotor_command. Adds every step's state to the ground truth.
@@ -135,6 +139,7 @@ CoSimulation::CoSimulation(const CoSimulationConfig& config,
                                 "): " + e.what());
   }
   s.rotor_speeds.resize(static_cast<std::size_t>(rotor_count));
+  s.poses = std::make_unique<PoseSampler>(*s.plant);
 }
 
 CoSimulation::~CoSimulation() = default;
@@ -146,6 +151,18 @@ const std::vector<std::string>& CoSimulation::logged_joint_names() const {
 }
 
 bool CoSimulation::logs_tool_position() const { return impl_->plant->arm() != nullptr; }
+
+const std::vector<PoseBody>& CoSimulation::pose_bodies() const { return impl_->poses->bodies(); }
+
+bool CoSimulation::has_articulation_or_objects() const {
+  return impl_->poses->has_articulation_or_objects();
+}
+
+void CoSimulation::set_pose_sink(int every_periods, PoseSink sink) {
+  if (every_periods < 1) throw std::invalid_argument("set_pose_sink: every_periods < 1");
+  impl_->pose_every_periods = every_periods;
+  impl_->pose_sink = std::move(sink);
+}
 
 void CoSimulation::set_controller_hook(std::function<void(int)> hook) {
   impl_->hook = std::move(hook);
@@ -216,6 +233,10 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
     // 0. Observe the state at t_k; the tasks and servo faults set the period's targets.
     const double t_k = k * T;
     truth = base_state(robot);
+    if (s.pose_sink && k % s.pose_every_periods == 0) {
+      s.poses->sample(s.pose_scratch);
+      s.pose_sink(t_k, s.pose_scratch);
+    }
     const BodyStatePaper truth_paper = runtime::to_paper(truth);
     if (k > 0) truth_last_period = ground_truth.end_period(truth_paper);
     sim::ServoSet* servos = plant.servos();

@@ -39,6 +39,7 @@
 #include "runtime/co_simulation_config.hpp"
 #include "runtime/fault_detection.hpp"
 #include "runtime/log_row.hpp"
+#include "runtime/pose_sampler.hpp"
 #include "runtime/reference.hpp"
 #include "runtime/state_sensor.hpp"
 #include "sim/aero/disturbance.hpp"
@@ -76,6 +77,8 @@ class CoSimulation {
  public:
   using ReferenceFunction = runtime::ReferenceFunction;
   using RowSink = std::function<void(const LogRow&)>;
+  // The poses X_W of pose_bodies() at t_s [s] (pose_sampler.hpp).
+  using PoseSink = std::function<void(double t_s, const std::vector<Eigen::Isometry3d>& X_W)>;
 
   // Loads the URDF and vehicle file, applies the mismatch, builds the world. Throws
   // sim::ModelError, sim::VehicleConfigError or std::invalid_argument on bad input.
@@ -95,6 +98,12 @@ class CoSimulation {
   const std::vector<std::string>& logged_joint_names() const;
   // True when rows carry the tool position LogRow::p_tool_W_m (runs with tasks: an arm chain).
   bool logs_tool_position() const;
+  // The bodies of the pose log, and whether the robot has moving joints or the scene objects.
+  const std::vector<PoseBody>& pose_bodies() const;
+  bool has_articulation_or_objects() const;
+  // Poses to `sink` at t_k = k·T for every k that is a multiple of every_periods (>= 1), the
+  // last sample of the run included; read at step 0 of the period, before anything acts.
+  void set_pose_sink(int every_periods, PoseSink sink);
   // Test hook: called on the controller thread before every step (e.g. a random stall).
   void set_controller_hook(std::function<void(int period_index)> hook);
 
