@@ -41,7 +41,7 @@ install(FILES ${PROJECT_BINARY_DIR}/aerowrenchConfig.cmake
 # Data: URDFs and their vehicle files, meshes (the URDFs name ../meshes/), scenarios (they name
 # ../../urdf/), the plot scripts the executable runs, the docs. The other scripts build and test
 # the source tree and stay there.
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/urdf ${PROJECT_SOURCE_DIR}/meshes
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/urdf ${PROJECT_SOURCE_DIR}/meshes ${PROJECT_SOURCE_DIR}/web
                   ${PROJECT_SOURCE_DIR}/experiments ${PROJECT_SOURCE_DIR}/docs
         DESTINATION ${AEROWRENCH_INSTALL_DATADIR})
 file(GLOB aerowrench_plot_scripts ${PROJECT_SOURCE_DIR}/scripts/plot_*.py)

@@ -36,4 +36,8 @@ void add_report_command(CLI::App& app);
 // compensation, table and plots.
 void add_manipulation_command(CLI::App& app);
 
+// `aerowrench replay RUN_DIR [--out DIR] [--ghost RUN_DIR2]`: a folder that plays the run in a
+// browser (replay_command.cpp, docs/replay.md).
+void add_replay_command(CLI::App& app);
+
 }  // namespace aerowrench::cli

@@ -1,0 +1,260 @@
+// The replay page (docs/replay.md): draws window.AEROWRENCH_REPLAY (data.js, written by
+// `aerowrench replay`) with three.js r111. Every body is placed by its logged world pose; there
+// is no kinematics here. World frame W: z up, metres.
+//
+// URL parameters: t=SECONDS starts at that time; paused=1 starts paused. When the first frame
+// is drawn the page sets <body data-status="ready" data-t="..."> and the #status text; every
+// error (window.onerror, console.error) is counted in data-errors and listed in #status.
+'use strict';
+
+(function () {
+  const statusEl = document.getElementById('status');
+  const errors = [];
+  function recordError(message) {
+    errors.push(String(message));
+    document.body.setAttribute('data-errors', String(errors.length));
+    statusEl.textContent = 'errors: ' + errors.join(' | ');
+  }
+  window.addEventListener('error', (e) => recordError(e.message || 'error'));
+  const consoleError = console.error.bind(console);
+  console.error = function (...args) {
+    recordError(args.join(' '));
+    consoleError(...args);
+  };
+
+  const data = window.AEROWRENCH_REPLAY;
+  if (!data || !window.THREE) {
+    recordError(!data ? 'data.js did not load' : 'three.min.js did not load');
+    return;
+  }
+  const params = new URLSearchParams(window.location.search);
+
+  // ---- Scene -----------------------------------------------------------------------------
+  const view = document.getElementById('view');
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  renderer.setSize(view.clientWidth, view.clientHeight);
+  view.appendChild(renderer.domElement);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xdfe6ec);
+  const camera = new THREE.PerspectiveCamera(45, view.clientWidth / view.clientHeight, 0.02, 200);
+  camera.up.set(0, 0, 1);
+  camera.position.set(-2.2, -2.6, 2.2);
+  const controls = new THREE.OrbitControls(camera, renderer.domElement);
+  controls.target.set(0, 0, 1);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x777788, 0.8));
+  const sun = new THREE.DirectionalLight(0xffffff, 0.6);
+  sun.position.set(3, -2, 6);
+  scene.add(sun);
+  const ground = new THREE.Mesh(new THREE.PlaneBufferGeometry(40, 40),
+    new THREE.MeshLambertMaterial({ color: 0xc8cfc4 }));
+  scene.add(ground);
+  const grid = new THREE.GridHelper(40, 80, 0x888888, 0xaaaaaa);
+  grid.rotation.x = Math.PI / 2;  // GridHelper lies in x-z; W's ground is x-y
+  grid.position.z = 0.001;
+  scene.add(grid);
+  window.addEventListener('resize', () => {
+    camera.aspect = view.clientWidth / view.clientHeight;
+    camera.updateProjectionMatrix();
+    renderer.setSize(view.clientWidth, view.clientHeight);
+  });
+
+  // ---- Geometry: URDF conventions (box centred, cylinder along z, mesh in its own frame) ----
+  const meshGeometry = {};
+  function meshBuffer(id) {
+    if (!meshGeometry[id]) {
+      const m = data.meshes[id];
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.Float32BufferAttribute(m.vertices_m, 3));
+      g.setIndex(m.indices);
+      g.computeVertexNormals();
+      meshGeometry[id] = g;
+    }
+    return meshGeometry[id];
+  }
+  function shape(g) {
+    if (g.type === 'box') return new THREE.BoxBufferGeometry(g.size_m[0], g.size_m[1], g.size_m[2]);
+    if (g.type === 'sphere') return new THREE.SphereBufferGeometry(g.radius_m, 20, 14);
+    if (g.type === 'cylinder') {
+      const c = new THREE.CylinderBufferGeometry(g.radius_m, g.radius_m, g.length_m, 24);
+      c.rotateX(Math.PI / 2);  // three.js cylinders run along y, URDF's along z
+      return c;
+    }
+    return meshBuffer(g.mesh);
+  }
+  const palette = { link: 0x5c6f82, object: 0xd9822b, fixture: 0x8d6e4f };
+  function bodyGroup(body, ghost) {
+    const group = new THREE.Group();
+    const color = body.kind === 'link' ? palette.link : body.moves ? palette.object : palette.fixture;
+    const material = new THREE.MeshLambertMaterial({
+      color: ghost ? 0x8888ff : color, transparent: ghost, opacity: ghost ? 0.35 : 1.0,
+      depthWrite: !ghost,
+    });
+    for (const g of body.geometry) {
+      const mesh = new THREE.Mesh(shape(g), material);
+      mesh.position.fromArray(g.origin_xyz_m);
+      mesh.quaternion.fromArray(g.origin_quat_xyzw);
+      group.add(mesh);
+    }
+    scene.add(group);
+    return group;
+  }
+
+  function decodeFrames(base64) {
+    const bytes = atob(base64);
+    const buffer = new ArrayBuffer(bytes.length);
+    const view8 = new Uint8Array(buffer);
+    for (let i = 0; i < bytes.length; ++i) view8[i] = bytes.charCodeAt(i);
+    return new Float32Array(buffer);  // little-endian, as written
+  }
+
+  function polyline(flat, color) {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(flat, 3));
+    const line = new THREE.Line(g, new THREE.LineBasicMaterial({ color }));
+    scene.add(line);
+    return line;
+  }
+
+  // ---- Runs ------------------------------------------------------------------------------
+  const runs = data.runs.map((run, index) => {
+    const ghost = index > 0;
+    const header = run.header;
+    const r = {
+      run, header, ghost,
+      frames: decodeFrames(run.poses_base64),
+      stride: header.floats_per_frame,
+      groups: header.bodies.map((b) => bodyGroup(b, ghost)),
+      rate: header.pose_rate_hz,
+    };
+    r.duration = run.frame_count > 0 ? r.frames[(run.frame_count - 1) * r.stride] : 0;
+    return r;
+  });
+  const main = runs[0];
+  const log = main.run.log;
+  if (log.p_d) polyline(log.p_d, 0x2f9e44);
+  if (log.p_tool) polyline(log.p_tool.filter((x) => Number.isFinite(x)), 0xae3ec9);
+  if (log.p) polyline(log.p, 0x495057);
+  const arrowHat = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.1,
+    0xe8590c, 0.05, 0.03);
+  const arrowTrue = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.1,
+    0x1c7ed6, 0.05, 0.03);
+  scene.add(arrowHat);
+  scene.add(arrowTrue);
+
+  // Fan jets: a translucent cone of the jet's half-speed radius R + S·x over 3 m downstream.
+  for (const fan of main.header.fans || []) {
+    const length = 3.0;
+    const cone = new THREE.CylinderBufferGeometry(fan.nozzle_radius_m,
+      fan.nozzle_radius_m + fan.spreading_rate * length, length, 32, 1, true);
+    cone.translate(0, length / 2, 0);  // from the exit plane along +y
+    const jet = new THREE.Mesh(cone, new THREE.MeshLambertMaterial({
+      color: 0x74c0fc, transparent: true, opacity: 0.25, side: THREE.DoubleSide, depthWrite: false,
+    }));
+    jet.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0),
+      new THREE.Vector3().fromArray(fan.direction_W).normalize());
+    jet.position.fromArray(fan.exit_centre_W_m);
+    scene.add(jet);
+  }
+
+  // ---- Time ------------------------------------------------------------------------------
+  const playButton = document.getElementById('play');
+  const speed = document.getElementById('speed');
+  const timeline = document.getElementById('timeline');
+  const follow = document.getElementById('follow');
+  const ghostBox = document.getElementById('ghost');
+  const arrowScale = document.getElementById('arrow_scale');
+  const timeEl = document.getElementById('time');
+  const phaseEl = document.getElementById('phase');
+  const compensation = (run) => run.compensation === true ? 'with compensation'
+    : run.compensation === false ? 'without compensation' : '';
+  document.getElementById('title').textContent = [main.run.scenario || main.run.dir,
+    compensation(main.run), main.run.status,
+    runs.length > 1 ? 'ghost: ' + (runs[1].run.scenario || runs[1].run.dir) + ' ' +
+      compensation(runs[1].run) : ''].filter((s) => s).join(' — ');
+  timeline.max = String(main.duration);
+  let t = Math.min(Math.max(parseFloat(params.get('t') || '0') || 0, 0), main.duration);
+  let playing = params.get('paused') !== '1';
+  playButton.textContent = playing ? 'pause' : 'play';
+  playButton.onclick = () => {
+    playing = !playing;
+    playButton.textContent = playing ? 'pause' : 'play';
+  };
+  timeline.oninput = () => { t = parseFloat(timeline.value); };
+  ghostBox.disabled = runs.length < 2;
+
+  function frameIndex(r, time) {
+    const count = r.run.frame_count;
+    return Math.max(0, Math.min(count - 1, Math.round(time * r.rate)));
+  }
+  const vec = (flat, i) => new THREE.Vector3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+  function setArrow(arrow, origin, force) {
+    const length = force.length() * parseFloat(arrowScale.value);
+    arrow.visible = length > 1e-4;
+    if (!arrow.visible) return;
+    arrow.position.copy(origin);
+    arrow.setDirection(force.clone().normalize());
+    arrow.setLength(length, Math.min(0.05, 0.4 * length), Math.min(0.03, 0.25 * length));
+  }
+  function phaseAt(time) {
+    const parts = [];
+    for (const s of main.header.segments || []) {
+      if (time >= s.t_begin_s && time <= s.t_end_s) parts.push('segment ' + s.label + ' (' + s.kind + ')');
+    }
+    for (const task of main.run.tasks || []) {
+      if (time >= task.start_s && time <= task.end_s) parts.push('task ' + task.name + ' (' + task.kind + ')');
+    }
+    return parts.join(', ');
+  }
+
+  function place(time) {
+    for (const r of runs) {
+      const base = frameIndex(r, time) * r.stride;
+      r.groups.forEach((group, b) => {
+        const o = base + 1 + 7 * b;
+        group.position.set(r.frames[o], r.frames[o + 1], r.frames[o + 2]);
+        group.quaternion.set(r.frames[o + 3], r.frames[o + 4], r.frames[o + 5], r.frames[o + 6]);
+        group.visible = !r.ghost || ghostBox.checked;
+      });
+    }
+    const root = main.groups[0].position;
+    if (log.t && log.t.length > 0) {
+      const rate = 1 / (log.t.length > 1 ? log.t[1] - log.t[0] : 1);
+      const row = Math.max(0, Math.min(log.t.length - 1, Math.round(time * rate)));
+      if (log.f_hat) setArrow(arrowHat, root, vec(log.f_hat, row));
+      if (log.f_true) setArrow(arrowTrue, root, vec(log.f_true, row));
+    }
+    if (follow.checked) {
+      const offset = camera.position.clone().sub(controls.target);
+      controls.target.copy(root);
+      camera.position.copy(root).add(offset);
+    }
+    timeline.value = String(time);
+    timeEl.textContent = 't = ' + time.toFixed(2) + ' s of ' + main.duration.toFixed(2) + ' s';
+    phaseEl.textContent = phaseAt(time);
+  }
+
+  let last = null;
+  let drawn = false;
+  function frame(now) {
+    if (last !== null && playing) {
+      t += (now - last) / 1000 * parseFloat(speed.value);
+      if (t > main.duration) t = 0;
+    }
+    last = now;
+    place(t);
+    controls.update();
+    renderer.render(scene, camera);
+    if (!drawn) {
+      drawn = true;
+      document.body.setAttribute('data-t', t.toFixed(3));
+      document.body.setAttribute('data-status', 'ready');
+      if (errors.length === 0) {
+        statusEl.textContent = 'ready: ' + main.run.frame_count + ' frames, ' +
+          main.header.bodies.length + ' bodies';
+      }
+    }
+    requestAnimationFrame(frame);
+  }
+  requestAnimationFrame(frame);
+})();
