@@ -13,6 +13,7 @@ packages=(
   libmujoco-dev libqhull-dev  # mujocoConfig.cmake lists /usr/include/libqhull_r
   python3-matplotlib python3-numpy
   slurm-wlm munge  # the local cluster of the slurm tests (scripts/with_slurm.sh)
+  libjs-three chromium  # aerowrench replay copies three.js r111; its page's test (ctest -L browser)
 )
 
 missing=()

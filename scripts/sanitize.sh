@@ -5,6 +5,9 @@
 #         run instrumented; any report fails the test (UBSan does not recover). The slurm test
 #         (a local cluster around the batch) would add scheduler waits, not code: the batch's
 #         SIGTERM handling it relies on is in the experiment tests.
+#         The browser test (headless Chromium on the replay page, ~1 min) is left out too: its C++
+#         (run, replay) is what test/cli/replay_command_test.cpp runs instrumented; Chromium and
+#         the page's JavaScript are not instrumented.
 #   tsan  ThreadSanitizer (preset tsan): the tests labelled runtime, which run the controller
 #         thread against the physics in lockstep (spin, futex and hybrid hand-offs, random
 #         stalls). The other layers are single-threaded, so TSan would only repeat ASan there.

@@ -62,3 +62,12 @@ add_test(NAME slurm.sweep_on_slurm
                  ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sweep_on_slurm.sh $<TARGET_FILE:aerowrench>
                  ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
 set_tests_properties(slurm.sweep_on_slurm PROPERTIES LABELS slurm TIMEOUT 900 SKIP_RETURN_CODE 77)
+# The replay page (docs/replay.md) in headless Chromium: a CI-made run, no console errors,
+# screenshots at two times differ where the arm moved. Skipped (77) without chromium, a
+# failure then with AEROWRENCH_REQUIRE_BROWSER=1 (.ci/run). ctest -L browser.
+add_test(NAME browser.replay_page
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/replay_page_test.py
+                 --aerowrench $<TARGET_FILE:aerowrench> --source ${PROJECT_SOURCE_DIR}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/browser_test)
+set_tests_properties(browser.replay_page PROPERTIES LABELS browser SKIP_RETURN_CODE 77
+                     TIMEOUT 400)

@@ -39,7 +39,7 @@
   scene.background = new THREE.Color(0xdfe6ec);
   const camera = new THREE.PerspectiveCamera(45, view.clientWidth / view.clientHeight, 0.02, 200);
   camera.up.set(0, 0, 1);
-  camera.position.set(-2.2, -2.6, 2.2);
+  camera.position.set(-1.3, -1.6, 1.6);
   const controls = new THREE.OrbitControls(camera, renderer.domElement);
   controls.target.set(0, 0, 1);
   scene.add(new THREE.HemisphereLight(0xffffff, 0x777788, 0.8));
