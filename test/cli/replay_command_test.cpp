@@ -1,0 +1,76 @@
+// `aerowrench replay` through the real CLI: a run of
+// experiments/manipulation/objects/pick_mesh.yaml (the arm, tables, a mesh object) gives a
+// folder with the page, three.js and data.js holding every logged frame and the meshes as
+// vertex arrays; a run directory without poses.bin is bad input (exit 2, naming the file).
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/temp_files.hpp"
+
+namespace {
+
+const std::filesystem::path kSource(AEROWRENCH_SOURCE_DIR);
+
+int exit_code_of(const std::string& command, std::string& out) {
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+TEST(ReplayCommand, WritesASelfContainedFolder) {
+  const auto dir = aerowrench::test_support::fresh_dir("replay_command", "folder");
+  std::string out;
+  ASSERT_EQ(exit_code_of(quoted(AEROWRENCH_BINARY) + " run " +
+                             quoted(kSource / "experiments/manipulation/objects/pick_mesh.yaml") +
+                             " --set duration_s=0.5 --out " + quoted(dir / "run"),
+                         out),
+            0)
+      << out;
+  out.clear();
+  ASSERT_EQ(exit_code_of(quoted(AEROWRENCH_BINARY) + " replay " + quoted(dir / "run") + " --out " +
+                             quoted(dir / "page"),
+                         out),
+            0)
+      << out;
+  for (const char* file :
+       {"index.html", "replay.js", "replay.css", "three.min.js", "OrbitControls.js", "data.js"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "page" / file)) << file;
+  }
+  const std::string text = aerowrench::test_support::read_text(dir / "page" / "data.js");
+  const std::size_t begin = text.find('{'), end = text.rfind('}');
+  ASSERT_NE(begin, std::string::npos);
+  const nlohmann::json data = nlohmann::json::parse(text.substr(begin, end - begin + 1));
+  const nlohmann::json& run = data.at("runs").at(0);
+  EXPECT_EQ(run.at("frame_count").get<int>(), 51);  // t = 0, 0.01, …, 0.5 s
+  // The base64 of 51 frames of floats_per_frame float32.
+  const std::size_t bytes = 51 * 4 * run.at("header").at("floats_per_frame").get<std::size_t>();
+  EXPECT_EQ(run.at("poses_base64").get<std::string>().size(), (bytes + 2) / 3 * 4);
+  EXPECT_EQ(run.at("log").at("t").size(), 50u);  // log.csv's rows
+  EXPECT_EQ(run.at("log").at("f_hat").size(), 150u);
+  ASSERT_FALSE(data.at("meshes").empty());  // the object's OBJ
+  for (const auto& [id, mesh] : data.at("meshes").items()) {
+    EXPECT_EQ(mesh.at("vertices_m").size() % 3, 0u) << id;
+    EXPECT_EQ(mesh.at("indices").size() % 3, 0u) << id;
+    EXPECT_GT(mesh.at("indices").size(), 0u) << id;
+  }
+}
+
+TEST(ReplayCommand, ARunWithoutPosesIsBadInput) {
+  const auto dir = aerowrench::test_support::fresh_dir("replay_command", "no_poses");
+  std::string out;
+  EXPECT_EQ(exit_code_of(quoted(AEROWRENCH_BINARY) + " replay " + quoted(dir), out), 2);
+  EXPECT_NE(out.find((dir / "poses.bin").string()), std::string::npos) << out;
+  EXPECT_NE(out.find("log.poses: on"), std::string::npos) << out;
+}
+
+}  // namespace
