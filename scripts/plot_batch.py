@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Plots of a batch (aerowrench batch / merge): each metric against each swept parameter.
 
-Usage: /usr/bin/python3 scripts/plot_batch.py DIR   (Debian's python3, which has matplotlib)
+Usage: /usr/bin/python3 scripts/plot_batch.py DIR [--format png|pdf|svg]   (Debian's python3, which has matplotlib)
 
-Reads DIR/results.csv and DIR/batch.json and writes DIR/plots/<metric>__<parameter>.png: one
+Reads DIR/results.csv and DIR/batch.json and writes DIR/plots/<metric>__<parameter>.png (or .pdf, .svg): one
 dot per run with status ok, the mean per value as a line and the 5th-95th percentile band, one
 colour per compensation setting (on/off). Failed runs are counted in the legend. Parameters whose
 values are not numbers (lists, names) are plotted at evenly spaced positions, labelled with the
@@ -50,7 +50,7 @@ def r_status(rows):
     return ", ".join(sorted({r["status"] for r in rows if r["status"] != "ok"}))
 
 
-def plot_interaction(rows, manifest, parameters, metric, comp_key, out):
+def plot_interaction(rows, manifest, parameters, metric, comp_key, out, extension):
     """metric against parameters[0], one line per value of parameters[1] (mean over the runs
     with status ok), one panel per compensation setting. Runs that did not end ok are drawn as
     crosses at their value over the window up to where they stopped."""
@@ -92,16 +92,21 @@ def plot_interaction(rows, manifest, parameters, metric, comp_key, out):
     axes[0][0].set_ylabel(metric)
     fig.suptitle(f"{manifest.get('name', '')}: {metric}", fontsize=9)
     fig.tight_layout()
-    name = re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{metric}__{first}__by__{second}") + ".png"
+    name = re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{metric}__{first}__by__{second}") + "." + extension
     fig.savefig(os.path.join(out, name), dpi=90)
     plt.close(fig)
 
 
 def main(argv):
-    if len(argv) != 2:
+    args = argv[1:]
+    extension = "png"
+    if len(args) == 3 and args[1] == "--format" and args[2] in ("png", "pdf", "svg"):
+        extension = args[2]
+        args = args[:1]
+    if len(args) != 1:
         print(__doc__, file=sys.stderr)
         return 2
-    root = argv[1]
+    root = args[0]
     with open(os.path.join(root, "batch.json")) as f:
         manifest = json.load(f)
     with open(os.path.join(root, "results.csv"), newline="") as f:
@@ -160,7 +165,7 @@ def main(argv):
             ax.grid(True, alpha=0.3)
             ax.legend(fontsize=8)
             fig.tight_layout()
-            name = re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{metric}__{parameter}") + ".png"
+            name = re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{metric}__{parameter}") + "." + extension
             fig.savefig(os.path.join(out, name), dpi=90)
             plt.close(fig)
     numeric = [p for p in parameters if p != "seed"
@@ -168,7 +173,7 @@ def main(argv):
     if len(numeric) == 2:
         for metric in metrics:
             if metric.startswith("passivity_"):
-                plot_interaction(rows, manifest, numeric, metric, comp_key, out)
+                plot_interaction(rows, manifest, numeric, metric, comp_key, out, extension)
     return 0
 
 

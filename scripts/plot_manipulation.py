@@ -110,15 +110,17 @@ def main(argv):
     parser.add_argument("--out", required=True, help="output prefix: writes PREFIX_path.png, "
                         "PREFIX_joints.png, PREFIX_wrench.png")
     parser.add_argument("--title", default="", help="figure title")
+    parser.add_argument("--format", choices=("png", "pdf", "svg"), default="png",
+                        help="file format of the figures (PREFIX_path.pdf, ...)")
     args = parser.parse_args(argv)
     try:
         logs = runs(Log(args.with_dir), Log(args.without_dir))
         out_dir = os.path.dirname(args.out)
         if out_dir:
             os.makedirs(out_dir, exist_ok=True)
-        plot_path(logs, args.title, f"{args.out}_path.png")
-        plot_joints(logs, args.title, f"{args.out}_joints.png")
-        plot_wrench(logs, args.title, f"{args.out}_wrench.png")
+        plot_path(logs, args.title, f"{args.out}_path.{args.format}")
+        plot_joints(logs, args.title, f"{args.out}_joints.{args.format}")
+        plot_wrench(logs, args.title, f"{args.out}_wrench.{args.format}")
     except InputError as e:
         print(f"plot_manipulation.py: {e}", file=sys.stderr)
         return 2

@@ -250,6 +250,8 @@ def main(argv):
     parser.add_argument("--title", default="", help='figure title, e.g. "Case A"')
     parser.add_argument("--t-begin", type=float, help="plot from this time [s]")
     parser.add_argument("--t-end", type=float, help="plot up to this time [s]")
+    parser.add_argument("--format", choices=("png", "pdf", "svg"), default="png",
+                        help="file format of the figures (PREFIX_errors.pdf, ...)")
     args = parser.parse_args(argv)
     if args.compensated is None and args.uncompensated is None:
         parser.error("give --compensated DIR, --uncompensated DIR or both")
@@ -267,14 +269,14 @@ def main(argv):
         out_dir = os.path.dirname(args.out)
         if out_dir:
             os.makedirs(out_dir, exist_ok=True)
-        plot_errors(logs, args.title, f"{args.out}_errors.png")
-        plot_rotors(logs, args.title, f"{args.out}_rotors.png")
+        plot_errors(logs, args.title, f"{args.out}_errors.{args.format}")
+        plot_rotors(logs, args.title, f"{args.out}_rotors.{args.format}")
         main_log, _, caption = logs[0]
-        plot_wrench(main_log, caption, args.title, f"{args.out}_wrench.png")
+        plot_wrench(main_log, caption, args.title, f"{args.out}_wrench.{args.format}")
         if main_log.joints():
-            plot_joints(main_log, caption, args.title, f"{args.out}_joints.png")
+            plot_joints(main_log, caption, args.title, f"{args.out}_joints.{args.format}")
         if all(c in log.columns for log, _, _ in logs for c in PASSIVITY_COLUMNS):
-            plot_passivity(logs, args.title, f"{args.out}_passivity.png")
+            plot_passivity(logs, args.title, f"{args.out}_passivity.{args.format}")
     except InputError as e:
         print(f"plot_run.py: {e}", file=sys.stderr)
         return 2

@@ -24,12 +24,14 @@ namespace {
 struct ManipulationOptions {
   std::string out_dir = "out/manipulation";
   bool plots = true;
+  std::string plot_format = "png";  // png | pdf | svg
 };
 
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 // Draws the experiment's figures; returns false (and says why) when they could not be drawn.
-bool plot_experiment(const std::string& name, const std::filesystem::path& out) {
+bool plot_experiment(const std::string& name, const std::filesystem::path& out,
+                     const std::string& format) {
   const std::filesystem::path python = "/usr/bin/python3";
   const std::filesystem::path script = experiment::data_dir() / "scripts" / "plot_manipulation.py";
   if (!std::filesystem::exists(python)) {
@@ -40,7 +42,7 @@ bool plot_experiment(const std::string& name, const std::filesystem::path& out) 
   const std::string command = quoted(python) + " " + quoted(script) + " --with " +
                               quoted(out / name / "with") + " --without " +
                               quoted(out / name / "without") + " --out " + quoted(out / name) +
-                              " --title '" + name + "'";
+                              " --title '" + name + "' --format " + format;
   std::cout << "manipulation: plotting " << name << " (scripts/plot_manipulation.py) ...\n";
   std::cout.flush();  // before the script's own output
   if (std::system(command.c_str()) != 0) {
@@ -58,7 +60,10 @@ void add_manipulation_command(CLI::App& app) {
       "manipulation",
       "Run the manipulation experiments with and without compensation; table, plots");
   command->add_option("--out", options->out_dir, "Output directory")->capture_default_str();
-  command->add_flag("!--no-plots", options->plots, "Skip the PNG plots");
+  command->add_flag("!--no-plots", options->plots, "Skip the plots");
+  command->add_option("--plot-format", options->plot_format, "File format of the plots")
+      ->check(CLI::IsMember({"png", "pdf", "svg"}))
+      ->capture_default_str();
   command->callback([options] {
     const int code = guarded([&] {
       const std::filesystem::path out(options->out_dir);
@@ -88,8 +93,9 @@ void add_manipulation_command(CLI::App& app) {
       std::cout << "\n" << table << "\nwrote " << (out / "manipulation_table.md").string() << "\n";
       if (options->plots) {
         for (const auto& c : cases) {
-          if (plot_experiment(c.name, out)) {
-            std::cout << "wrote " << (out / c.name).string() << "_{path,joints,wrench}.png\n";
+          if (plot_experiment(c.name, out, options->plot_format)) {
+            std::cout << "wrote " << (out / c.name).string() << "_{path,joints,wrench}."
+                      << options->plot_format << "\n";
           }
         }
       }

@@ -26,6 +26,7 @@ namespace {
 struct PaperOptions {
   std::string out_dir = "out/paper";
   bool plots = true;
+  std::string plot_format = "png";  // png | pdf | svg
 };
 
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
@@ -52,7 +53,8 @@ bool run_case(const experiment::Scenario& s, const std::filesystem::path& out,
 }
 
 // Draws the case's figures; returns false (and says why) when they could not be drawn.
-bool plot_case(const experiment::PaperCaseRuns& runs, const std::filesystem::path& out) {
+bool plot_case(const experiment::PaperCaseRuns& runs, const std::filesystem::path& out,
+               const std::string& format) {
   const std::filesystem::path python = "/usr/bin/python3";
   const std::filesystem::path script = experiment::data_dir() / "scripts" / "plot_run.py";
   if (!std::filesystem::exists(python)) {
@@ -67,7 +69,7 @@ bool plot_case(const experiment::PaperCaseRuns& runs, const std::filesystem::pat
                               quoted(dir / "compensated") + " --uncompensated " +
                               quoted(dir / "uncompensated") + " --out " +
                               quoted(out / ("case_" + letter)) + " --title 'Case " +
-                              runs.case_name + " (" + runs.scenario + ")'";
+                              runs.case_name + " (" + runs.scenario + ")' --format " + format;
   std::cout << "paper: plotting case " << runs.case_name << " (scripts/plot_run.py) ...\n";
   std::cout.flush();  // before the script's own output
   if (std::system(command.c_str()) != 0) {
@@ -84,7 +86,10 @@ void add_paper_command(CLI::App& app) {
   CLI::App* paper = app.add_subcommand(
       "paper", "Run the paper's case studies A, B, C with and without compensation; table, plots");
   paper->add_option("--out", options->out_dir, "Output directory")->capture_default_str();
-  paper->add_flag("!--no-plots", options->plots, "Skip the PNG plots");
+  paper->add_flag("!--no-plots", options->plots, "Skip the plots");
+  paper->add_option("--plot-format", options->plot_format, "File format of the plots")
+      ->check(CLI::IsMember({"png", "pdf", "svg"}))
+      ->capture_default_str();
   paper->callback([options] {
     const int code = guarded([&] {
       const std::filesystem::path out(options->out_dir);
@@ -116,10 +121,10 @@ void add_paper_command(CLI::App& app) {
       std::cout << "\n" << table << "\nwrote " << (out / "paper_table.md").string() << "\n";
       if (options->plots) {
         for (const auto& runs : all) {
-          if (plot_case(runs, out)) {
+          if (plot_case(runs, out, options->plot_format)) {
             std::cout << "wrote " << (out / "case_").string()
-                      << "*_{errors,rotors,wrench,passivity}.png for case " << runs.case_name
-                      << "\n";
+                      << "*_{errors,rotors,wrench,passivity}." << options->plot_format
+                      << " for case " << runs.case_name << "\n";
           }
         }
       }

@@ -31,10 +31,14 @@ std::string shell_quote(const std::string& text) {
 void add_report_command(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
   auto no_plots = std::make_shared<bool>(false);
+  auto plot_format = std::make_shared<std::string>("png");
   CLI::App* report = app.add_subcommand("report", "Summarize a batch: DIR/report.md and plots");
   report->add_option("dir", *dir, "Batch directory (or the output of merge)")->required();
   report->add_flag("--no-plots", *no_plots, "Only the Markdown, no plots");
-  report->callback([dir, no_plots] {
+  report->add_option("--plot-format", *plot_format, "File format of the plots")
+      ->check(CLI::IsMember({"png", "pdf", "svg"}))
+      ->capture_default_str();
+  report->callback([dir, no_plots, plot_format] {
     const int code = guarded([&] {
       const std::filesystem::path root(*dir);
       const nlohmann::json manifest = experiment::read_batch_manifest(root);
@@ -47,15 +51,15 @@ void add_report_command(CLI::App& app) {
       std::vector<std::string> plots;
       if (!*no_plots) {
         const std::filesystem::path script = experiment::data_dir() / "scripts" / "plot_batch.py";
-        const std::string command =
-            "/usr/bin/python3 " + shell_quote(script.string()) + " " + shell_quote(root.string());
+        const std::string command = "/usr/bin/python3 " + shell_quote(script.string()) + " " +
+                                    shell_quote(root.string()) + " --format " + *plot_format;
         std::cout << "report: plotting " << root.string() << "/plots (scripts/plot_batch.py) ...\n";
         std::cout.flush();  // before the script's own output
         if (std::system(command.c_str()) != 0)
           std::cerr << "report: plotting failed (" << command << "); report without plots\n";
         if (std::filesystem::is_directory(root / "plots")) {
           for (const auto& entry : std::filesystem::directory_iterator(root / "plots")) {
-            if (entry.path().extension() == ".png")
+            if (entry.path().extension() == "." + *plot_format)
               plots.push_back("plots/" + entry.path().filename().string());
           }
         }

@@ -150,6 +150,14 @@ TEST(Batch, JobsOneJobsTwoAndMergedShardsGiveTheSameResults) {
   const std::string report = read_text(dir / "j1" / "report.md");
   EXPECT_NE(report.find("### estimator.natural_frequency_radps"), std::string::npos);
   EXPECT_NE(report.find("| 3 | true | 2 | 0 |"), std::string::npos) << report;
+  // --plot-format svg: the plots are SVG files and the report links them.
+  ASSERT_EQ(run_cli({"report", dir / "j1", "--plot-format", "svg"}, &out), 0) << out;
+  const std::string with_plots = read_text(dir / "j1" / "report.md");
+  EXPECT_NE(with_plots.find(".svg"), std::string::npos) << with_plots;
+  EXPECT_EQ(with_plots.find(".png"), std::string::npos) << with_plots;
+  const std::string svg = read_text(dir / "j1" / "plots" /
+                                    "mean_position_error_m__estimator.natural_frequency_radps.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
