@@ -5,7 +5,8 @@ Usage: /usr/bin/python3 scripts/plot_batch.py DIR [--format png|pdf|svg]   (Debi
 
 Reads DIR/results.csv and DIR/batch.json and writes DIR/plots/<metric>__<parameter>.png (or .pdf, .svg): one
 dot per run with status ok, the mean per value as a line and the 5th-95th percentile band, one
-colour per compensation setting (on/off). Failed runs are counted in the legend. Parameters whose
+colour per compensation setting (on/off), axes labelled with the unit of the key's suffix
+(_radps: rad/s, ...), the legend beside the axes. Failed runs are counted in the legend. Parameters whose
 values are not numbers (lists, names) are plotted at evenly spaced positions, labelled with the
 value. With two numeric swept parameters, the passivity metrics (passivity_*, docs/passivity.md)
 are also drawn against the first with one line per value of the second and one panel per
@@ -27,6 +28,21 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 DESCRIPTIVE = {"seed", "compensation", "rows_in_metrics_window", "sim_time_s"}
 COLOURS = {"true": "tab:blue", "false": "tab:red", "": "tab:gray"}
+
+
+# Unit suffixes of scenario keys and metrics (docs/scenario.md: names carry their unit).
+UNITS = [("_radps", "rad/s"), ("_mps2", "m/s²"), ("_mps", "m/s"), ("_Nms2", "N m s²"),
+         ("_Ns2", "N s²"), ("_Nm", "N m"), ("_kgm2", "kg m²"), ("_kg_m3", "kg/m³"),
+         ("_kg", "kg"), ("_hz", "Hz"), ("_deg", "deg"), ("_rad", "rad"), ("_N", "N"),
+         ("_J", "J"), ("_W", "W"), ("_s", "s"), ("_m", "m")]
+
+
+def with_unit(key):
+    """key [unit] when its name ends in a unit suffix; the key alone otherwise."""
+    for suffix, unit in UNITS:
+        if key.endswith(suffix):
+            return f"{key} [{unit}]"
+    return key
 
 
 def number(text):
@@ -84,16 +100,16 @@ def plot_interaction(rows, manifest, parameters, metric, comp_key, out, extensio
                        label="residual = dissipation")
         if min(number(r[first]) for r in rows) > 0:
             ax.set_xscale("log")
-        ax.set_xlabel(first)
+        ax.set_xlabel(with_unit(first))
         ax.set_title({"true": "compensation on", "false": "compensation off"}.get(setting, setting),
                      fontsize=9)
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
-    axes[0][0].set_ylabel(metric)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, fontsize=7)
+    axes[0][0].set_ylabel(with_unit(metric))
     fig.suptitle(f"{manifest.get('name', '')}: {metric}", fontsize=9)
     fig.tight_layout()
     name = re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{metric}__{first}__by__{second}") + "." + extension
-    fig.savefig(os.path.join(out, name), dpi=90)
+    fig.savefig(os.path.join(out, name), dpi=90, bbox_inches="tight")
     plt.close(fig)
 
 
@@ -159,14 +175,15 @@ def main(argv):
             if not numeric:
                 ax.set_xticks(range(len(values)))
                 ax.set_xticklabels(values, rotation=20, fontsize=7)
-            ax.set_xlabel(parameter)
-            ax.set_ylabel(metric)
+            ax.set_xlabel(with_unit(parameter))
+            ax.set_ylabel(with_unit(metric))
             ax.set_title(f"{manifest.get('name', '')}: {metric}", fontsize=9)
             ax.grid(True, alpha=0.3)
-            ax.legend(fontsize=8)
+            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
+                      fontsize=8)
             fig.tight_layout()
             name = re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{metric}__{parameter}") + "." + extension
-            fig.savefig(os.path.join(out, name), dpi=90)
+            fig.savefig(os.path.join(out, name), dpi=90, bbox_inches="tight")
             plt.close(fig)
     numeric = [p for p in parameters if p != "seed"
                and all(number(r[p]) is not None for r in rows)]

@@ -5,11 +5,14 @@ Reads the two log.csv (src/runtime/csv_log_writer.cpp; world frame W, z up) and 
 both runs overlaid (with compensation blue, without red, as in scripts/plot_run.py):
 
   PREFIX_path.png    end-effector path p_tool_W (solid) and vehicle base p (dotted), x–z and
-                     x–y views
+                     x–y (top) views, with the tool at the end of each grasp and place task and
+                     the object's final position (summary.json)
   PREFIX_joints.png  joint positions q_<joint> and servo efforts tau_<joint> vs time, one panel
                      per joint
-  PREFIX_wrench.png  estimated (solid) and true (dashed) unknown force and moment, x, y, z, one
-                     panel each
+  PREFIX_wrench.png  estimated (thin) over the true (wide, faint) unknown force and moment, x, y,
+                     z, one panel each
+Tasks (summary.json beside the log with compensation) are shaded and named; legends sit beside
+the axes, never over the data; --format pdf or svg writes those instead of PNG.
 
 Run with Debian's interpreter (the pyenv python3 on PATH has no matplotlib):
   /usr/bin/python3 scripts/plot_manipulation.py --with DIR --without DIR --out PREFIX \
@@ -23,12 +26,46 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_run import (AXES, COMPENSATED_STYLE, UNCOMPENSATED_STYLE, InputError, Log,  # noqa: E402
-                      finish, plt)
+from plot_run import (AXES, COMPENSATED_STYLE, TRUTH_STYLE, UNCOMPENSATED_STYLE,  # noqa: E402
+                      InputError, Log, finish, legend_outside, plt, run_summary, shade_tasks)
 
 
 def runs(with_log, without_log):
     return [(with_log, COMPENSATED_STYLE), (without_log, UNCOMPENSATED_STYLE)]
+
+
+def tool_at(log, t_s):
+    """p_tool_W at the last row at or before t_s, or None."""
+    t = log.column("t_s")
+    rows = [k for k in range(len(t)) if t[k] <= t_s]
+    if not rows:
+        return None
+    return [log.column(f"p_tool_{a}_W_m")[rows[-1]] for a in AXES]
+
+
+def mark_tasks(log, ax_xz, ax_xy):
+    """The tool at the end of each grasp and place task, and the object's final position
+    (summary.json beside the log with compensation)."""
+    summary = run_summary(log)
+    markers = {"grasp": ("v", "grasp point"), "place": ("^", "place point")}
+    seen = set()
+    for task in summary.get("tasks", []):
+        kind = task.get("kind")
+        if kind not in markers or not isinstance(task.get("end_s"), (int, float)):
+            continue
+        p = tool_at(log, task["end_s"])
+        if p is None:
+            continue
+        marker, label = markers[kind]
+        for ax, (i, j) in ((ax_xz, (0, 2)), (ax_xy, (0, 1))):
+            ax.plot(p[i], p[j], marker, color="tab:green", markersize=8,
+                    label=None if label in seen else label)
+        seen.add(label)
+    obj = summary.get("object_final_position_m")
+    if isinstance(obj, list) and all(isinstance(v, (int, float)) for v in obj):
+        for ax, (i, j) in ((ax_xz, (0, 2)), (ax_xy, (0, 1))):
+            ax.plot(obj[i], obj[j], "s", color="tab:orange", markersize=8,
+                    label="object, final")
 
 
 def plot_path(logs, title, path):
@@ -41,6 +78,7 @@ def plot_path(logs, title, path):
                     label=f"tool, {style['label']}")
             ax.plot(base[i], base[j], color=style["color"], linewidth=0.8, linestyle=":",
                     label=f"base, {style['label']}")
+    mark_tasks(logs[0][0], ax_xz, ax_xy)
     ax_xz.set_xlabel("x [m]")
     ax_xz.set_ylabel("z [m]")
     ax_xz.set_title("end-effector path, side view (x–z)", fontsize="medium")
@@ -50,7 +88,7 @@ def plot_path(logs, title, path):
     for ax in (ax_xz, ax_xy):
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize="small")
+    legend_outside(ax_xy)
     finish(fig, title, path)
 
 
@@ -67,13 +105,15 @@ def plot_joints(logs, title, path):
                             label=style["label"])
             axes[1][k].plot(t, log.column(f"tau_{j}"), color=style["color"], linewidth=0.8,
                             label=style["label"])
+        for row in (0, 1):
+            shade_tasks(axes[row][k], logs[0][0], labels=row == 0)
         axes[0][k].set_title(j, fontsize="medium")
         axes[1][k].set_xlabel("t [s]")
         for row in (0, 1):
             axes[row][k].grid(True, alpha=0.3)
     axes[0][0].set_ylabel("joint position [rad or m]")
     axes[1][0].set_ylabel("servo effort [N m or N]")
-    axes[0][0].legend(loc="best", fontsize="small")
+    legend_outside(axes[0][-1])
     finish(fig, title, path)
 
 
@@ -84,20 +124,22 @@ def plot_wrench(logs, title, path):
                                                        "moment [N m]"))):
         for i, a in enumerate(AXES):
             ax = axes[row][i]
+            shade_tasks(ax, logs[0][0], labels=row == 0)
+            for log, style in logs:
+                t = log.column("t_s")
+                ax.plot(t, log.column(f"{true}_{a}_{unit}"), color=style["color"],
+                        label=f"truth, {style['label']}", **TRUTH_STYLE)
             for log, style in logs:
                 t = log.column("t_s")
                 ax.plot(t, log.column(f"{hat}_{a}_{unit}"), color=style["color"],
-                        linewidth=1.0, label=f"estimate, {style['label']}")
-                ax.plot(t, log.column(f"{true}_{a}_{unit}"), color=style["color"],
-                        linewidth=0.8, linestyle="--", alpha=0.7,
-                        label=f"truth, {style['label']}")
+                        linewidth=0.9, label=f"estimate, {style['label']}")
             ax.set_title(f"{label.split()[0]} {a} (W)", fontsize="medium")
             ax.grid(True, alpha=0.3)
             if i == 0:
                 ax.set_ylabel(label)
             if row == 1:
                 ax.set_xlabel("t [s]")
-    axes[0][0].legend(loc="best", fontsize="x-small")
+    legend_outside(axes[0][-1], fontsize="x-small")
     finish(fig, title, path)
 
 

@@ -2,13 +2,14 @@
 """Plots of one run, or a compensated/uncompensated pair, in the style of the paper's Fig. 3, 5, 6.
 
 Reads log.csv as written by src/runtime/csv_log_writer.cpp (world frame W, z up; column names
-from CsvLogWriter::column_names) and writes PNGs:
+from CsvLogWriter::column_names) and writes PNGs (or PDF, SVG: --format); legends sit beside
+the axes, never over the data; a run's tasks (summary.json beside log.csv) are shaded:
 
   PREFIX_errors.png  (a) ‖p − p_d‖ [m] and (b) ‖η − η_d‖ [deg] vs time, both logs overlaid
   PREFIX_rotors.png  (c)/(d) commanded rotor speeds 1–4 [rad/s], one panel per log; rows where
                      the mixer saturated are shaded
-  PREFIX_wrench.png  (e)/(f) estimated force [N] and moment [N m] (solid) with the ground truth
-                     (dashed), of the compensated log (or the only one)
+  PREFIX_wrench.png  (e)/(f) estimated force [N] and moment [N m] (thin) over the ground truth
+                     (wide, faint), of the compensated log (or the only one); tasks shaded
   PREFIX_joints.png  joint positions and servo torques, only if the log has q_<joint> columns
   PREFIX_passivity.png  the energy balance of (20) (docs/passivity.md): storages S_p, S_o [J],
                      port powers and the unknown wrench's share [W], and the balance residual
@@ -16,7 +17,7 @@ from CsvLogWriter::column_names) and writes PNGs:
 
 Run with Debian's interpreter (the pyenv python3 on PATH has no matplotlib):
   /usr/bin/python3 scripts/plot_run.py --compensated DIR --uncompensated DIR \
-      --out PREFIX --title "Case A" [--t-begin S] [--t-end S]
+      --out PREFIX --title "Case A" [--t-begin S] [--t-end S] [--format png|pdf|svg]
 DIR is a run directory holding log.csv, or the CSV file itself. Either log may be omitted (at
 least one is needed). Exit code 0 on success, 2 on bad input (message on stderr).
 """
@@ -43,6 +44,44 @@ UNCOMPENSATED_STYLE = {"color": "tab:red", "label": "without compensation"}
 
 class InputError(Exception):
     pass
+
+
+# The ground truth is drawn wide and faint under the estimate, so that the estimate (thin, on
+# top) can be read where the two agree.
+TRUTH_STYLE = {"linewidth": 2.4, "alpha": 0.3, "solid_capstyle": "butt"}
+
+
+def legend_outside(ax, **kw):
+    """The legend to the right of the axes, never over the data."""
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
+              fontsize=kw.pop("fontsize", "small"), **kw)
+
+
+def run_summary(log):
+    """summary.json beside the log's log.csv, or {}."""
+    import json
+    path = os.path.join(os.path.dirname(log.path), "summary.json")
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return {}
+
+
+TASK_COLOURS = ["#e7f5ff", "#fff4e6", "#ebfbee", "#f8f0fc"]
+
+
+def shade_tasks(ax, log, labels=True):
+    """Light spans over the run's tasks (summary.json `tasks`), named at the top."""
+    for k, task in enumerate(run_summary(log).get("tasks", [])):
+        start, end = task.get("start_s"), task.get("end_s")
+        if not isinstance(start, (int, float)) or not isinstance(end, (int, float)):
+            continue
+        ax.axvspan(start, end, color=TASK_COLOURS[k % len(TASK_COLOURS)], zorder=0)
+        if labels:
+            ax.text(0.5 * (start + end), 1.0, task.get("name", ""), rotation=90,
+                    transform=ax.get_xaxis_transform(), ha="center", va="top",
+                    fontsize="xx-small", color="0.35", clip_on=True)
 
 
 class Log:
@@ -114,7 +153,7 @@ def finish(fig, title, path):
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(fig)
     print(path)
 
@@ -130,7 +169,7 @@ def plot_errors(logs, title, path):
     ax_eta.set_xlabel("t [s]")
     for ax in (ax_p, ax_eta):
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper right")
+        legend_outside(ax)
     finish(fig, title, path)
 
 
@@ -166,7 +205,7 @@ def plot_rotors(logs, title, path):
         ax.set_ylabel("commanded speed [rad/s]")
         ax.set_title(caption, fontsize="medium")
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", ncol=5, fontsize="small")
+        legend_outside(ax)
     axes[-1, 0].set_xlabel("t [s]")
     finish(fig, title, path)
 
@@ -176,17 +215,18 @@ def plot_wrench(log, caption, title, path):
     t = log.column("t_s")
     for ax, hat, true, unit in ((ax_f, "f_hat", "f_true", "W_N"),
                                 (ax_tau, "tau_hat", "tau_true", "W_Nm")):
+        shade_tasks(ax, log, labels=ax is ax_f)
         for i, a in enumerate(AXES):
-            ax.plot(t, log.column(f"{hat}_{a}_{unit}"), color=AXIS_COLOURS[i], linewidth=1.0,
+            ax.plot(t, log.column(f"{true}_{a}_{unit}"), color=AXIS_COLOURS[i],
+                    label=f"truth {a}", **TRUTH_STYLE)
+            ax.plot(t, log.column(f"{hat}_{a}_{unit}"), color=AXIS_COLOURS[i], linewidth=0.9,
                     label=f"estimate {a}")
-            ax.plot(t, log.column(f"{true}_{a}_{unit}"), color=AXIS_COLOURS[i], linewidth=1.0,
-                    linestyle="--", alpha=0.8, label=f"truth {a}")
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", ncol=3, fontsize="small")
+        legend_outside(ax)
     ax_f.set_ylabel("force, world frame [N]")
     ax_tau.set_ylabel("moment, world frame [N m]")
     ax_tau.set_xlabel("t [s]")
-    ax_f.set_title(f"estimated (solid) and true (dashed) unknown wrench, {caption}",
+    ax_f.set_title(f"estimated (thin) over the true (wide, faint) unknown wrench, {caption}",
                    fontsize="medium")
     finish(fig, title, path)
 
@@ -195,6 +235,8 @@ def plot_joints(log, caption, title, path):
     joints = log.joints()
     fig, (ax_q, ax_tau) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     t = log.column("t_s")
+    for ax in (ax_q, ax_tau):
+        shade_tasks(ax, log, labels=ax is ax_q)
     for j in joints:
         ax_q.plot(t, log.column(f"q_{j}"), linewidth=1.0, label=j)
         ax_tau.plot(t, log.column(f"tau_{j}"), linewidth=1.0, label=j)
@@ -204,7 +246,7 @@ def plot_joints(log, caption, title, path):
     ax_q.set_title(f"joints, {caption}", fontsize="medium")
     for ax in (ax_q, ax_tau):
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper right", fontsize="small")
+        legend_outside(ax)
     finish(fig, title, path)
 
 
@@ -236,7 +278,7 @@ def plot_passivity(logs, title, path):
     ax_s.set_title("energy balance of (20): storages, port powers, residual", fontsize="medium")
     for ax in (ax_s, ax_p, ax_r):
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper right", fontsize="small")
+        legend_outside(ax)
     finish(fig, title, path)
 
 

@@ -124,7 +124,8 @@
       run, header, ghost,
       frames: decodeFrames(run.poses_base64),
       stride: header.floats_per_frame,
-      groups: header.bodies.map((b) => bodyGroup(b, ghost)),
+      // The ghost leaves out what does not move (tables): the first run draws them.
+      groups: header.bodies.map((b) => (ghost && !b.moves ? null : bodyGroup(b, ghost))),
       rate: header.pose_rate_hz,
     };
     r.duration = run.frame_count > 0 ? r.frames[(run.frame_count - 1) * r.stride] : 0;
@@ -211,6 +212,7 @@
     for (const r of runs) {
       const base = frameIndex(r, time) * r.stride;
       r.groups.forEach((group, b) => {
+        if (!group) return;
         const o = base + 1 + 7 * b;
         group.position.set(r.frames[o], r.frames[o + 1], r.frames[o + 2]);
         group.quaternion.set(r.frames[o + 3], r.frames[o + 4], r.frames[o + 5], r.frames[o + 6]);
