@@ -51,7 +51,8 @@ foreach(file bin/aerowrench
              share/aerowrench/urdf/pelican.urdf share/aerowrench/urdf/pelican.yaml
              share/aerowrench/meshes/pelican_frame.stl
              share/aerowrench/experiments/paper/case_a_circle.yaml
-             share/aerowrench/scripts/plot_run.py share/aerowrench/docs/scenario.md)
+             share/aerowrench/scripts/plot_run.py share/aerowrench/docs/scenario.md
+             share/aerowrench/web/replay/replay.js)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "not installed: ${prefix}/${file}")
   endif()
@@ -88,7 +89,12 @@ expect_contains("${out}" "${WORK_DIR}/elsewhere/experiments/paper/case_a_circle.
                 "AEROWRENCH_DATA_DIR=${WORK_DIR}/elsewhere aerowrench run --help")
 set(cwd ${prefix})
 run(out ${exe} run share/aerowrench/experiments/paper/case_a_circle.yaml --set duration_s=0.5
-    --out ${WORK_DIR}/out)
+    --set log.poses=on --out ${WORK_DIR}/out)
+# The replay page comes from share/aerowrench/web/replay/.
+run(out ${exe} replay ${WORK_DIR}/out --out ${WORK_DIR}/replay)
+if(NOT EXISTS ${WORK_DIR}/replay/index.html OR NOT EXISTS ${WORK_DIR}/replay/data.js)
+  message(FATAL_ERROR "the installed replay wrote no page:\n${out}")
+endif()
 set(cwd ${WORK_DIR})
 file(READ ${WORK_DIR}/out/summary.json summary)
 string(JSON status GET "${summary}" status)

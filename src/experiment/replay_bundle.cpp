@@ -47,8 +47,9 @@ std::string base64(const char* data, std::size_t size) {
   return out;
 }
 
-// A value rounded to 0.1 mm / 0.1 mN: the page draws, it does not compute.
-double rounded(double x) { return std::isfinite(x) ? std::round(x * 1e4) / 1e4 : 0.0; }
+// A value rounded to 0.1 mm / 0.1 mN: the page draws, it does not compute. NaN (a row without
+// a tool point) stays NaN, which the JSON holds as null.
+double rounded(double x) { return std::isfinite(x) ? std::round(x * 1e4) / 1e4 : x; }
 
 struct PoseLog {
   json header;

@@ -108,7 +108,14 @@
     return new Float32Array(buffer);  // little-endian, as written
   }
 
-  function polyline(flat, color) {
+  // A line through the points of a flat [x, y, z, ...] array; points with a null (NaN in the
+  // log: a row without a tool point) are left out.
+  function polyline(values, color) {
+    const flat = [];
+    for (let i = 0; i + 2 < values.length; i += 3) {
+      const p = values.slice(i, i + 3);
+      if (p.every((x) => typeof x === 'number' && Number.isFinite(x))) flat.push(...p);
+    }
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.Float32BufferAttribute(flat, 3));
     const line = new THREE.Line(g, new THREE.LineBasicMaterial({ color }));
@@ -134,7 +141,7 @@
   const main = runs[0];
   const log = main.run.log;
   if (log.p_d) polyline(log.p_d, 0x2f9e44);
-  if (log.p_tool) polyline(log.p_tool.filter((x) => Number.isFinite(x)), 0xae3ec9);
+  if (log.p_tool) polyline(log.p_tool, 0xae3ec9);
   if (log.p) polyline(log.p, 0x495057);
   const arrowHat = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.1,
     0xe8590c, 0.05, 0.03);
