@@ -14,6 +14,7 @@ packages=(
   python3-matplotlib python3-numpy
   pybind11-dev python3-pybind11 python3-pytest  # the Python module and its tests (python/)
   slurm-wlm munge  # the local cluster of the slurm tests (scripts/with_slurm.sh)
+  libjs-three chromium  # aerowrench replay copies three.js r111; its page's test (ctest -L browser)
 )
 
 missing=()

@@ -8,7 +8,9 @@
 
 #include "aerowrench/version.hpp"
 #include "experiment/inputs_digest.hpp"
+#include "experiment/pose_log.hpp"
 #include "runtime/csv_log_writer.hpp"
+#include "runtime/pose_log_writer.hpp"
 #include "sim/world/bullet_info.hpp"
 
 namespace aerowrench::experiment {
@@ -189,6 +191,15 @@ ScenarioRun::ScenarioRun(const Scenario& input, const RunOptions& options)
           co_simulation_->logged_joint_names(), co_simulation_->logs_tool_position(),
           scenario.sim.physical_wrench);
     }
+    if (writes_pose_log(scenario, *co_simulation_)) {
+      poses_ = std::make_unique<runtime::PoseLogWriter>(
+          options.out_dir / "poses.bin", pose_log_header(scenario, *co_simulation_),
+          static_cast<int>(co_simulation_->pose_bodies().size()));
+      co_simulation_->set_pose_sink(pose_log_every_periods(scenario),
+                                    [this](double t_s, const std::vector<Eigen::Isometry3d>& X_W) {
+                                      poses_->write(t_s, X_W);
+                                    });
+    }
   }
   duration_s_ = scenario.duration_s > 0 ? scenario.duration_s : scenario.trajectory.duration_s();
   // The co-simulation refuses a run longer than runtime::kMaxRunPeriods periods: the cast is safe.
@@ -219,6 +230,7 @@ RunOutcome ScenarioRun::finish(const runtime::RunStatus& status, double wall_tim
   outcome.status = status;
   outcome.wall_time_s = wall_time_s;
   if (log_) log_->close();
+  if (poses_) poses_->close();
 
   std::tie(outcome.metrics_begin_s, outcome.metrics_end_s) =
       metrics_window(scenario, outcome.status.sim_time_s);

@@ -20,6 +20,7 @@
 #include "experiment/scenario.hpp"
 #include "runtime/co_simulation.hpp"
 #include "runtime/csv_log_writer.hpp"
+#include "runtime/pose_log_writer.hpp"
 
 namespace aerowrench::experiment {
 
@@ -76,6 +77,7 @@ class ScenarioRun {
   control::GainCheckReport gains_;
   std::unique_ptr<runtime::CoSimulation> co_simulation_;
   std::unique_ptr<runtime::CsvLogWriter> log_;
+  std::unique_ptr<runtime::PoseLogWriter> poses_;  // poses.bin (experiment/pose_log.hpp)
   std::vector<runtime::LogRow> rows_;
   double duration_s_ = 0.0;
 };

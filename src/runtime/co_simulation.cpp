@@ -64,6 +64,10 @@ struct CoSimulation::Impl {
   std::vector<double> rotor_speeds;             // scratch: the disturbances' view of the rotors
   std::optional<PhysicalWrenchSplit> physical;  // with config.physical_wrench
   std::vector<sim::RotorLoad> rotor_loads;      // scratch: what the rotors applied in a step
+  std::unique_ptr<PoseSampler> poses;
+  PoseSink pose_sink;
+  int pose_every_periods = 1;
+  std::vector<Eigen::Isometry3d> pose_scratch;
 
   // 3. The physics steps of the period starting at t_k (truth: the state at t_k), the rotors
   // commanded rotor_command. Adds every step's state to the ground truth.
@@ -144,6 +148,7 @@ CoSimulation::CoSimulation(const CoSimulationConfig& config,
   }
   s.rotor_speeds.resize(static_cast<std::size_t>(rotor_count));
   if (s.config.physical_wrench) s.physical.emplace(s.config.world.gravity_W);
+  s.poses = std::make_unique<PoseSampler>(*s.plant);
 }
 
 const ControllerStackConfig& CoSimulation::controller_config() const {
@@ -159,6 +164,17 @@ const std::vector<std::string>& CoSimulation::logged_joint_names() const {
 bool CoSimulation::logs_tool_position() const { return impl_->plant->arm() != nullptr; }
 
 bool CoSimulation::logs_physical_wrench() const { return impl_->physical.has_value(); }
+const std::vector<PoseBody>& CoSimulation::pose_bodies() const { return impl_->poses->bodies(); }
+
+bool CoSimulation::has_articulation_or_objects() const {
+  return impl_->poses->has_articulation_or_objects();
+}
+
+void CoSimulation::set_pose_sink(int every_periods, PoseSink sink) {
+  if (every_periods < 1) throw std::invalid_argument("set_pose_sink: every_periods < 1");
+  impl_->pose_every_periods = every_periods;
+  impl_->pose_sink = std::move(sink);
+}
 
 void CoSimulation::set_controller_hook(std::function<void(int)> hook) {
   impl_->hook = std::move(hook);
@@ -290,6 +306,10 @@ const PeriodObservation* CoSimulation::begin_period() {
   // 0. Observe the state at t_k; the tasks and servo faults set the period's targets.
   const double t_k = k * cfg.controller.period_s;
   const BodyStateWorld truth = base_state(robot);
+  if (s.pose_sink && k % s.pose_every_periods == 0) {
+    s.poses->sample(s.pose_scratch);
+    s.pose_sink(t_k, s.pose_scratch);
+  }
   const BodyStatePaper truth_paper = runtime::to_paper(truth);
   if (k > 0) {
     run.truth_last_period = run.ground_truth.end_period(truth_paper);
