@@ -204,7 +204,6 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
   };
 
   RunStatus status;
-  status.controller_handoff = channel.handoff();
   status.handoff_fell_back = channel.spin_fell_back();
   Eigen::VectorXd rotor_command = initial_speeds;
   double acting_thrust = initial_thrust_N;
@@ -270,6 +269,7 @@ RunStatus CoSimulation::run(double duration_s, const ReferenceFunction& referenc
   }
   // Rows whose estimate is still in the pipeline get it now.
   while (channel.in_flight() > 0) emit(channel.receive());
+  status.controller_handoff = channel.handoff();
   status.fault_events = detector.events();
   status.faults = match_faults(cfg.faults, status.fault_events, cfg.fault_detection);
   if (tasks) {

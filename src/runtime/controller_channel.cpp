@@ -27,8 +27,22 @@ ControllerChannel::ControllerChannel(std::unique_ptr<ControllerStack> stack, boo
   worker_ = std::make_unique<LockstepWorker<ControlRequest, ControlResponse>>(
       [this](const ControlRequest& request) { return step(request); }, mode, delay + 1,
       kHandoffSpinIterations, run_cpus);
-  handoff_ = worker_->steps_on_sim_thread() ? "sim thread (hybrid with " + cpu_count + ")"
-                                            : std::string("thread (") + to_string(mode) + ")";
+  if (mode == HandoffMode::kHybrid && run_cpus < 2) {
+    handoff_ = "sim thread (hybrid with " + cpu_count + ")";
+  } else if (mode == HandoffMode::kHybrid && !worker_->may_use_thread()) {
+    handoff_ = "sim thread (hybrid without compute delay)";
+  } else if (mode == HandoffMode::kHybrid) {
+    handoff_ = "sim thread (hybrid: steps cheaper than a hand-off)";
+  } else {
+    handoff_ = std::string("thread (") + to_string(mode) + ")";
+  }
+}
+
+std::string ControllerChannel::handoff() const {
+  if (worker_ && worker_->may_use_thread() && !worker_->steps_on_sim_thread()) {
+    return "thread (hybrid)";
+  }
+  return handoff_;
 }
 
 void ControllerChannel::submit(const ControlRequest& request) {

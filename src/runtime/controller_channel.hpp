@@ -33,10 +33,11 @@ class ControllerChannel {
   }
   ControlResponse receive();
 
-  // Where the controller steps run: "thread (spin)", "thread (futex)", "thread (hybrid)", or
-  // "sim thread" with the reason ("controller_thread false", "hybrid with 1 CPU", "spin with 1
-  // CPU: fell back"), for summary.json.
-  const std::string& handoff() const { return handoff_; }
+  // Where the controller steps ran so far: "thread (spin)", "thread (futex)", "thread (hybrid)"
+  // (its worker took steps), or "sim thread" with the reason ("controller_thread false", "hybrid
+  // with 1 CPU", "hybrid without compute delay", "hybrid: steps cheaper than a hand-off", "spin
+  // with 1 CPU: fell back"), for summary.json.
+  std::string handoff() const;
   // kSpin was asked for and fell back to the sim thread (fewer than 2 CPUs).
   bool spin_fell_back() const { return spin_fell_back_; }
 

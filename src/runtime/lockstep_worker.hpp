@@ -12,22 +12,30 @@
 //           own, ruinous when they share one (the waiter burns the other's time slice).
 //   kFutex  both block at once in std::atomic::wait (a futex on Linux); every hand-off pays a
 //           wake-up, and the woken thread may wait for a core.
-//   kHybrid the worker spins for the next request for up to kLinger (250 µs of wall time) after
-//           each step, then sleeps; prepare() (called by the sim thread one physics step before
-//           it submits) wakes a sleeping worker to spin up to spin_iterations for the request.
-//           The sim thread, waiting for a response, spins up to spin_iterations; if by then the
-//           worker has not started the request (asleep, or waiting for a core), the sim thread
-//           runs the step itself; if the worker has, it spins up to kClaimedStepSpin (50 µs) and
-//           then blocks until it is done. A claim (turn_) decides who runs each step, so the
-//           steps still run once each and in order: same results. While a run goes faster than
-//           a control period per 250 µs the hand-off costs what a spin costs; slower, the worker
-//           sleeps and nothing spins for long.
-//           With fewer than 2 CPUs for the run (`cpus`: a one-CPU affinity mask, or a batch with
-//           a job per core), no worker thread is started and the sim thread runs every step at
-//           once: two threads on one core can only add context switches.
+//   kHybrid the steps run on the sim thread (no hand-off at all) unless they are costly enough for
+//           a thread to pay: with no compute delay (depth 1) the sim thread waits for the response
+//           at once, so a thread can only add hand-offs; with fewer than 2 CPUs (`cpus`: a
+//           one-CPU affinity mask, or a batch with a job per core) two threads can only add
+//           context switches. With a compute delay and 2 CPUs the steps' cost is measured (the
+//           mean over windows of kCostWindow steps, whoever ran them): from kEngageStepCost
+//           (50 µs) on, the worker thread is started and takes the steps, overlapping them with
+//           the physics; below half that it stops taking them. While it takes them, it spins
+//           for the next request for up to kLinger (250 µs of wall time) after each step, then
+//           sleeps; the sim thread, waiting for a response, spins up to spin_iterations; if by
+//           then the worker has not started the request (asleep, or waiting for a core), the
+//           sim thread runs the step itself; if the worker has, it spins up to
+//           kClaimedStepSpin (50 µs) and then blocks until it is done. A claim (turn_) decides
+//           who runs each step, so the steps still run once each and in order: same results
+//           whoever runs them and whenever the choice changes.
+//           Why: a control step of the shipped controller costs ~1 µs (bench/controller_bench.cpp)
+//           and a hand-off more than that (a futex wake ~5–13 µs, a spinning worker a core), so
+//           with a cheap step a thread costs CPU and wall time in every case (issue 21's table
+//           below: +12–57 % wall, up to +73 % CPU, on 2 CPUs, the old hybrid).
 //
-// Measurement (bench/co_simulation_bench.cpp, case B end-to-end, 39.85 s simulated, idle 2-core
-// VM, wall ms, medians of 5 with random interleaving, two sets; 2026-12-15):
+// Measurement, before issue 21 (the old hybrid: worker always on its own thread with 2 CPUs; its
+// prepare() woke it a physics step ahead) — bench/co_simulation_bench.cpp, case B end-to-end, 39.85
+// s simulated, idle 2-core VM, wall ms, medians of 5 with random interleaving, two sets;
+// 2026-12-15):
 //
 //   CPUs          delay | inline  | spin      | futex   | hybrid
 //   one (taskset)   0   | 114–119 | 31 927    | 150–154 | 113–116  (before: 148–150)
@@ -43,6 +51,29 @@
 // no compute delay; hybrid stays within 2–7 % of inline in every row, so it is the default
 // (co_simulation_config.hpp). With delay 0 there is no parallelism to gain (the sim thread waits
 // for the response at once); with delay ≥ 1 the controller works while the physics runs on.
+//
+// Issue 21, timed as whole processes (scripts/bench_handoff.sh build/release 5: `aerowrench run`
+// with the log off, the variants of a scenario alternated, 5 rounds, medians; wall and CPU = user
+// + sys; 2026-12-24, 2-core VM at load 7.8–9.6 from other builds, so the wall times are ~6x the
+// CPU times and noisy, the CPU ratios are the figure). Default mode over inline, wall / CPU:
+//
+//   scenario         CPUs delay | old hybrid (/usr/bin/time, load 7–8) | this hybrid
+//   case_b_pendulum   1     0   | 0.96 / 0.93                          | 0.96 / 1.00
+//   case_b_pendulum   1     1   | 1.00 / 1.00                          | 0.84 / 1.00
+//   case_b_pendulum   2     0   | 1.57 / 1.39                          | 1.01 / 1.02
+//   case_b_pendulum   2     1   | 1.36 / 1.23                          | 1.01 / 1.03
+//   arm_swing         2     0   | 1.14 / 1.14                          | 1.08 / 1.03
+//   arm_swing         2     1   | 1.38 / 1.73                          | 0.89 / 1.00
+//   pick_and_place    2     0   | 1.15 / 1.12                          | 1.01 / 1.01
+//   pick_and_place    2     1   | 1.12 / 1.14                          | 1.01 / 1.00
+//   (one CPU: every row 0.85–1.02 / 0.98–1.01 both before and after: no worker thread there.)
+//
+// Why delay 1 collapsed on 2 CPUs: with a compute delay the old worker lingered (spun) through
+// the whole period, beside the physics, after every ~1 µs step: a second busy thread per run
+// (+73 % CPU on arm_swing) that on a loaded machine takes the sim thread's core, and the steps it
+// saved were worth ~1 µs a period. Now such cheap steps never leave the sim thread; the worker
+// thread is started only for steps of kEngageStepCostNs or more, where overlapping them with the
+// physics gains more than the hand-off costs.
 
 #include <atomic>
 #include <chrono>
@@ -89,18 +120,22 @@ class LockstepWorker {
   // `depth` = how many requests may be in flight (compute delay + 1). `spin_iterations` bounds
   // the spin phases of kHybrid (about 30 ns each with pause on this VM's AMD EPYC: 200 ≈ 6 µs,
   // about one physics step). `cpus`: the CPUs the sim thread and the worker may count on; below
-  // 2, kHybrid starts no worker thread.
+  // 2, kHybrid starts no worker thread (nor with depth 1).
   LockstepWorker(Step step, HandoffMode mode, int depth, int spin_iterations = 200, int cpus = 2)
       : step_(std::move(step)),
         mode_(mode),
         spin_iterations_(spin_iterations),
-        steal_only_(mode == HandoffMode::kHybrid && cpus < 2),
+        may_engage_(mode == HandoffMode::kHybrid && cpus >= 2 && depth >= 2),
         requests_(static_cast<std::size_t>(depth)),
-        responses_(static_cast<std::size_t>(depth)) {
+        responses_(static_cast<std::size_t>(depth)),
+        step_cost_ns_(static_cast<std::size_t>(depth), 0) {
     if (depth < 1) throw std::invalid_argument("LockstepWorker depth must be >= 1");
-    // With one CPU no worker thread: a sleeping one could still take a step (a wait that
-    // returns early sees a new request) and would only ever cost a context switch.
-    if (!steal_only_) thread_ = std::thread([this] { run(); });
+    // kHybrid starts on the sim thread and its worker thread only once the steps are costly.
+    if (mode_ == HandoffMode::kHybrid) {
+      on_sim_thread_.store(true);
+    } else {
+      start_worker();
+    }
   }
 
   LockstepWorker(const LockstepWorker&) = delete;
@@ -114,8 +149,10 @@ class LockstepWorker {
   }
 
   int in_flight() const { return static_cast<int>(submitted_count_ - received_count_); }
-  // kHybrid with fewer than 2 CPUs: no worker thread, the sim thread runs every step.
-  bool steps_on_sim_thread() const { return steal_only_; }
+  // kHybrid: no worker thread was ever started, the sim thread ran every step so far.
+  bool steps_on_sim_thread() const { return !thread_.joinable(); }
+  // kHybrid: whether its worker thread may ever take steps (a compute delay and 2 CPUs).
+  bool may_use_thread() const { return may_engage_; }
 
   // Sim thread only. Requires in_flight() < depth.
   void submit(const Request& request) {
@@ -125,7 +162,7 @@ class LockstepWorker {
     requests_[submitted_count_ % requests_.size()] = request;
     ++submitted_count_;
     const auto bell = static_cast<std::uint32_t>((submitted_count_ & kCountMask) << 1);
-    if (steal_only_) {
+    if (on_sim_thread_.load(std::memory_order_relaxed)) {
       submitted_.store_quietly(bell);  // no wake: receive() runs the step
     } else {
       ring(bell);
@@ -136,7 +173,7 @@ class LockstepWorker {
   // last response, wakes now and spins for the request, so its wake-up latency overlaps the
   // sim thread's work instead of lying on the critical path. Other modes: no effect.
   void prepare() {
-    if (mode_ != HandoffMode::kHybrid || steal_only_) return;
+    if (mode_ != HandoffMode::kHybrid || on_sim_thread_.load(std::memory_order_relaxed)) return;
     ring(static_cast<std::uint32_t>(((submitted_count_ & kCountMask) << 1) | 1U));
   }
 
@@ -146,7 +183,7 @@ class LockstepWorker {
     if (in_flight() == 0) throw std::logic_error("LockstepWorker::receive: nothing in flight");
     const auto wanted_turn = static_cast<std::uint32_t>(((received_count_ + 1) & kCountMask) << 1);
     std::uint32_t turn = turn_.load();
-    int spins = steal_only_ ? spin_iterations_ : 0;
+    int spins = on_sim_thread_.load(std::memory_order_relaxed) ? spin_iterations_ : 0;
     bool spun_on_claimed_step = false;
     while (before(turn, wanted_turn)) {
       if (mode_ == HandoffMode::kSpin ||
@@ -166,8 +203,10 @@ class LockstepWorker {
       turn = turn_.load();
     }
     if (failure_) std::rethrow_exception(failure_);
-    Response response = responses_[received_count_ % responses_.size()];
+    const std::size_t slot = received_count_ % responses_.size();
+    Response response = responses_[slot];
     ++received_count_;
+    if (may_engage_) observe_step_cost(step_cost_ns_[slot]);
     return response;
   }
 
@@ -178,15 +217,42 @@ class LockstepWorker {
   // kHybrid the sim thread when the worker has not started it in time. The claim serializes the
   // steps, so they run once each, in order, and the run is the same whichever thread runs them.
   static constexpr std::uint64_t kCountMask = 0x7fffffffU;
+  using Clock = std::chrono::steady_clock;
   // kHybrid spin budgets in wall time: the worker's wait for the next request after a step (a
   // control period of case B takes ~30 µs at 300x real time), and the sim thread's wait for a
   // step the worker has claimed (a few µs; beyond, it sleeps).
   static constexpr std::chrono::microseconds kLinger{250};
   static constexpr std::chrono::microseconds kClaimedStepSpin{50};
+  // kHybrid with a compute delay: the mean step cost from which the worker takes the steps (the
+  // parallelism then gains more than the hand-offs cost), over windows of kCostWindow steps.
+  static constexpr std::int64_t kEngageStepCostNs = 50'000;
+  static constexpr int kCostWindow = 64;
 
   // True when `turn` (completed count) has not reached `wanted` (both << 1), modulo 2^31.
   static bool before(std::uint32_t turn, std::uint32_t wanted) {
     return static_cast<std::int32_t>(((turn & ~1U) - wanted)) < 0;
+  }
+
+  void start_worker() {
+    const std::uint64_t done = turn_.load() >> 1;  // no step is claimed: the sim thread calls
+    thread_ = std::thread([this, done] { run(done); });
+  }
+
+  // Sim thread, kHybrid with a compute delay: the worker takes the steps from a window whose
+  // mean cost reaches kEngageStepCostNs and leaves them to the sim thread below half of it.
+  void observe_step_cost(std::int64_t cost_ns) {
+    window_cost_ns_ += cost_ns;
+    if (++window_steps_ < kCostWindow) return;
+    const std::int64_t mean_ns = window_cost_ns_ / window_steps_;
+    window_cost_ns_ = 0;
+    window_steps_ = 0;
+    const bool on_sim_thread = on_sim_thread_.load(std::memory_order_relaxed);
+    if (on_sim_thread && mean_ns >= kEngageStepCostNs) {
+      on_sim_thread_.store(false);
+      if (!thread_.joinable()) start_worker();
+    } else if (!on_sim_thread && mean_ns < kEngageStepCostNs / 2) {
+      on_sim_thread_.store(true);
+    }
   }
 
   void ring(std::uint32_t bell) {
@@ -198,12 +264,18 @@ class LockstepWorker {
   // Runs the claimed request of `even_turn` and publishes its response.
   void step_and_publish(std::uint32_t even_turn) {
     const std::size_t slot = static_cast<std::size_t>(even_turn >> 1) % requests_.size();
+    const auto start = may_engage_ ? std::chrono::steady_clock::now() : Clock::time_point{};
     if (!failure_) {
       try {
         responses_[slot] = step_(requests_[slot]);
       } catch (...) {
         failure_ = std::current_exception();
       }
+    }
+    if (may_engage_) {
+      step_cost_ns_[slot] = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                std::chrono::steady_clock::now() - start)
+                                .count();
     }
     // A syscall only while the other thread sleeps.
     turn_.store_and_notify((even_turn + 2U) & static_cast<std::uint32_t>(kCountMask << 1));
@@ -220,18 +292,20 @@ class LockstepWorker {
     }
   }
 
-  // Worker: waits until a request beyond `done` is there (or the worker is stopping). In kHybrid
-  // with `linger` (a step was just done), it first spins up to kLinger for the next request:
-  // while the run goes faster than one control period per kLinger of wall time, the worker
-  // never sleeps and each hand-off costs what a spin costs.
+  // Worker: waits until a request beyond `done` is there and, in kHybrid, the worker takes the
+  // steps (or the worker is stopping). In kHybrid with `linger` (a step was just done), it first
+  // spins up to kLinger for the next request: while the run goes faster than one control period
+  // per kLinger of wall time, the worker never sleeps and each hand-off costs what a spin costs.
   void wait_for_request(std::uint64_t done, bool linger) {
     const auto wanted = static_cast<std::uint32_t>(done & kCountMask);
-    if (linger && mode_ == HandoffMode::kHybrid && !steal_only_) {
-      spin_until([&] { return (submitted_.load() >> 1) != wanted; }, kLinger);
+    const auto takes_steps = [&] { return !on_sim_thread_.load(std::memory_order_relaxed); };
+    if (linger && mode_ == HandoffMode::kHybrid) {
+      spin_until([&] { return (submitted_.load() >> 1) != wanted || !takes_steps(); }, kLinger);
     }
     for (;;) {
       const std::uint32_t bell = submitted_.load();
-      if ((bell >> 1) != wanted) return;
+      if (stop_.load(std::memory_order_acquire)) return;
+      if ((bell >> 1) != wanted && takes_steps()) return;
       if (mode_ == HandoffMode::kSpin || (mode_ == HandoffMode::kHybrid && (bell & 1U) != 0)) {
         // Spin: always (kSpin), or for a bounded time after prepare() (kHybrid); then sleep on
         // the same value, so a spin that timed out is not repeated before the next ring.
@@ -245,16 +319,20 @@ class LockstepWorker {
     }
   }
 
-  void run() {
-    std::uint64_t done = 0;
-    for (;;) {
-      wait_for_request(done, done > 0);
+  void run(std::uint64_t done) {
+    for (bool linger = false;; linger = true) {
+      wait_for_request(done, linger);
       if (stop_.load(std::memory_order_acquire)) return;
       const auto even_turn = static_cast<std::uint32_t>((done & kCountMask) << 1);
       if (claim(even_turn)) {
         step_and_publish(even_turn);
       } else {
-        // The sim thread took this one: wait until it is done before the next.
+        // The sim thread took this one: wait until it is done before the next. kHybrid spins
+        // first, so that it is there for the next request (asleep, it would lose every race for
+        // it to the sim thread's short spin).
+        if (mode_ == HandoffMode::kHybrid) {
+          spin_until([&] { return turn_.load() != (even_turn | 1U); }, kLinger);
+        }
         std::uint32_t turn = turn_.load();
         while (turn == (even_turn | 1U)) {
           turn_.wait(turn);
@@ -268,15 +346,21 @@ class LockstepWorker {
   Step step_;
   HandoffMode mode_;
   int spin_iterations_;
-  bool steal_only_;  // kHybrid with fewer than 2 CPUs: the sim thread runs every step
+  bool may_engage_;  // kHybrid with a compute delay and 2 CPUs: its worker may take the steps
   std::vector<Request> requests_;
   std::vector<Response> responses_;
+  std::vector<std::int64_t> step_cost_ns_;  // per slot, written by whoever ran the step
+  std::int64_t window_cost_ns_ = 0;         // sim thread
+  int window_steps_ = 0;                    // sim thread
   std::exception_ptr failure_;
   std::uint64_t submitted_count_ = 0;  // sim thread
   std::uint64_t received_count_ = 0;   // sim thread
   alignas(64) WaitableWord submitted_;
   alignas(64) WaitableWord turn_;
   std::atomic<bool> stop_{false};
+  // kHybrid: the sim thread runs the steps (set by the sim thread, read by the worker). Other
+  // modes: false.
+  std::atomic<bool> on_sim_thread_{false};
   std::thread thread_;
 };
 

@@ -93,6 +93,51 @@ TEST(LockstepWorker, HybridOnOneCpuRunsEveryStepOnTheSimThread) {
   }
 }
 
+// Spins for `cost` of wall time, as a costly controller step would take.
+void busy_for(std::chrono::microseconds cost) {
+  const auto until = std::chrono::steady_clock::now() + cost;
+  while (std::chrono::steady_clock::now() < until) {
+  }
+}
+
+// With 2 CPUs and a compute delay the hybrid hand-off leaves cheap steps (the shipped controller:
+// ~1 µs, less than any hand-off) on the sim thread, and without compute delay every step.
+TEST(LockstepWorker, HybridRunsCheapStepsOnTheSimThread) {
+  for (int delay : {0, 1, 2}) {
+    int on_caller = 0;
+    EXPECT_EQ(run_pipeline(HandoffMode::kHybrid, delay, 1000, false, 2, &on_caller),
+              expected_responses(1000));
+    EXPECT_EQ(on_caller, 1000) << "delay " << delay;
+  }
+}
+
+// Costly steps with a compute delay go to the worker thread (it is started; which thread runs
+// each step then depends on the load: the sim thread takes those the worker has not started),
+// cheap ones come back to the sim thread: the same responses, in order, through both switches.
+TEST(LockstepWorker, HybridMovesCostlyStepsToItsThreadAndBack) {
+  constexpr int kCostly = 400, kCount = 1200;
+  HistoryHash hash;
+  const std::thread::id caller = std::this_thread::get_id();
+  int cheap_tail_on_caller = 0;
+  LockstepWorker<std::uint64_t, std::uint64_t> worker(
+      [&](const std::uint64_t& request) {
+        const auto k = static_cast<int>(request / 7919u);
+        if (k < kCostly) busy_for(std::chrono::microseconds(80));
+        if (k >= kCount - 200 && std::this_thread::get_id() == caller) ++cheap_tail_on_caller;
+        return hash(request);
+      },
+      HandoffMode::kHybrid, 2, 200, 2);
+  std::vector<std::uint64_t> out;
+  for (int k = 0; k < kCount; ++k) {
+    worker.submit(static_cast<std::uint64_t>(k) * 7919u);
+    if (worker.in_flight() > 1) out.push_back(worker.receive());
+  }
+  while (worker.in_flight() > 0) out.push_back(worker.receive());
+  EXPECT_EQ(out, expected_responses(kCount));
+  EXPECT_FALSE(worker.steps_on_sim_thread());
+  EXPECT_EQ(cheap_tail_on_caller, 200);
+}
+
 // Futex mode never spins, so a lost wake-up in WaitableWord would hang this test.
 TEST(LockstepWorker, FutexHandOffsAtTwoCpusAndOneKeepResults) {
   for (int cpus : {1, 2}) {
