@@ -12,7 +12,8 @@
 #      the finished ones keep their summary.json, no run has two rows, and the merged results.csv
 #      is byte for byte the one of a local `aerowrench batch --jobs 2` of the sweep;
 #   4. the CPU count of the task decides the controller thread: "sim thread (hybrid with 1 CPU)"
-#      in the 1-CPU tasks, "thread (hybrid)" with 2 CPUs and JOBS=1;
+#      in the 1-CPU tasks, "sim thread (hybrid without compute delay)" with 2 CPUs and JOBS=1
+#      (2 CPUs, but no compute delay: lockstep_worker.hpp);
 #   5. a task whose time limit (1 min) ends inside a run ends TIMEOUT with every run's row: ok,
 #      ok, then timeout (killed), then timeout (not started).
 set -euo pipefail
@@ -145,7 +146,8 @@ one_cpu=$(handoff "$work"/mc/shard_{1,3,4}/runs/*/summary.json)
 rerun=()
 for dir in "$work"/mc/shard_2/runs/*/; do [[ -v kept[$dir] ]] || rerun+=("$dir/summary.json"); done
 two_cpus=$(handoff "${rerun[@]}")
-[[ $(echo "$two_cpus" | wc -l) -eq 1 && $two_cpus == *"$stopped thread (hybrid)" ]] ||
+[[ $(echo "$two_cpus" | wc -l) -eq 1 &&
+  $two_cpus == *"$stopped sim thread (hybrid without compute delay)" ]] ||
   fail "handoffs on 2 CPUs: $two_cpus"
 note "controller: ${one_cpu//$'\n'/ } / ${two_cpus//$'\n'/ }"
 
