@@ -1,0 +1,65 @@
+#!/bin/bash
+# What writing log.csv costs a run (issue 21 target: <= 3 % of the run's CPU): `aerowrench run`
+# of each scenario with the log on and off, alternated REPS rounds, medians of the process's CPU
+# (user + sys) and wall seconds. With a second binary (BEFORE) both binaries run alternated too,
+# and their log.csv files are compared byte for byte.
+#
+#   scripts/bench_log.sh [BUILD_DIR] [REPS] [BEFORE_BINARY]
+#     (defaults: build/release, 7, none; scenarios: case_b_pendulum, arm_swing, pick_and_place)
+# Ratios are measured side by side in one run; absolute times depend on the machine's load
+# (printed with the table).
+#
+# 2026-12-24, load 8.4-12.4 (other builds on the 2 cores), 5 rounds: the log costs 9.5 % of the
+# CPU of case_b_pendulum, 6.7 % of arm_swing, 6.6 % of pick_and_place (std::to_chars ~4-5 %, the
+# write() calls of the 4 kB stdio buffer ~1-2 %: 869 per case-B run, perf and strace -c). A
+# 256 kB stdio buffer (one write() per 100-row flush) measured no better at that load (8.6-26 %
+# against 6.6-9.5 %, the logs identical) and was not kept; the 3 % target is not met yet.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-build/release}
+reps=${2:-7}
+before=${3:-}
+exe=$(cd "$root" && realpath "$build/aerowrench")
+work=$(mktemp -d /tmp/aerowrench_bench_log.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+python3 - "$root" "$exe" "$reps" "$work" "$before" <<'PY'
+import filecmp, os, statistics, subprocess, sys, time
+root, exe, reps, work, before = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], sys.argv[5]
+scenarios = ["paper/case_b_pendulum", "manipulation/arm_swing", "manipulation/pick_and_place"]
+binaries = {"after": exe, **({"before": before} if before else {})}
+def timed(argv):
+    start = time.perf_counter()
+    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL)
+    _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.perf_counter() - start
+    if status != 0:
+        sys.exit(f"failed ({status}): {' '.join(argv)}")
+    return wall, usage.ru_utime + usage.ru_stime
+print(f"load before: {open('/proc/loadavg').read().split()[:3]}")
+rows = {}
+for scenario in scenarios:
+    path = f"{root}/experiments/{scenario}.yaml"
+    name = os.path.basename(scenario)
+    for _ in range(reps):
+        for label, binary in binaries.items():
+            for log in ("true", "false"):
+                out = f"{work}/{label}_{name}_{log}"
+                argv = [binary, "run", path, "--out", out, "--set", f"log.csv={log}"]
+                rows.setdefault((name, label, log), []).append(timed(argv))
+    if before:
+        same = filecmp.cmp(f"{work}/after_{name}_true/log.csv", f"{work}/before_{name}_true/log.csv",
+                           shallow=False)
+        print(f"{name}: log.csv before and after {'identical' if same else 'DIFFER'}")
+print(f"load after:  {open('/proc/loadavg').read().split()[:3]}")
+print(f"medians of {reps}; the log's cost = (CPU with log) / (CPU without) - 1")
+print(f"{'scenario':<18}{'binary':>8}{'cpu log on':>12}{'cpu log off':>13}{'log cost':>10}"
+      f"{'wall on/off':>13}")
+for (name, label, log) in sorted(rows):
+    if log != "true":
+        continue
+    on, off = rows[(name, label, "true")], rows[(name, label, "false")]
+    con, coff = statistics.median(c for _, c in on), statistics.median(c for _, c in off)
+    won, woff = statistics.median(w for w, _ in on), statistics.median(w for w, _ in off)
+    print(f"{name:<18}{label:>8}{con:>12.3f}{coff:>13.3f}{100 * (con / coff - 1):>9.1f}%"
+          f"{won / woff:>13.3f}")
+PY
