@@ -9,11 +9,12 @@
 # Ratios are measured side by side in one run; absolute times depend on the machine's load
 # (printed with the table).
 #
-# 2026-12-24, load 8.4-12.4 (other builds on the 2 cores), 5 rounds: the log costs 9.5 % of the
-# CPU of case_b_pendulum, 6.7 % of arm_swing, 6.6 % of pick_and_place (std::to_chars ~4-5 %, the
-# write() calls of the 4 kB stdio buffer ~1-2 %: 869 per case-B run, perf and strace -c). A
-# 256 kB stdio buffer (one write() per 100-row flush) measured no better at that load (8.6-26 %
-# against 6.6-9.5 %, the logs identical) and was not kept; the 3 % target is not met yet.
+# 2026-12-24, 7 rounds at load 3.0 (other work on the 2 cores), the binary before and after the
+# 256 kB stdio buffer of csv_log_writer.cpp (one write() per 100-row flush: 41 write() calls per
+# case-B run instead of 869, strace -c), logs identical: the log costs case_b_pendulum 9.9 ->
+# 6.4 % of its CPU, arm_swing 7.0 -> 5.2 %, pick_and_place 6.9 -> 4.7 %. What is left is mostly
+# std::to_chars (libstdc++ 12's shortest round-trip, ~80-250 ns a value, ~70 values a row, perf):
+# the 3 % target is not met yet.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-build/release}

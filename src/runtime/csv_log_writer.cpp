@@ -7,6 +7,11 @@
 namespace aerowrench::runtime {
 namespace {
 
+// The file's stdio buffer: room for flush_every rows (100 rows of case B or pick_and_place: 87 kB
+// and 132 kB), so the rows reach the kernel in one write() per flush, whole lines only. The
+// default buffer (4 kB, st_blksize) made a write() every ~5 rows: 869 per case-B run.
+constexpr std::size_t kFileBufferBytes = std::size_t{1} << 18;
+
 void append(std::string& line, double value) {
   char buffer[32];
   // Shortest representation that reads back to the same double: logs compare bit for bit.
@@ -78,6 +83,9 @@ CsvLogWriter::CsvLogWriter(std::filesystem::path path, int rotor_count,
   if (file_ == nullptr) {
     throw std::runtime_error(part_path_.string() + ": cannot open the log for writing");
   }
+  // With a null buffer glibc ignores the size: the buffer is ours.
+  file_buffer_ = std::make_unique<char[]>(kFileBufferBytes);
+  std::setvbuf(file_, file_buffer_.get(), _IOFBF, kFileBufferBytes);
   std::string header;
   for (const auto& name : column_names(rotor_count, joint_names, tool_columns)) {
     header += (header.empty() ? "" : ",") + name;

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ class CsvLogWriter {
  private:
   std::filesystem::path path_;
   std::filesystem::path part_path_;
+  std::unique_ptr<char[]> file_buffer_;  // the stdio buffer of file_ (csv_log_writer.cpp)
   std::FILE* file_ = nullptr;
   Eigen::Index rotor_count_;
   std::size_t joint_count_;
