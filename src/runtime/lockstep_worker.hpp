@@ -54,19 +54,23 @@
 //
 // Issue 21, timed as whole processes (scripts/bench_handoff.sh build/release 5: `aerowrench run`
 // with the log off, the variants of a scenario alternated, 5 rounds, medians; wall and CPU = user
-// + sys; 2026-12-24, 2-core VM at load 7.8–9.6 from other builds, so the wall times are ~6x the
-// CPU times and noisy, the CPU ratios are the figure). Default mode over inline, wall / CPU:
+// + sys; 2026-12-24, 2-core VM). Default mode over inline, wall / CPU; the old hybrid at load 7-8
+// (/usr/bin/time, 10 ms resolution), this one at load 2.2-2.7 (at load 8-10 its CPU ratios were
+// 0.98-1.03 too, its wall times ~6x the CPU and noisy):
 //
-//   scenario         CPUs delay | old hybrid (/usr/bin/time, load 7–8) | this hybrid
-//   case_b_pendulum   1     0   | 0.96 / 0.93                          | 0.96 / 1.00
-//   case_b_pendulum   1     1   | 1.00 / 1.00                          | 0.84 / 1.00
-//   case_b_pendulum   2     0   | 1.57 / 1.39                          | 1.01 / 1.02
-//   case_b_pendulum   2     1   | 1.36 / 1.23                          | 1.01 / 1.03
-//   arm_swing         2     0   | 1.14 / 1.14                          | 1.08 / 1.03
-//   arm_swing         2     1   | 1.38 / 1.73                          | 0.89 / 1.00
-//   pick_and_place    2     0   | 1.15 / 1.12                          | 1.01 / 1.01
-//   pick_and_place    2     1   | 1.12 / 1.14                          | 1.01 / 1.00
-//   (one CPU: every row 0.85–1.02 / 0.98–1.01 both before and after: no worker thread there.)
+//   scenario         CPUs delay | old hybrid  | this hybrid
+//   case_b_pendulum   1     0   | 0.96 / 0.93 | 0.89 / 0.99
+//   case_b_pendulum   1     1   | 1.00 / 1.00 | 0.98 / 1.00
+//   case_b_pendulum   2     0   | 1.57 / 1.39 | 1.02 / 1.01
+//   case_b_pendulum   2     1   | 1.36 / 1.23 | 0.94 / 0.99
+//   arm_swing         1     0   | 0.88 / 1.00 | 1.00 / 0.99
+//   arm_swing         1     1   | 0.97 / 1.00 | 1.00 / 1.01
+//   arm_swing         2     0   | 1.14 / 1.14 | 1.00 / 0.99
+//   arm_swing         2     1   | 1.38 / 1.73 | 1.01 / 1.00  (7 rounds; 5 gave 1.14 / 0.99)
+//   pick_and_place    1     0   | 1.02 / 1.00 | 0.84 / 0.98
+//   pick_and_place    1     1   | 0.95 / 1.00 | 1.01 / 1.01
+//   pick_and_place    2     0   | 1.15 / 1.12 | 0.95 / 1.00
+//   pick_and_place    2     1   | 1.12 / 1.14 | 0.93 / 0.99
 //
 // Why delay 1 collapsed on 2 CPUs: with a compute delay the old worker lingered (spun) through
 // the whole period, beside the physics, after every ~1 µs step: a second busy thread per run
