@@ -284,7 +284,6 @@ void CoSimulation::start_run(double duration_s, ReferenceFunction reference, Row
                                          std::move(stack), threaded, s.hook);
   Stepping& run = *stepping_;
   if (plant.sequencer()) run.tasks.emplace(plant, cfg, run.reference);
-  run.status.controller_handoff = run.channel.handoff();
   run.status.handoff_fell_back = run.channel.spin_fell_back();
   run.rotor_command = initial_speeds;
   run.acting_thrust = initial_thrust_N;
@@ -429,6 +428,7 @@ RunStatus CoSimulation::finish() {
   // Rows whose estimate is still in the pipeline get it now.
   while (run.channel.in_flight() > 0) run.emit(run.channel.receive());
   RunStatus status = run.status;
+  status.controller_handoff = run.channel.handoff();
   status.fault_events = run.detector.events();
   status.faults =
       match_faults(impl_->config.faults, status.fault_events, impl_->config.fault_detection);

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,7 @@ class CsvLogWriter {
  private:
   std::filesystem::path path_;
   std::filesystem::path part_path_;
+  std::unique_ptr<char[]> file_buffer_;  // the stdio buffer of file_ (csv_log_writer.cpp)
   std::FILE* file_ = nullptr;
   LogLayout layout_;
   int flush_every_;
