@@ -27,6 +27,52 @@ control::Vec6 to_estimator_coordinates(const WrenchAtBase& w, const control::Mat
   return out;
 }
 
+// The moving links (and an attached object) over one step: the base's load on them from their
+// momentum,
+//   F = ΔP/dt − m g − F_ext,   M_o = ΔH_O/dt − Σ c_i × m_i g − M_ext,O − o × F,
+// with ΔH_O = Σ m_i c_i × Δv_i + Δ(I_i ω_i) (positions at the step's start, where Bullet
+// evaluates the loads); its reaction on the base is the joints part.
+class MovingLinksMomentum {
+ public:
+  explicit MovingLinksMomentum(const Vec3& gravity_W_mps2) : gravity_W_mps2_(gravity_W_mps2) {}
+
+  // A load on the links other than gravity and the base's: force at a point, or a pure moment.
+  void add_external(const Vec3& force_W_N, const Vec3& moment_about_W_origin_Nm) {
+    external_force_W_ += force_W_N;
+    external_moment_O_W_ += moment_about_W_origin_Nm;
+  }
+  // One body's motion at the step's start and end, and its contact loads.
+  void add_body(const sim::BodyMotion& b0, const sim::BodyMotion& b1,
+                const sim::BodyLoad& contact) {
+    const Vec3 dv = b1.v_W_mps - b0.v_W_mps;
+    momentum_change_W_ += b0.mass_kg * dv;
+    angular_momentum_change_O_W_ +=
+        b0.mass_kg * b0.c_W_m.cross(dv) + (b1.I_W_kgm2 * b1.w_W_radps - b0.I_W_kgm2 * b0.w_W_radps);
+    gravity_moment_O_W_ += b0.c_W_m.cross(b0.mass_kg * gravity_W_mps2_);
+    mass_kg_ += b0.mass_kg;
+    add_external(contact.force_W_N, contact.moment_about_W_origin_Nm);
+  }
+  // The reaction on the base about o over a step of dt_s [s].
+  WrenchAtBase reaction_on_base(const Vec3& o_W_m, double dt_s) const {
+    const Vec3 base_on_links_W =
+        momentum_change_W_ / dt_s - mass_kg_ * gravity_W_mps2_ - external_force_W_;
+    WrenchAtBase reaction;
+    reaction.force_W_N = -base_on_links_W;
+    reaction.moment_W_Nm = -(angular_momentum_change_O_W_ / dt_s - gravity_moment_O_W_ -
+                             external_moment_O_W_ - o_W_m.cross(base_on_links_W));
+    return reaction;
+  }
+
+ private:
+  Vec3 gravity_W_mps2_;
+  Vec3 momentum_change_W_ = Vec3::Zero();
+  Vec3 angular_momentum_change_O_W_ = Vec3::Zero();
+  Vec3 gravity_moment_O_W_ = Vec3::Zero();
+  Vec3 external_force_W_ = Vec3::Zero();
+  Vec3 external_moment_O_W_ = Vec3::Zero();  // about the world origin
+  double mass_kg_ = 0.0;
+};
+
 }  // namespace
 
 PhysicalWrenchSplit::PhysicalWrenchSplit(const Eigen::Vector3d& gravity_W_mps2)
@@ -59,15 +105,14 @@ void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
 
   // The base: rotors on it, the disturbances, its contacts; the rotors elsewhere load the links.
   WrenchAtBase on_base_rotors, on_base_aero, on_base_contacts;
-  Vec3 children_external_force_W = Vec3::Zero();
-  Vec3 children_external_moment_O_W = Vec3::Zero();  // about the world origin
+  MovingLinksMomentum links(gravity_W_mps2_);
   for (const sim::RotorLoad& rotor : rotors) {
     if (robot.bullet_link_index(rotor.link) < 0) {
       on_base_rotors.add(rotor.force_W_N, rotor.point_W_m, o_W);
       on_base_rotors.moment_W_Nm += rotor.torque_W_Nm;
     } else {
-      children_external_force_W += rotor.force_W_N;
-      children_external_moment_O_W += rotor.point_W_m.cross(rotor.force_W_N) + rotor.torque_W_Nm;
+      links.add_external(rotor.force_W_N,
+                         rotor.point_W_m.cross(rotor.force_W_N) + rotor.torque_W_Nm);
     }
   }
   on_base_aero.add(aero.force_W_N, aero.point_W_m, o_W);
@@ -76,41 +121,17 @@ void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
   on_base_contacts.moment_W_Nm =
       contacts[0].moment_about_W_origin_Nm - o_W.cross(contacts[0].force_W_N);
 
-  // The moving links: the base's load on them from their momentum over the step,
-  //   F = ΔP/dt − m g − F_ext,   M_o = ΔH_O/dt − Σ c_i × m_i g − M_ext,O − o × F,
-  // with ΔH_O = Σ m_i c_i × Δv_i + Δ(I_i ω_i) (positions at the step's start, where Bullet
-  // evaluates the loads); the joints part is its reaction on the base.
-  Vec3 momentum_change_W = Vec3::Zero();
-  Vec3 angular_momentum_change_O_W = Vec3::Zero();
-  Vec3 gravity_moment_O_W = Vec3::Zero();
-  double children_mass_kg = 0.0;
-  const auto add_moving_body = [&](const sim::BodyMotion& b0, const sim::BodyMotion& b1,
-                                   const sim::BodyLoad& contact) {
-    const Vec3 dv = b1.v_W_mps - b0.v_W_mps;
-    momentum_change_W += b0.mass_kg * dv;
-    angular_momentum_change_O_W +=
-        b0.mass_kg * b0.c_W_m.cross(dv) + (b1.I_W_kgm2 * b1.w_W_radps - b0.I_W_kgm2 * b0.w_W_radps);
-    gravity_moment_O_W += b0.c_W_m.cross(b0.mass_kg * gravity_W_mps2_);
-    children_mass_kg += b0.mass_kg;
-    children_external_force_W += contact.force_W_N;
-    children_external_moment_O_W += contact.moment_about_W_origin_Nm;
-  };
   for (std::size_t i = 1; i < bodies_.size(); ++i) {
-    add_moving_body(bodies_[i], bodies_after_[i], contacts[i]);
+    links.add_body(bodies_[i], bodies_after_[i], contacts[i]);
   }
   // An attached object moves with the links: its contacts (with the fingers they cancel) and its
   // weight are theirs, and the attachment constraint is internal.
   if (carried_index_ >= 0) {
     const sim::BodyMotion carried_after = objects_->motion_W(carried_index_);
-    add_moving_body(carried_, carried_after, objects_->contact_load_W(carried_index_, dt_s));
+    links.add_body(carried_, carried_after, objects_->contact_load_W(carried_index_, dt_s));
     carried_ = carried_after;
   }
-  const Vec3 base_on_children_W =
-      momentum_change_W / dt_s - children_mass_kg * gravity_W_mps2_ - children_external_force_W;
-  WrenchAtBase on_base_joints;
-  on_base_joints.force_W_N = -base_on_children_W;
-  on_base_joints.moment_W_Nm = -(angular_momentum_change_O_W / dt_s - gravity_moment_O_W -
-                                 children_external_moment_O_W - o_W.cross(base_on_children_W));
+  const WrenchAtBase on_base_joints = links.reaction_on_base(o_W, dt_s);
 
   // The base's own rigid-body terms b about o: F_b = m_b(p̈_c − g) and
   // dH_b/dt + (c − o) × F_b, H_b about its centre of mass c.

@@ -1,8 +1,9 @@
 // The physical wrench on the base by source (runtime/physical_wrench.hpp), on shipped scenarios:
 // the five sources add up to the unknown wrench (the base's momentum balance in Bullet, with the
 // moving links' reaction measured from their own momentum and the contact loads from the
-// manifolds; an attached object counted with the links), each source shows up where the scenario puts it, the pendulum's reaction at hover
-// is its weight, and turning the split on changes nothing else in the log.
+// manifolds; an attached object counted with the links), each source shows up where the scenario
+// puts it, the pendulum's reaction at hover is its weight, and turning the split on changes nothing
+// else in the log.
 
 #include <gtest/gtest.h>
 
@@ -76,7 +77,7 @@ double source_rms(const Columns& log, const std::string& stem, const std::string
 }
 
 // Tolerances: every period within 5 % of the run's rms unknown wrench and the rms within 0.2 %.
-// Measured: the median period closes to ~1e-6 N; the worst is arm_swing at 3.91 s (0.047 N of
+// Measured: arm_swing's median period closes to 4e-6 N; the worst is arm_swing at 3.91 s (0.047 N of
 // 4.6 N rms, 0.0068 N m of 0.23 N m), when a joint stops within a step — the semi-implicit step
 // evaluates the links' momentum at the step's start, an O(dt) difference under such jolts.
 void expect_sources_add_up(const Columns& log) {
