@@ -7,8 +7,9 @@ both runs overlaid (with compensation blue, without red, as in scripts/plot_run.
   PREFIX_path.png    end-effector path p_tool_W (solid) and vehicle base p (dotted), x–z and
                      x–y (top) views, with the tool at the end of each grasp and place task and
                      the object's final position (summary.json)
-  PREFIX_joints.png  joint positions q_<joint> and servo efforts tau_<joint> vs time, one panel
-                     per joint
+  PREFIX_joints.png  joint positions q_<joint> over their servo targets (dashed) and servo
+                     efforts tau_<joint> vs time, one panel per joint, each in its own units
+                     (summary.json joints: rad or m, N m or N)
   PREFIX_wrench.png  estimated (thin) over the true (wide, faint) unknown force and moment, x, y,
                      z, one panel each
 Tasks (summary.json beside the log with compensation) are shaded and named; legends sit beside
@@ -98,21 +99,26 @@ def plot_joints(logs, title, path):
         raise InputError(f"{logs[0][0].path}: no q_<joint> columns")
     fig, axes = plt.subplots(2, len(joints), figsize=(3.2 * len(joints), 6), sharex=True,
                              squeeze=False)
+    units = {u.get("name"): u for u in run_summary(logs[0][0]).get("joints", [])}
     for k, j in enumerate(joints):
         for log, style in logs:
             t = log.column("t_s")
             axes[0][k].plot(t, log.column(f"q_{j}"), color=style["color"], linewidth=1.0,
                             label=style["label"])
+            if f"servo_target_{j}" in log.columns:
+                axes[0][k].plot(t, log.column(f"servo_target_{j}"), color=style["color"],
+                                linewidth=0.8, linestyle="--",
+                                label=f"servo target, {style['label']}")
             axes[1][k].plot(t, log.column(f"tau_{j}"), color=style["color"], linewidth=0.8,
                             label=style["label"])
         for row in (0, 1):
             shade_tasks(axes[row][k], logs[0][0], labels=row == 0)
         axes[0][k].set_title(j, fontsize="medium")
+        axes[0][k].set_ylabel(f"position [{units.get(j, {}).get('position_unit', 'rad')}]")
+        axes[1][k].set_ylabel(f"servo effort [{units.get(j, {}).get('effort_unit', 'N m')}]")
         axes[1][k].set_xlabel("t [s]")
         for row in (0, 1):
             axes[row][k].grid(True, alpha=0.3)
-    axes[0][0].set_ylabel("joint position [rad or m]")
-    axes[1][0].set_ylabel("servo effort [N m or N]")
     legend_outside(axes[0][-1])
     finish(fig, title, path)
 

@@ -3,14 +3,16 @@
 
 Reads log.csv as written by src/runtime/csv_log_writer.cpp (world frame W, z up; column names
 from CsvLogWriter::column_names) and writes PNGs (or PDF, SVG: --format); legends sit beside
-the axes, never over the data; a run's tasks (summary.json beside log.csv) are shaded:
+the axes, never over the data; a run's tasks and passes through a fan's jet (summary.json
+beside log.csv: tasks, fan_passes) are shaded:
 
   PREFIX_errors.png  (a) ‖p − p_d‖ [m] and (b) ‖η − η_d‖ [deg] vs time, both logs overlaid
-  PREFIX_rotors.png  (c)/(d) commanded rotor speeds 1–4 [rad/s], one panel per log; rows where
-                     the mixer saturated are shaded
+  PREFIX_rotors.png  (c)/(d) commanded rotor speeds [rad/s] of every rotor, one panel per log;
+                     rows where the mixer saturated are shaded
   PREFIX_wrench.png  (e)/(f) estimated force [N] and moment [N m] (thin) over the ground truth
-                     (wide, faint), of the compensated log (or the only one); tasks shaded
-  PREFIX_joints.png  joint positions and servo torques, only if the log has q_<joint> columns
+                     (wide, faint), of the compensated log (or the only one)
+  PREFIX_joints.png  joint positions over their servo targets and servo efforts, a panel per
+                     unit (rad, m; N m, N: summary.json joints), only if the log has q_<joint>
   PREFIX_passivity.png  the energy balance of (20) (docs/passivity.md): storages S_p, S_o [J],
                      port powers and the unknown wrench's share [W], and the balance residual
                      [W], both logs overlaid; only if the log has the passivity columns
@@ -39,7 +41,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 # The paper's legend colours: propeller 1 blue, 2 red, 3 black, 4 green; x blue, y red, z black.
-ROTOR_COLOURS = ["tab:blue", "tab:red", "black", "tab:green"]
+ROTOR_COLOURS = ["tab:blue", "tab:red", "black", "tab:green", "tab:orange", "tab:purple",
+                 "tab:brown", "tab:olive"]
 AXIS_COLOURS = ["tab:blue", "tab:red", "black"]
 AXES = ["x", "y", "z"]
 COMPENSATED_STYLE = {"color": "tab:blue", "label": "with compensation"}
@@ -88,6 +91,22 @@ def shade_tasks(ax, log, labels=True):
                     fontsize="xx-small", color="0.35", clip_on=True)
 
 
+FAN_PASS_COLOUR = "#d0ebff"
+
+
+def shade_phases(ax, log, labels=True):
+    """The run's tasks (shade_tasks) and its passes through a fan's jet (summary.json
+    `fan_passes`), light blue, the first one named in the legend."""
+    shade_tasks(ax, log, labels)
+    label = "in the fan's jet"
+    for p in run_summary(log).get("fan_passes", []):
+        start, end = p.get("t_begin_s"), p.get("t_end_s")
+        if not isinstance(start, (int, float)) or not isinstance(end, (int, float)):
+            continue
+        ax.axvspan(start, end, color=FAN_PASS_COLOUR, zorder=0, label=label)
+        label = None
+
+
 class Log:
     """The columns of one log.csv as float arrays, by name."""
 
@@ -125,6 +144,10 @@ class Log:
         if name not in self.columns:
             raise InputError(f"{self.path}: no column '{name}' (has: {', '.join(self.names)})")
         return self.columns[name]
+
+    def rotor_count(self):
+        """Rotors, from the rotor_cmd_<i>_radps columns."""
+        return sum(1 for n in self.names if n.startswith("rotor_cmd_"))
 
     def joints(self):
         """Joint names, from the q_<joint> columns."""
@@ -164,6 +187,8 @@ def finish(fig, title, path):
 
 def plot_errors(logs, title, path):
     fig, (ax_p, ax_eta) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for ax in (ax_p, ax_eta):
+        shade_phases(ax, logs[0][0], labels=ax is ax_p)
     for log, style, _ in logs:
         t = log.column("t_s")
         ax_p.plot(t, log.column("e_p_norm_m"), linewidth=1.0, **style)
@@ -203,9 +228,10 @@ def plot_rotors(logs, title, path):
     for ax, (log, _, caption) in zip(axes[:, 0], logs):
         t = log.column("t_s")
         shade_saturation(ax, log)
-        for i in range(4):
-            ax.plot(t, log.column(f"rotor_cmd_{i + 1}_radps"), color=ROTOR_COLOURS[i],
-                    linewidth=1.0, label=f"propeller {i + 1}")
+        for i in range(log.rotor_count()):
+            ax.plot(t, log.column(f"rotor_cmd_{i + 1}_radps"),
+                    color=ROTOR_COLOURS[i % len(ROTOR_COLOURS)], linewidth=1.0,
+                    label=f"propeller {i + 1}")
         ax.set_ylabel("commanded speed [rad/s]")
         ax.set_title(caption, fontsize="medium")
         ax.grid(True, alpha=0.3)
@@ -219,7 +245,7 @@ def plot_wrench(log, caption, title, path):
     t = log.column("t_s")
     for ax, hat, true, unit in ((ax_f, "f_hat", "f_true", "W_N"),
                                 (ax_tau, "tau_hat", "tau_true", "W_Nm")):
-        shade_tasks(ax, log, labels=ax is ax_f)
+        shade_phases(ax, log, labels=ax is ax_f)
         for i, a in enumerate(AXES):
             ax.plot(t, log.column(f"{true}_{a}_{unit}"), color=AXIS_COLOURS[i],
                     label=f"truth {a}", **TRUTH_STYLE)
@@ -236,21 +262,35 @@ def plot_wrench(log, caption, title, path):
 
 
 def plot_joints(log, caption, title, path):
+    """One panel per joint unit (rad, m): positions solid over their servo targets dashed, then
+    the efforts (N m, N), units from summary.json `joints` (a log without it: rad and N m)."""
     joints = log.joints()
-    fig, (ax_q, ax_tau) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    units = {j.get("name"): j for j in run_summary(log).get("joints", [])}
+    position_unit = {j: units.get(j, {}).get("position_unit", "rad") for j in joints}
+    effort_unit = {j: units.get(j, {}).get("effort_unit", "N m") for j in joints}
+    position_units = sorted(set(position_unit.values()), key=lambda u: u != "rad")
+    effort_units = sorted(set(effort_unit.values()), key=lambda u: u != "N m")
+    panels = [("q", u) for u in position_units] + [("tau", u) for u in effort_units]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 3 * len(panels)), sharex=True,
+                             squeeze=False)
     t = log.column("t_s")
-    for ax in (ax_q, ax_tau):
-        shade_tasks(ax, log, labels=ax is ax_q)
-    for j in joints:
-        ax_q.plot(t, log.column(f"q_{j}"), linewidth=1.0, label=j)
-        ax_tau.plot(t, log.column(f"tau_{j}"), linewidth=1.0, label=j)
-    ax_q.set_ylabel("joint position [rad or m]")
-    ax_tau.set_ylabel("servo effort [N m or N]")
-    ax_tau.set_xlabel("t [s]")
-    ax_q.set_title(f"joints, {caption}", fontsize="medium")
-    for ax in (ax_q, ax_tau):
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for ax, (kind, unit) in zip(axes[:, 0], panels):
+        shade_phases(ax, log, labels=ax is axes[0, 0])
+        for k, j in enumerate(joints):
+            colour = colours[k % len(colours)]
+            if kind == "q" and position_unit[j] == unit:
+                ax.plot(t, log.column(f"q_{j}"), color=colour, linewidth=1.0, label=j)
+                if f"servo_target_{j}" in log.columns:
+                    ax.plot(t, log.column(f"servo_target_{j}"), color=colour, linewidth=0.8,
+                            linestyle="--", label=f"{j} target")
+            elif kind == "tau" and effort_unit[j] == unit:
+                ax.plot(t, log.column(f"tau_{j}"), color=colour, linewidth=1.0, label=j)
+        ax.set_ylabel(f"joint position [{unit}]" if kind == "q" else f"servo effort [{unit}]")
         ax.grid(True, alpha=0.3)
         legend_outside(ax)
+    axes[-1, 0].set_xlabel("t [s]")
+    axes[0, 0].set_title(f"joints (dashed: servo targets), {caption}", fontsize="medium")
     finish(fig, title, path)
 
 

@@ -11,11 +11,10 @@ namespace {
 
 nlohmann::json vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-nlohmann::json geometry_json(const sim::Collision& c) {
-  const Eigen::Quaterniond q(c.X_LG.linear());
-  nlohmann::json j = {{"origin_xyz_m", vec3(c.X_LG.translation())},
+nlohmann::json geometry_json(const Eigen::Isometry3d& X_LG, const sim::Geometry& g) {
+  const Eigen::Quaterniond q(X_LG.linear());
+  nlohmann::json j = {{"origin_xyz_m", vec3(X_LG.translation())},
                       {"origin_quat_xyzw", {q.x(), q.y(), q.z(), q.w()}}};
-  const sim::Geometry& g = c.geometry;
   switch (g.type) {
     case sim::GeometryType::box:
       j["type"] = "box";
@@ -39,6 +38,15 @@ nlohmann::json geometry_json(const sim::Collision& c) {
   return j;
 }
 
+// A visual: its geometry, its colour when the URDF gives one; a mesh that was not found is
+// {"type": "missing", "file": the URDF's name for it}, which the replay reports and skips.
+nlohmann::json visual_json(const sim::Visual& v) {
+  if (!v.missing_mesh.empty()) return {{"type", "missing"}, {"file", v.missing_mesh}};
+  nlohmann::json j = geometry_json(v.X_LG, v.geometry);
+  if (v.rgba) j["rgba"] = {(*v.rgba)[0], (*v.rgba)[1], (*v.rgba)[2], (*v.rgba)[3]};
+  return j;
+}
+
 }  // namespace
 
 bool writes_pose_log(const Scenario& scenario, const runtime::CoSimulation& co_simulation) {
@@ -58,11 +66,15 @@ std::string pose_log_header(const Scenario& scenario, const runtime::CoSimulatio
   nlohmann::json bodies = nlohmann::json::array();
   for (const runtime::PoseBody& b : co_simulation.pose_bodies()) {
     nlohmann::json geometry = nlohmann::json::array();
-    for (const sim::Collision& c : b.geometry) geometry.push_back(geometry_json(c));
+    for (const sim::Collision& c : b.geometry)
+      geometry.push_back(geometry_json(c.X_LG, c.geometry));
+    nlohmann::json visual = nlohmann::json::array();
+    for (const sim::Visual& v : b.visuals) visual.push_back(visual_json(v));
     bodies.push_back({{"name", b.name},
                       {"kind", runtime::to_string(b.kind)},
                       {"moves", b.moves},
-                      {"geometry", geometry}});
+                      {"geometry", geometry},
+                      {"visual", visual}});
   }
   nlohmann::json segments = nlohmann::json::array();
   for (const SegmentInfo& s : scenario.trajectory.segments()) {

@@ -143,44 +143,67 @@ json read_summary(const fs::path& path) {
   }
 }
 
-// Replaces each mesh geometry's file by an id into `meshes` (vertices [m], triangle indices).
-void convert_meshes(json& header, json& meshes, std::map<std::string, std::string>& ids) {
+// Replaces a mesh geometry's file by an id into `meshes` (vertices [m], triangle indices).
+void convert_mesh(json& g, const std::string& body, json& meshes,
+                  std::map<std::string, std::string>& ids) {
+  const fs::path file = g.at("file").get<std::string>();
+  const auto s = g.at("scale");
+  const Eigen::Vector3d scale(s[0].get<double>(), s[1].get<double>(), s[2].get<double>());
+  const std::string key = file.string() + "|" + s.dump();
+  if (!ids.count(key)) {
+    std::shared_ptr<const sim::TriangleMesh> mesh;
+    try {
+      mesh = sim::MeshCache::instance().mesh(file, scale);
+    } catch (const std::exception& e) {
+      throw ReplayError("mesh of " + body + ": " + e.what());
+    }
+    json vertices = json::array(), indices = json::array();
+    for (const Eigen::Vector3d& v : mesh->vertices_m) {
+      for (int a = 0; a < 3; ++a) vertices.push_back(std::round(v[a] * 1e5) / 1e5);
+    }
+    for (const auto& t : mesh->triangles) {
+      for (int k : t) indices.push_back(k);
+    }
+    const std::string id = "mesh" + std::to_string(ids.size());
+    meshes[id] = {
+        {"file", file.filename().string()}, {"vertices_m", vertices}, {"indices", indices}};
+    ids[key] = id;
+  }
+  g["mesh"] = ids[key];
+  g.erase("file");
+}
+
+// Converts every collision and visual mesh of the header's bodies (convert_mesh). A body with a
+// visual mesh that the URDF's parser did not find loses all its visuals (the page then draws its
+// collision geometry) and the file name is added to `missing`.
+void convert_meshes(json& header, json& meshes, std::map<std::string, std::string>& ids,
+                    std::vector<std::string>& missing) {
   for (json& body : header["bodies"]) {
+    const std::string name = body.value("name", "");
     for (json& g : body["geometry"]) {
-      if (g.value("type", "") != "mesh") continue;
-      const fs::path file = g.at("file").get<std::string>();
-      const auto s = g.at("scale");
-      const Eigen::Vector3d scale(s[0].get<double>(), s[1].get<double>(), s[2].get<double>());
-      const std::string key = file.string() + "|" + s.dump();
-      if (!ids.count(key)) {
-        std::shared_ptr<const sim::TriangleMesh> mesh;
-        try {
-          mesh = sim::MeshCache::instance().mesh(file, scale);
-        } catch (const std::exception& e) {
-          throw ReplayError(std::string("mesh of ") + body.value("name", "") + ": " + e.what());
-        }
-        json vertices = json::array(), indices = json::array();
-        for (const Eigen::Vector3d& v : mesh->vertices_m) {
-          for (int a = 0; a < 3; ++a) vertices.push_back(std::round(v[a] * 1e5) / 1e5);
-        }
-        for (const auto& t : mesh->triangles) {
-          for (int k : t) indices.push_back(k);
-        }
-        const std::string id = "mesh" + std::to_string(ids.size());
-        meshes[id] = {
-            {"file", file.filename().string()}, {"vertices_m", vertices}, {"indices", indices}};
-        ids[key] = id;
-      }
-      g["mesh"] = ids[key];
-      g.erase("file");
+      if (g.value("type", "") == "mesh") convert_mesh(g, name, meshes, ids);
+    }
+    if (!body.contains("visual")) continue;
+    bool complete = true;
+    for (const json& g : body["visual"]) {
+      if (g.value("type", "") != "missing") continue;
+      missing.push_back(name + ": " + g.value("file", ""));
+      complete = false;
+    }
+    if (!complete) {
+      body["visual"] = json::array();
+      continue;
+    }
+    for (json& g : body["visual"]) {
+      if (g.value("type", "") == "mesh") convert_mesh(g, name, meshes, ids);
     }
   }
 }
 
 json run_json(const fs::path& run_dir, json& meshes, std::map<std::string, std::string>& ids,
-              ReplaySummary* summary) {
+              ReplaySummary* summary, std::vector<std::string>& missing_visuals) {
   PoseLog poses = read_pose_log(run_dir / "poses.bin");
-  convert_meshes(poses.header, meshes, ids);
+  convert_meshes(poses.header, meshes, ids, missing_visuals);
   const json run_summary = read_summary(run_dir / "summary.json");
   if (summary) {
     summary->frames = poses.frame_count;
@@ -213,9 +236,10 @@ ReplaySummary write_replay(const ReplayOptions& options) {
   json meshes = json::object();
   std::map<std::string, std::string> ids;
   json runs = json::array();
-  runs.push_back(run_json(options.run_dir, meshes, ids, &summary));
+  runs.push_back(run_json(options.run_dir, meshes, ids, &summary, summary.missing_visuals));
   if (!options.ghost_run_dir.empty()) {
-    runs.push_back(run_json(options.ghost_run_dir, meshes, ids, nullptr));
+    std::vector<std::string> ghost_missing;  // the same robot's are reported once
+    runs.push_back(run_json(options.ghost_run_dir, meshes, ids, nullptr, ghost_missing));
   }
   summary.meshes = static_cast<int>(meshes.size());
 
@@ -229,7 +253,8 @@ ReplaySummary write_replay(const ReplayOptions& options) {
   copy_file(options.three_dir / "examples" / "js" / "controls" / "OrbitControls.js",
             options.out_dir / "OrbitControls.js", libjs);
 
-  const json data = {{"meshes", meshes}, {"runs", runs}};
+  const json data = {
+      {"meshes", meshes}, {"runs", runs}, {"layout", options.beside ? "beside" : "ghost"}};
   const fs::path data_js = options.out_dir / "data.js";
   {
     std::ofstream out(data_js, std::ios::binary | std::ios::trunc);

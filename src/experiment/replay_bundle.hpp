@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace aerowrench::experiment {
 
@@ -23,7 +24,10 @@ class ReplayError : public std::runtime_error {
 struct ReplayOptions {
   std::filesystem::path run_dir;
   std::filesystem::path out_dir;
-  std::filesystem::path ghost_run_dir;  // "" : none; else drawn translucent beside the run
+  // A second run: "" for none. Drawn translucent in the first run's scene, or with `beside` in
+  // its own half of the window (the same camera, its own paths and arrows).
+  std::filesystem::path ghost_run_dir;
+  bool beside = false;
   // three.min.js and examples/js/controls/OrbitControls.js (Debian's libjs-three).
   std::filesystem::path three_dir = "/usr/share/javascript/three";
 };
@@ -34,6 +38,9 @@ struct ReplaySummary {
   int meshes = 0;  // distinct mesh files converted
   double duration_s = 0.0;
   std::uintmax_t data_bytes = 0;  // size of data.js
+  // "link: file" of each <visual> mesh the URDF names but that was not found (those links are
+  // drawn with their collision geometry).
+  std::vector<std::string> missing_visuals;
 };
 
 // Throws ReplayError naming the file and what is wrong.

@@ -7,7 +7,9 @@
 #include <iostream>
 
 #include "aerowrench/version.hpp"
+#include "experiment/fan_passes.hpp"
 #include "experiment/inputs_digest.hpp"
+#include "experiment/joint_summary.hpp"
 #include "experiment/pose_log.hpp"
 #include "runtime/csv_log_writer.hpp"
 #include "runtime/pose_log_writer.hpp"
@@ -249,6 +251,8 @@ RunOutcome ScenarioRun::finish(const runtime::RunStatus& status, double wall_tim
   j["real_time_factor"] =
       outcome.wall_time_s > 0 ? outcome.status.sim_time_s / outcome.wall_time_s : 0.0;
   j["metrics_window_s"] = {outcome.metrics_begin_s, outcome.metrics_end_s};
+  j["joints"] =
+      logged_joints_json(co_simulation_->robot_model(), co_simulation_->logged_joint_names());
   const RunMetrics& m = outcome.metrics;
   j["mean_position_error_m"] = m.mean_position_error_m;
   j["rms_position_error_m"] = m.rms_position_error_m;
@@ -274,6 +278,17 @@ RunOutcome ScenarioRun::finish(const runtime::RunStatus& status, double wall_tim
     outcome.physical_wrench =
         compute_physical_wrench_metrics(rows, outcome.metrics_begin_s, outcome.metrics_end_s);
     j["physical_wrench"] = physical_wrench_json(*outcome.physical_wrench);
+  }
+  if (const std::size_t count = scenario.disturbances.count("fan"); count > 0) {
+    std::vector<sim::FanJetParams> fans;
+    for (std::size_t i = 0; i < count; ++i) {
+      fans.push_back(scenario.disturbances.params<sim::FanJetParams>("fan", i));
+    }
+    nlohmann::json passes = nlohmann::json::array();
+    for (const FanPass& p : fan_passes(rows, fans)) {
+      passes.push_back({{"fan", p.fan}, {"t_begin_s", p.t_begin_s}, {"t_end_s", p.t_end_s}});
+    }
+    j["fan_passes"] = passes;
   }
   if (scenario.hold) {
     const auto& segment =

@@ -161,6 +161,8 @@ const std::vector<std::string>& CoSimulation::logged_joint_names() const {
   return impl_->plant->servo_joints();
 }
 
+const sim::UrdfModel& CoSimulation::robot_model() const { return impl_->plant->robot().model(); }
+
 bool CoSimulation::logs_tool_position() const { return impl_->plant->arm() != nullptr; }
 
 bool CoSimulation::logs_physical_wrench() const { return impl_->physical.has_value(); }

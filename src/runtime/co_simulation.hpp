@@ -133,6 +133,8 @@ class CoSimulation {
   int rotor_count() const;
   // Names of the servo-driven joints, in LogRow::joint_q order.
   const std::vector<std::string>& logged_joint_names() const;
+  // The robot's URDF as loaded (joint types and limits of the logged joints, say).
+  const sim::UrdfModel& robot_model() const;
   // True when rows carry the tool position LogRow::p_tool_W_m (runs with tasks: an arm chain).
   bool logs_tool_position() const;
   // True when rows carry LogRow::physical_W (CoSimulationConfig::physical_wrench).

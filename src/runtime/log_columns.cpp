@@ -44,6 +44,7 @@ std::vector<std::string> log_column_names(const LogLayout& layout) {
   names.push_back("mixer_saturated");
   for (const auto& j : layout.joint_names) names.push_back("q_" + j);
   for (const auto& j : layout.joint_names) names.push_back("tau_" + j);
+  for (const auto& j : layout.joint_names) names.push_back("servo_target_" + j);
   if (layout.tool_columns) add_vector(names, "p_tool", "_W_m", xyz);
   for (const char* name :
        {"storage_translational_J", "storage_rotational_J", "port_power_translational_W",
@@ -79,6 +80,7 @@ void append_log_values(const LogRow& row, const LogLayout& layout, std::vector<d
   const std::size_t joints = layout.joint_names.size();
   for (std::size_t j = 0; j < joints; ++j) values.push_back(row.joint_q.at(j));
   for (std::size_t j = 0; j < joints; ++j) values.push_back(row.joint_tau.at(j));
+  for (std::size_t j = 0; j < joints; ++j) values.push_back(row.joint_target.at(j));
   if (layout.tool_columns) {
     append<3>(values, row.p_tool_W_m.value_or(Eigen::Vector3d::Constant(std::nan(""))));
   }

@@ -11,7 +11,7 @@ namespace aerowrench::runtime {
 
 struct LogLayout {
   int rotor_count = 0;                   // columns rotor_cmd_<i>_radps, rotor_applied_<i>_radps
-  std::vector<std::string> joint_names;  // columns q_<joint>, tau_<joint>
+  std::vector<std::string> joint_names;  // columns q_<joint>, tau_<joint>, servo_target_<joint>
   bool tool_columns = false;             // p_tool_{x,y,z}_W_m
   // f_<source>_{x,y,z}_W_N, tau_<source>_{x,y,z}_W_Nm per LogRow::physical_W source, last.
   bool physical_wrench_columns = false;

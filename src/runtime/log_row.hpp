@@ -30,6 +30,9 @@ struct LogRow {
   bool mixer_saturated = false;
   std::vector<double> joint_q;    // arm/gripper joint positions [rad or m]
   std::vector<double> joint_tau;  // servo torques applied [N m or N]
+  // The target each servo tracks at t_k [rad or m] (set by the tasks, the trajectory or a
+  // command; held by a servo stall), after its position-limit clamp.
+  std::vector<double> joint_target;
   // Tool point of the arm chain (sim/model/arm_kinematics.hpp) in W [m]: X_WB · FK(q), true state;
   // only with tasks (an arm chain).
   std::optional<Eigen::Vector3d> p_tool_W_m;

@@ -49,6 +49,7 @@ void PeriodLog::begin(double t_s, const BodyStateWorld& truth, const BodyStatePa
     for (int i = 0; i < servos->size(); ++i) {
       row.joint_q.push_back(plant.robot().joint_position(servos->joint_index(i)));
       row.joint_tau.push_back(servos->applied_torques()[i]);
+      row.joint_target.push_back(servos->targets()[i]);
     }
   }
   if (const sim::ArmKinematics* arm = plant.arm()) {

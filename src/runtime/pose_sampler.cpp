@@ -11,14 +11,14 @@ const char* to_string(PoseBody::Kind kind) {
 PoseSampler::PoseSampler(Plant& plant) : plant_(plant) {
   const sim::UrdfModel& model = plant.robot().model();
   for (const sim::Link& link : model.links) {
-    bodies_.push_back({PoseBody::Kind::link, link.name, link.collisions, true});
+    bodies_.push_back({PoseBody::Kind::link, link.name, link.collisions, link.visuals, true});
   }
   if (const sim::SceneObjects* objects = plant.objects()) {
     for (int i = 0; i < objects->size(); ++i) {
       sim::Collision geometry;
       geometry.geometry = objects->spec(i).geometry;
       bodies_.push_back(
-          {PoseBody::Kind::object, objects->spec(i).name, {geometry}, !objects->is_static(i)});
+          {PoseBody::Kind::object, objects->spec(i).name, {geometry}, {}, !objects->is_static(i)});
     }
   }
 }

@@ -17,9 +17,10 @@ struct PoseBody {
   enum class Kind { link, object };
   Kind kind = Kind::link;
   std::string name;  // URDF link name or scene object name
-  // Its geometry in its own frame: a link's collision geometries (X_LG) — the URDF model keeps
-  // no <visual> — or the object's single geometry (identity offset).
+  // Its geometry in its own frame: a link's collision geometries (X_LG) or the object's single
+  // geometry (identity offset); and a link's <visual> elements (objects have none).
   std::vector<sim::Collision> geometry;
+  std::vector<sim::Visual> visuals;
   bool moves = true;  // false: a static object (a table)
 };
 

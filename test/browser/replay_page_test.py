@@ -8,7 +8,12 @@ t = 3 s), writes its replay folder with `aerowrench replay`, then with headless 
      log must hold no console error;
   2. screenshots it at t = 1 s (arm at home) and t = 5.5 s (arm forward) and twice at 1 s: the
      two times must differ in more than MIN_CHANGED of the pixels, the repeat in less than
-     MAX_REPEAT_CHANGED, and the robot must cover more than MIN_DRAWN of the picture.
+     MAX_REPEAT_CHANGED, and the robot must cover more than MIN_DRAWN of the picture;
+  3. at t = 1 s with collision=1 (the collision shapes instead of the URDF's visual meshes): the
+     picture must differ from the visual one in more than MIN_CHANGED of the pixels;
+  4. a second folder with --beside (the same scenario without compensation): the page must be
+     ready without errors, and each half of its picture must show a robot (more than
+     MIN_DRAWN / 2 of the half's pixels).
 Exit 77 (skipped) when chromium is absent, unless AEROWRENCH_REQUIRE_BROWSER=1 (.ci/run).
 """
 import argparse
@@ -116,6 +121,34 @@ def main():
                         % (T_HOME_S, T_FORWARD_S, moved))
     if repeat >= MAX_REPEAT_CHANGED:
         failures.append("the same time drawn twice differs in %.5f of the pixels" % repeat)
+    collision = screenshot(chromium, profile, index + "?t=%g&paused=1&collision=1" % T_HOME_S,
+                           os.path.join(a.work, "collision.png"))
+    shapes_vs_visuals = changed_fraction(shots["home"], collision)
+    print("collision shapes vs visuals at t=%g s: %.4f (> %g)"
+          % (T_HOME_S, shapes_vs_visuals, MIN_CHANGED))
+    if shapes_vs_visuals <= MIN_CHANGED:
+        failures.append("the collision shapes and the visuals look the same: %.4f"
+                        % shapes_vs_visuals)
+
+    second_dir, beside_dir = os.path.join(a.work, "run_nc"), os.path.join(a.work, "beside")
+    run([a.aerowrench, "run", os.path.join(a.source, "experiments/manipulation/arm_swing.yaml"),
+         "--out", second_dir, "--set", "duration_s=7", "--no-compensation"])
+    run([a.aerowrench, "replay", run_dir, "--beside", second_dir, "--out", beside_dir])
+    beside = "file://" + os.path.abspath(os.path.join(beside_dir, "index.html"))
+    attrs, status, console_errors = page_state(chromium, profile, beside + "?t=5.5&paused=1")
+    print("beside DOM:", attrs, "status:", status.strip())
+    if attrs.get("data-status") != "ready" or attrs.get("data-errors") != "0" or console_errors:
+        failures.append("the beside page: " + repr(attrs) + " " + status + " " +
+                        " | ".join(console_errors))
+    picture = screenshot(chromium, profile, beside + "?t=5.5&paused=1",
+                         os.path.join(a.work, "beside.png"))
+    corner = picture[5, 5]
+    half = picture.shape[1] // 2
+    for side, part in (("left", picture[:, :half]), ("right", picture[:, half:])):
+        share = float(np.mean(np.any(np.abs(part - corner) > 0.15, axis=2)))
+        print("beside, %s half drawn: %.4f (> %g)" % (side, share, MIN_DRAWN / 2))
+        if share <= MIN_DRAWN / 2:
+            failures.append("the beside page's %s half shows nothing: %.4f" % (side, share))
     for f in failures:
         print("FAIL:", f)
     return 1 if failures else 0

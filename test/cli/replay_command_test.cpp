@@ -1,7 +1,9 @@
 // `aerowrench replay` through the real CLI: a run of
 // experiments/manipulation/objects/pick_mesh.yaml (the arm, tables, a mesh object) gives a
 // folder with the page, three.js and data.js holding every logged frame and the meshes as
-// vertex arrays; a run directory without poses.bin is bad input (exit 2, naming the file).
+// vertex arrays, the links' <visual> meshes in their URDF colours; `--beside` puts a second run
+// in the data with the beside layout; a run directory without poses.bin is bad input (exit 2,
+// naming the file), and so are --ghost and --beside together.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -57,7 +59,43 @@ TEST(ReplayCommand, WritesASelfContainedFolder) {
   EXPECT_EQ(run.at("poses_base64").get<std::string>().size(), (bytes + 2) / 3 * 4);
   EXPECT_EQ(run.at("log").at("t").size(), 50u);  // log.csv's rows
   EXPECT_EQ(run.at("log").at("f_hat").size(), 150u);
-  ASSERT_FALSE(data.at("meshes").empty());  // the object's OBJ
+  ASSERT_FALSE(data.at("meshes").empty());  // the object's OBJ, the links' STLs
+  EXPECT_EQ(data.at("layout"), "ghost");
+  // pelican_arm.urdf: base_link's visual is meshes/pelican_frame.stl in material "carbon"
+  // (0.15 0.15 0.17 1, defined once at the top of the file), its collision geometry 7 shapes.
+  const nlohmann::json& base = run.at("header").at("bodies").at(0);
+  ASSERT_EQ(base.at("name"), "base_link");
+  EXPECT_EQ(base.at("geometry").size(), 7u);
+  ASSERT_EQ(base.at("visual").size(), 1u);
+  const nlohmann::json& visual = base.at("visual").at(0);
+  EXPECT_EQ(visual.at("type"), "mesh");
+  EXPECT_EQ(data.at("meshes").at(visual.at("mesh").get<std::string>()).at("file"),
+            "pelican_frame.stl");
+  EXPECT_NEAR(visual.at("rgba").at(0).get<double>(), 0.15, 1e-6);
+  EXPECT_NEAR(visual.at("rgba").at(2).get<double>(), 0.17, 1e-6);
+  EXPECT_NEAR(visual.at("rgba").at(3).get<double>(), 1.0, 1e-6);
+  // A scene object has no visual of its own.
+  const nlohmann::json& last = run.at("header").at("bodies").back();
+  EXPECT_EQ(last.at("kind"), "object");
+  EXPECT_TRUE(last.at("visual").empty());
+
+  out.clear();
+  ASSERT_EQ(exit_code_of(quoted(AEROWRENCH_BINARY) + " replay " + quoted(dir / "run") +
+                             " --beside " + quoted(dir / "run") + " --out " + quoted(dir / "two"),
+                         out),
+            0)
+      << out;
+  const std::string two = aerowrench::test_support::read_text(dir / "two" / "data.js");
+  const nlohmann::json both =
+      nlohmann::json::parse(two.substr(two.find('{'), two.rfind('}') - two.find('{') + 1));
+  EXPECT_EQ(both.at("layout"), "beside");
+  EXPECT_EQ(both.at("runs").size(), 2u);
+  out.clear();
+  EXPECT_EQ(exit_code_of(quoted(AEROWRENCH_BINARY) + " replay " + quoted(dir / "run") +
+                             " --ghost " + quoted(dir / "run") + " --beside " + quoted(dir / "run"),
+                         out),
+            2);
+  EXPECT_NE(out.find("excludes"), std::string::npos) << out;
   for (const auto& [id, mesh] : data.at("meshes").items()) {
     EXPECT_EQ(mesh.at("vertices_m").size() % 3, 0u) << id;
     EXPECT_EQ(mesh.at("indices").size() % 3, 0u) << id;

@@ -382,6 +382,8 @@ TEST_F(ScenarioDocs, LogFormatListsEveryColumnAndSummaryKeyOfARun) {
       column = "q_<joint>";
     } else if (column.rfind("tau_arm_", 0) == 0 || column.rfind("tau_finger_", 0) == 0) {
       column = "tau_<joint>";
+    } else if (column.rfind("servo_target_", 0) == 0) {
+      column = "servo_target_<joint>";
     } else if (column.rfind("rotor_", 0) == 0 && column.find("_1_") == std::string::npos) {
       continue;  // rotor_cmd_2_radps ...: documented as rotor_cmd_1_radps, …, rotor_cmd_N_radps
     }

@@ -2,7 +2,8 @@
 // `aerowrench replay`) with three.js r111. Every body is placed by its logged world pose; there
 // is no kinematics here. World frame W: z up, metres.
 //
-// URL parameters: t=SECONDS starts at that time; paused=1 starts paused. When the first frame
+// URL parameters: t=SECONDS starts at that time; paused=1 starts paused; collision=1 starts with
+// the collision shapes instead of the visuals. When the first frame
 // is drawn the page sets <body data-status="ready" data-t="..."> and the #status text; every
 // error (window.onerror, console.error) is counted in data-errors and listed in #status.
 'use strict';
@@ -83,21 +84,48 @@
     return meshBuffer(g.mesh);
   }
   const palette = { link: 0x5c6f82, object: 0xd9822b, fixture: 0x8d6e4f };
-  function bodyGroup(body, ghost) {
-    const group = new THREE.Group();
-    const color = body.kind === 'link' ? palette.link : body.moves ? palette.object : palette.fixture;
-    const material = new THREE.MeshLambertMaterial({
-      color: ghost ? 0x8888ff : color, transparent: ghost, opacity: ghost ? 0.35 : 1.0,
-      depthWrite: !ghost,
+  const ghostMaterial = new THREE.MeshLambertMaterial({
+    color: 0x8888ff, transparent: true, opacity: 0.35, depthWrite: false,
+  });
+  function material(rgba, fallback, ghost) {
+    if (ghost) return ghostMaterial;
+    if (!rgba) return new THREE.MeshLambertMaterial({ color: fallback });
+    return new THREE.MeshLambertMaterial({
+      color: new THREE.Color(rgba[0], rgba[1], rgba[2]), transparent: rgba[3] < 1,
+      opacity: rgba[3],
     });
-    for (const g of body.geometry) {
-      const mesh = new THREE.Mesh(shape(g), material);
+  }
+  function shapes(geometries, fallback, ghost) {
+    const group = new THREE.Group();
+    for (const g of geometries) {
+      const mesh = new THREE.Mesh(shape(g), material(g.rgba, fallback, ghost));
       mesh.position.fromArray(g.origin_xyz_m);
       mesh.quaternion.fromArray(g.origin_quat_xyzw);
       group.add(mesh);
     }
+    return group;
+  }
+  // A body: its <visual> elements in their URDF colours and its collision geometry, one of the
+  // two shown (the "collision shapes" box; a body without visuals always shows its collision
+  // geometry).
+  function bodyGroup(body, ghost) {
+    const group = new THREE.Group();
+    const color = body.kind === 'link' ? palette.link : body.moves ? palette.object : palette.fixture;
+    group.userData.collision = shapes(body.geometry, color, ghost);
+    group.add(group.userData.collision);
+    if (body.visual && body.visual.length > 0) {
+      group.userData.visual = shapes(body.visual, color, ghost);
+      group.add(group.userData.visual);
+    }
     scene.add(group);
     return group;
+  }
+  function showCollision(groups, collision) {
+    for (const group of groups) {
+      if (!group || !group.userData.visual) continue;
+      group.userData.visual.visible = !collision;
+      group.userData.collision.visible = collision;
+    }
   }
 
   function decodeFrames(base64) {
@@ -124,31 +152,46 @@
   }
 
   // ---- Runs ------------------------------------------------------------------------------
+  // layout "ghost": the second run translucent in the first one's scene; "beside": each run in
+  // its own half of the window, opaque, with its own paths and arrows, one camera for both.
+  const beside = data.layout === 'beside' && data.runs.length > 1;
+  function arrow(color) {
+    const a = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.1, color,
+      0.05, 0.03);
+    scene.add(a);
+    return a;
+  }
   const runs = data.runs.map((run, index) => {
-    const ghost = index > 0;
+    const ghost = index > 0 && !beside;
     const header = run.header;
     const r = {
       run, header, ghost,
       frames: decodeFrames(run.poses_base64),
       stride: header.floats_per_frame,
-      // The ghost leaves out what does not move (tables): the first run draws them.
-      groups: header.bodies.map((b) => (ghost && !b.moves ? null : bodyGroup(b, ghost))),
+      // A second run leaves out what does not move (tables): the first run draws them.
+      groups: header.bodies.map((b) => (index > 0 && !b.moves ? null : bodyGroup(b, ghost))),
       rate: header.pose_rate_hz,
+      decorations: [],
     };
     r.duration = run.frame_count > 0 ? r.frames[(run.frame_count - 1) * r.stride] : 0;
+    if (index === 0 || beside) {
+      const log = run.log;
+      if (log.p_d) r.decorations.push(polyline(log.p_d, 0x2f9e44));
+      if (log.p_tool) r.decorations.push(polyline(log.p_tool, 0xae3ec9));
+      if (log.p) r.decorations.push(polyline(log.p, 0x495057));
+      r.arrowHat = arrow(0xe8590c);
+      r.arrowTrue = arrow(0x1c7ed6);
+      r.decorations.push(r.arrowHat, r.arrowTrue);
+    }
     return r;
   });
   const main = runs[0];
-  const log = main.run.log;
-  if (log.p_d) polyline(log.p_d, 0x2f9e44);
-  if (log.p_tool) polyline(log.p_tool, 0xae3ec9);
-  if (log.p) polyline(log.p, 0x495057);
-  const arrowHat = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.1,
-    0xe8590c, 0.05, 0.03);
-  const arrowTrue = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.1,
-    0x1c7ed6, 0.05, 0.03);
-  scene.add(arrowHat);
-  scene.add(arrowTrue);
+  const collisionBox = document.getElementById('collision');
+  collisionBox.disabled = !runs.some((r) => r.groups.some((g) => g && g.userData.visual));
+  collisionBox.checked = params.get('collision') === '1';
+  const applyCollision = () => runs.forEach((r) => showCollision(r.groups, collisionBox.checked));
+  collisionBox.onchange = applyCollision;
+  applyCollision();
 
   // Fan jets: a translucent cone of the jet's half-speed radius R + S·x over 3 m downstream.
   for (const fan of main.header.fans || []) {
@@ -176,10 +219,11 @@
   const phaseEl = document.getElementById('phase');
   const compensation = (run) => run.compensation === true ? 'with compensation'
     : run.compensation === false ? 'without compensation' : '';
-  document.getElementById('title').textContent = [main.run.scenario || main.run.dir,
-    compensation(main.run), main.run.status,
-    runs.length > 1 ? 'ghost: ' + (runs[1].run.scenario || runs[1].run.dir) + ' ' +
-      compensation(runs[1].run) : ''].filter((s) => s).join(' — ');
+  const describe = (run) => [run.scenario || run.dir, compensation(run), run.status]
+    .filter((s) => s).join(', ');
+  document.getElementById('title').textContent = runs.length < 2 ? describe(main.run)
+    : (beside ? 'left: ' : '') + describe(main.run) + (beside ? ' — right: ' : ' — ghost: ') +
+      describe(runs[1].run);
   timeline.max = String(main.duration);
   let t = Math.min(Math.max(parseFloat(params.get('t') || '0') || 0, 0), main.duration);
   let playing = params.get('paused') !== '1';
@@ -215,6 +259,7 @@
     return parts.join(', ');
   }
 
+  // Places every run's bodies and arrows at `time`.
   function place(time) {
     for (const r of runs) {
       const base = frameIndex(r, time) * r.stride;
@@ -225,14 +270,16 @@
         group.quaternion.set(r.frames[o + 3], r.frames[o + 4], r.frames[o + 5], r.frames[o + 6]);
         group.visible = !r.ghost || ghostBox.checked;
       });
-    }
-    const root = main.groups[0].position;
-    if (log.t && log.t.length > 0) {
+      for (const d of r.decorations) d.visible = true;  // arrows: setArrow decides below
+      const log = r.run.log;
+      if (!r.arrowHat || !log.t || log.t.length === 0) continue;
       const rate = 1 / (log.t.length > 1 ? log.t[1] - log.t[0] : 1);
       const row = Math.max(0, Math.min(log.t.length - 1, Math.round(time * rate)));
-      if (log.f_hat) setArrow(arrowHat, root, vec(log.f_hat, row));
-      if (log.f_true) setArrow(arrowTrue, root, vec(log.f_true, row));
+      const root = r.groups[0].position;
+      if (log.f_hat) setArrow(r.arrowHat, root, vec(log.f_hat, row));
+      if (log.f_true) setArrow(r.arrowTrue, root, vec(log.f_true, row));
     }
+    const root = main.groups[0].position;
     if (follow.checked) {
       const offset = camera.position.clone().sub(controls.target);
       controls.target.copy(root);
@@ -241,6 +288,60 @@
     timeline.value = String(time);
     timeEl.textContent = 't = ' + time.toFixed(2) + ' s of ' + main.duration.toFixed(2) + ' s';
     phaseEl.textContent = phaseAt(time);
+  }
+
+  // Shows only run `shown`'s bodies and decorations (beside), or all of them.
+  function showRun(shown) {
+    runs.forEach((r, index) => {
+      const visible = shown === null || index === shown;
+      for (const group of r.groups) if (group) group.visible = group.visible && visible;
+      for (const d of r.decorations) d.visible = d.visible && visible;
+    });
+  }
+  function render() {
+    const width = view.clientWidth, height = view.clientHeight;
+    if (!beside || !ghostBox.checked) {
+      for (const r of runs.slice(1)) {
+        for (const group of r.groups) if (group && beside) group.visible = false;
+        if (beside) for (const d of r.decorations) d.visible = false;
+      }
+      renderer.setScissorTest(false);
+      renderer.setViewport(0, 0, width, height);
+      camera.aspect = width / height;
+      camera.updateProjectionMatrix();
+      renderer.render(scene, camera);
+      return;
+    }
+    // Beside: the left half shows the first run, the right half the second, through the same
+    // camera; with "camera follows" the right half's camera is moved by the offset between the
+    // two bases, so each half keeps its own base at the centre.
+    const half = Math.floor(width / 2);
+    camera.aspect = half / height;
+    camera.updateProjectionMatrix();
+    renderer.setScissorTest(true);
+    const states = runs.map((r) => ({
+      groups: r.groups.map((g) => g && g.visible),
+      decorations: r.decorations.map((d) => d.visible),
+    }));
+    const restore = () => runs.forEach((r, i) => {
+      r.groups.forEach((g, k) => { if (g) g.visible = states[i].groups[k]; });
+      r.decorations.forEach((d, k) => { d.visible = states[i].decorations[k]; });
+    });
+    [0, 1].forEach((shown) => {
+      restore();
+      showRun(shown);
+      const shift = follow.checked && shown === 1
+        ? runs[1].groups[0].position.clone().sub(main.groups[0].position) : new THREE.Vector3();
+      camera.position.add(shift);
+      camera.updateMatrixWorld();
+      renderer.setViewport(shown * half, 0, half, height);
+      renderer.setScissor(shown * half, 0, half, height);
+      renderer.render(scene, camera);
+      camera.position.sub(shift);
+      camera.updateMatrixWorld();
+    });
+    restore();
+    renderer.setScissorTest(false);
   }
 
   let last = null;
@@ -253,7 +354,7 @@
     last = now;
     place(t);
     controls.update();
-    renderer.render(scene, camera);
+    render();
     if (!drawn) {
       drawn = true;
       document.body.setAttribute('data-t', t.toFixed(3));

@@ -425,24 +425,31 @@ std::optional<Inertial> convert_inertial(const urdf::Inertial& in,
   return out;
 }
 
+// `element` ("collision", "visual") names the element in messages. A mesh file that cannot be
+// found fails, unless `missing_mesh` is given: then its file name goes there and mesh_path stays
+// empty.
 Geometry convert_geometry(const urdf::Geometry& in, const std::filesystem::path& file,
-                          const std::string& owner) {
+                          const std::string& owner, const std::string& element,
+                          std::string* missing_mesh = nullptr) {
   Geometry out;
+  const auto positive = [&](double value, const char* what) {
+    require_positive(value, file, owner, element + " " + what);
+  };
   switch (in.type) {
     case urdf::Geometry::BOX: {
       const auto& box = static_cast<const urdf::Box&>(in);
       out.type = GeometryType::box;
-      require_positive(box.dim.x, file, owner, "collision box size x");
-      require_positive(box.dim.y, file, owner, "collision box size y");
-      require_positive(box.dim.z, file, owner, "collision box size z");
+      positive(box.dim.x, "box size x");
+      positive(box.dim.y, "box size y");
+      positive(box.dim.z, "box size z");
       out.box_size_m = to_eigen(box.dim);
       break;
     }
     case urdf::Geometry::CYLINDER: {
       const auto& cylinder = static_cast<const urdf::Cylinder&>(in);
       out.type = GeometryType::cylinder;
-      require_positive(cylinder.radius, file, owner, "collision cylinder radius");
-      require_positive(cylinder.length, file, owner, "collision cylinder length");
+      positive(cylinder.radius, "cylinder radius");
+      positive(cylinder.length, "cylinder length");
       out.radius_m = cylinder.radius;
       out.length_m = cylinder.length;
       break;
@@ -450,23 +457,26 @@ Geometry convert_geometry(const urdf::Geometry& in, const std::filesystem::path&
     case urdf::Geometry::SPHERE: {
       const auto& sphere = static_cast<const urdf::Sphere&>(in);
       out.type = GeometryType::sphere;
-      require_positive(sphere.radius, file, owner, "collision sphere radius");
+      positive(sphere.radius, "sphere radius");
       out.radius_m = sphere.radius;
       break;
     }
     case urdf::Geometry::MESH: {
       const auto& mesh = static_cast<const urdf::Mesh&>(in);
       out.type = GeometryType::mesh;
-      require_positive(mesh.scale.x, file, owner, "collision mesh scale x");
-      require_positive(mesh.scale.y, file, owner, "collision mesh scale y");
-      require_positive(mesh.scale.z, file, owner, "collision mesh scale z");
+      positive(mesh.scale.x, "mesh scale x");
+      positive(mesh.scale.y, "mesh scale y");
+      positive(mesh.scale.z, "mesh scale z");
       out.mesh_scale = to_eigen(mesh.scale);
       const MeshLookup lookup = look_up_mesh(mesh.filename, file);
-      if (!lookup.path) {
-        fail(file, owner + ": collision mesh '" + mesh.filename + "' not found; looked " +
+      if (lookup.path) {
+        out.mesh_path = *lookup.path;
+      } else if (missing_mesh) {
+        *missing_mesh = mesh.filename;
+      } else {
+        fail(file, owner + ": " + element + " mesh '" + mesh.filename + "' not found; looked " +
                        lookup.searched);
       }
-      out.mesh_path = *lookup.path;
       break;
     }
   }
@@ -561,8 +571,19 @@ Link convert_link(const urdf::Link& in, const std::filesystem::path& file) {
     }
     Collision c;
     c.X_LG = to_eigen(collision->origin, file, owner, "collision");
-    c.geometry = convert_geometry(*collision->geometry, file, owner);
+    c.geometry = convert_geometry(*collision->geometry, file, owner, "collision");
     out.collisions.push_back(std::move(c));
+  }
+  for (const urdf::VisualSharedPtr& visual : in.visual_array) {
+    if (!visual || !visual->geometry) fail(file, owner + ": <visual> without geometry");
+    Visual v;
+    v.X_LG = to_eigen(visual->origin, file, owner, "visual");
+    v.geometry = convert_geometry(*visual->geometry, file, owner, "visual", &v.missing_mesh);
+    if (visual->material && visual->material->color.a > 0.0) {
+      const urdf::Color& c = visual->material->color;
+      v.rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
+    }
+    out.visuals.push_back(std::move(v));
   }
   return out;
 }

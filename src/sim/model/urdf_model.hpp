@@ -64,6 +64,17 @@ struct Collision {
   Geometry geometry;
 };
 
+// A <visual> element: drawn by the replay (docs/replay.md), never simulated. Its geometry is
+// checked like a collision's, except that a mesh file that cannot be found is kept with an empty
+// mesh_path and its file name in missing_mesh (published URDFs often ship visual meshes apart);
+// the replay then draws the link's collision geometry and says so.
+struct Visual {
+  Eigen::Isometry3d X_LG = Eigen::Isometry3d::Identity();  // geometry frame in the link frame
+  Geometry geometry;
+  std::string missing_mesh;             // the <mesh filename> that was not found, else ""
+  std::optional<Eigen::Vector4d> rgba;  // <material><color rgba> (0..1), own or by name
+};
+
 struct Link {
   std::string name;
   std::optional<Inertial> inertial;  // empty: massless (no <inertial>, or mass 0)
@@ -73,6 +84,7 @@ struct Link {
   // PyBullet-style files put a propeller's hub in its massless prop link's inertial origin.
   std::optional<Eigen::Isometry3d> inertial_origin_L;
   std::vector<Collision> collisions;
+  std::vector<Visual> visuals;
   int parent_joint = -1;  // index into UrdfModel::joints; -1 for the root
   std::vector<int> child_joints;
 };

@@ -338,6 +338,49 @@ TEST_F(BadUrdf, MissingMeshFile) {
       {"link 'base'", "collision mesh 'meshes/none.stl'", "not found"});
 }
 
+TEST_F(BadUrdf, AVisualWithANonPositiveSizeIsRejected) {
+  expect_rejected("visual_box.urdf",
+                  link("base", inertial() + "<visual><geometry><box size=\"0.1 0 0.1\"/>"
+                                            "</geometry></visual>"),
+                  {"link 'base'", "visual box size y"});
+}
+
+// Published URDFs name visual meshes (often .dae in a ROS package) that are not always shipped
+// beside them; they do not take part in the simulation, so the file loads, and the visual keeps
+// the file's name for the replay to report. Colours: a link's own <material><color>, or a
+// material defined once at the top of the file and named by the link.
+TEST_F(BadUrdf, VisualsKeepTheirColourAndAMissingMeshIsKeptByName) {
+  const fs::path path = write(
+      "visuals.urdf",
+      "<?xml version=\"1.0\"?>\n<robot name=\"v\">\n"
+      "<material name=\"red\"><color rgba=\"0.9 0.1 0.1 1\"/></material>\n" +
+          link("base", inertial() +
+                           "<visual><origin xyz=\"0 0 0.05\" rpy=\"0 0 0\"/>"
+                           "<geometry><box size=\"0.1 0.2 0.3\"/></geometry>"
+                           "<material name=\"red\"/></visual>"
+                           "<visual><geometry><mesh filename=\"package://nowhere_pkg/base.dae\"/>"
+                           "</geometry><material name=\"own\"><color rgba=\"0 0 1 0.5\"/>"
+                           "</material></visual>") +
+          "</robot>\n");
+  const UrdfModel model = parse_urdf_file(path);
+  const std::vector<Visual>& visuals = model.links.at(0).visuals;
+  ASSERT_EQ(visuals.size(), 2u);
+  EXPECT_EQ(visuals[0].geometry.type, GeometryType::box);
+  EXPECT_TRUE(visuals[0].geometry.box_size_m.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+  EXPECT_NEAR(visuals[0].X_LG.translation().z(), 0.05, 1e-12);
+  ASSERT_TRUE(visuals[0].rgba.has_value());
+  EXPECT_NEAR((*visuals[0].rgba)[0], 0.9, 1e-6);
+  EXPECT_NEAR((*visuals[0].rgba)[1], 0.1, 1e-6);
+  EXPECT_TRUE(visuals[0].missing_mesh.empty());
+  EXPECT_EQ(visuals[1].geometry.type, GeometryType::mesh);
+  EXPECT_EQ(visuals[1].missing_mesh, "package://nowhere_pkg/base.dae");
+  EXPECT_TRUE(visuals[1].geometry.mesh_path.empty());
+  ASSERT_TRUE(visuals[1].rgba.has_value());
+  EXPECT_NEAR((*visuals[1].rgba)[2], 1.0, 1e-6);
+  EXPECT_NEAR((*visuals[1].rgba)[3], 0.5, 1e-6);
+  EXPECT_TRUE(model.links.at(0).collisions.empty());
+}
+
 TEST_F(BadUrdf, NanInAJointOrigin) {
   expect_rejected("nan_origin.urdf",
                   link("base") + link("arm") +
