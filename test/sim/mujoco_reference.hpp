@@ -2,20 +2,12 @@
 //
 // The URDF is loaded by MuJoCo's own URDF importer (mj_loadXML), so neither the
 // URDF parsing nor the frame bookkeeping is shared with src/sim. The text given to
-// MuJoCo is derived from the same URDF file the Bullet loader reads:
-// - a <link name="world"/> and a joint of type "floating" from it to the root
-//   link are added (MuJoCo's importer would otherwise weld the root to the world);
-//   the floating joint becomes a MuJoCo free joint;
-// - a <mujoco><compiler .../></mujoco> element sets fusestatic="false" (fixed-joint
-//   links stay separate bodies, so their frames can be compared),
-//   inertiafromgeom="false" (the URDF <inertial> is used as written),
-//   balanceinertia="false" (a bad tensor is an error, not silently fixed) and
-//   discardvisual="true";
-// - every <visual> and <collision> element is removed: only the dynamics are
-//   compared, contacts are disabled anyway, and meshes need not be found.
-// MuJoCo body frames of an imported URDF are the URDF link frames (body pos/quat =
-// joint origin, joints at the body origin, the inertial frame in ipos/iquat), so
-// xpos/xquat are directly comparable with URDF link-frame poses.
+// MuJoCo is derived from the same URDF file the Bullet loader reads by
+// test/support/mujoco_urdf.hpp: a world link and a floating joint to the root link (a MuJoCo
+// free joint), fusestatic="false" (fixed-joint links stay separate bodies, so their frames
+// can be compared), the URDF <inertial> as written, and every <visual> and <collision>
+// removed: only the dynamics are compared, contacts are disabled anyway, and meshes need not
+// be found. xpos/xquat are directly comparable with URDF link-frame poses.
 //
 // Options set after loading: contacts, joint limits and friction loss disabled
 // (MuJoCo's friction loss is a dry-friction constraint, not the smoothed law of
@@ -27,68 +19,15 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
-#include <memory>
-#include <regex>
-#include <set>
 #include <stdexcept>
 #include <string>
 
+#include "support/mujoco_urdf.hpp"
+
 namespace aerowrench::sim::test {
 
-/// Name of the one link of `urdf_text` that is nobody's child.
-inline std::string urdf_root_link(const std::string& urdf_text) {
-  std::set<std::string> links;
-  std::set<std::string> children;
-  const std::regex link_re(R"re(<link\s+name\s*=\s*"([^"]+)")re");
-  const std::regex child_re(R"re(<child\s+link\s*=\s*"([^"]+)")re");
-  for (std::sregex_iterator it(urdf_text.begin(), urdf_text.end(), link_re), end; it != end; ++it) {
-    links.insert((*it)[1]);
-  }
-  for (std::sregex_iterator it(urdf_text.begin(), urdf_text.end(), child_re), end; it != end;
-       ++it) {
-    children.insert((*it)[1]);
-  }
-  std::string root;
-  for (const auto& link : links) {
-    if (children.count(link) == 0) {
-      if (!root.empty()) {
-        throw std::runtime_error("URDF has two root links: " + root + " and " + link);
-      }
-      root = link;
-    }
-  }
-  if (root.empty()) {
-    throw std::runtime_error("URDF has no root link");
-  }
-  return root;
-}
-
-/// The URDF text MuJoCo should load for a floating-base comparison (see file comment).
-inline std::string mujoco_urdf_from(const std::string& urdf_text) {
-  const std::string root = urdf_root_link(urdf_text);
-  std::string text = std::regex_replace(urdf_text, std::regex(R"(<visual[\s\S]*?</visual>)"), "");
-  text = std::regex_replace(text, std::regex(R"(<collision[\s\S]*?</collision>)"), "");
-  const auto robot_begin = text.find("<robot");
-  if (robot_begin == std::string::npos) {
-    throw std::runtime_error("URDF text has no <robot> element");
-  }
-  const auto robot_end = text.find('>', robot_begin) + 1;
-  const std::string extra =
-      "\n<mujoco><compiler angle=\"radian\" fusestatic=\"false\" inertiafromgeom=\"false\""
-      " balanceinertia=\"false\" discardvisual=\"true\"/></mujoco>\n"
-      "<link name=\"world\"/>\n"
-      "<joint name=\"world_to_" +
-      root + "\" type=\"floating\"><parent link=\"world\"/><child link=\"" + root +
-      "\"/></joint>\n";
-  return text.substr(0, robot_end) + extra + text.substr(robot_end);
-}
-
-struct MujocoModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct MujocoDataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
+using aerowrench::test::mujoco_urdf_from;
+using aerowrench::test::urdf_root_link;
 
 /// A floating-base URDF model simulated by MuJoCo, with joint torques and a base wrench
 /// held constant over each step (zero-order hold), as in the Bullet world.
@@ -100,22 +39,8 @@ class MujocoReference {
   /// @param integrator mjINT_RK4 (reference) or mjINT_EULER (semi-implicit, like Bullet)
   MujocoReference(const std::string& urdf_text, double dt_s, const Eigen::Vector3d& gravity_W,
                   int integrator = mjINT_RK4) {
-    const std::string text = mujoco_urdf_from(urdf_text);
+    model_ = aerowrench::test::load_mujoco_text(mujoco_urdf_from(urdf_text), "crosscheck.urdf");
     root_link_ = urdf_root_link(urdf_text);
-    auto vfs = std::make_unique<mjVFS>();
-    mj_defaultVFS(vfs.get());
-    const char* file_name = "crosscheck.urdf";
-    if (mj_makeEmptyFileVFS(vfs.get(), file_name, static_cast<int>(text.size())) != 0) {
-      throw std::runtime_error("MuJoCo VFS: cannot create the URDF file");
-    }
-    const int index = mj_findFileVFS(vfs.get(), file_name);
-    std::copy(text.begin(), text.end(), static_cast<char*>(vfs->filedata[index]));
-    char error[1000] = "";
-    model_.reset(mj_loadXML(file_name, vfs.get(), error, sizeof(error)));
-    mj_deleteVFS(vfs.get());
-    if (!model_) {
-      throw std::runtime_error(std::string("MuJoCo cannot load the URDF: ") + error);
-    }
     mjModel* m = model_.get();
     m->opt.timestep = dt_s;
     m->opt.integrator = integrator;
@@ -236,8 +161,8 @@ class MujocoReference {
   }
 
  private:
-  std::unique_ptr<mjModel, MujocoModelDeleter> model_;
-  std::unique_ptr<mjData, MujocoDataDeleter> data_;
+  aerowrench::test::MujocoModel model_;
+  aerowrench::test::MujocoData data_;
   std::string root_link_;
   int root_body_ = -1;
 };
