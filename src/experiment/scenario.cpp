@@ -220,6 +220,8 @@ void read_runtime(YamlReader r, Scenario& s) {
 void read_world(YamlReader r, sim::WorldSettings& w) {
   r.read("gravity_mps2", w.gravity_W);
   r.read("solver_iterations", w.solver_iterations);
+  r.read("solver_tolerance_mps", w.solver_tolerance_mps);
+  r.read("solver_warm_start", w.solver_warm_start);
   r.read("contact_friction", w.contact_friction);
   r.read("contact_restitution", w.contact_restitution);
   r.read("collision_margin_m", w.collision_margin_m);

@@ -224,6 +224,8 @@ trajectory:
   const auto& dw = defaults.sim.world;
   expect_near(vw.gravity_W, dw.gravity_W, "world.gravity_mps2");
   EXPECT_EQ(vw.solver_iterations, dw.solver_iterations);
+  expect_near(vw.solver_tolerance_mps, dw.solver_tolerance_mps, "world.solver_tolerance_mps");
+  expect_near(vw.solver_warm_start, dw.solver_warm_start, "world.solver_warm_start");
   expect_near(vw.contact_friction, dw.contact_friction, "world.contact_friction");
   expect_near(vw.contact_restitution, dw.contact_restitution, "world.contact_restitution");
   expect_near(vw.collision_margin_m, dw.collision_margin_m, "world.collision_margin_m");

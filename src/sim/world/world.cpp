@@ -161,6 +161,10 @@ World::World(const WorldSettings& settings) : settings_(settings) {
   dynamics_world_->setForceUpdateAllAabbs(false);
   btContactSolverInfo& info = dynamics_world_->getSolverInfo();
   info.m_numIterations = settings_.solver_iterations;
+  // Bullet compares the largest squared velocity change of a sweep with this.
+  info.m_leastSquaresResidualThreshold =
+      settings_.solver_tolerance_mps * settings_.solver_tolerance_mps;
+  info.m_warmstartingFactor = settings_.solver_warm_start;
   // Only ever OR into m_solverMode: the world's constructor already set flags there.
   info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
 

@@ -29,6 +29,8 @@ void WorldSettings::validate() const {
   // every step: an iteration count in the millions is a hang, not a setting.
   check::require_in_closed_range("world.solver_iterations", solver_iterations, 1,
                                  kMaxSolverIterations);
+  check::require_non_negative("world.solver_tolerance_mps", solver_tolerance_mps, "m/s");
+  check::require_in_closed_range("world.solver_warm_start", solver_warm_start, 0.0, 1.0);
   check::require_non_negative("world.contact_friction", contact_friction);
   check::require_in_closed_range("world.contact_restitution", contact_restitution, 0.0, 1.0);
   check::require_non_negative("world.sleep_speed_mps", sleep_speed_mps, "m/s");

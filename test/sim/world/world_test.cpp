@@ -1,22 +1,26 @@
 // Tests of the world: the ground plane still catches what falls on it although pairs with it are
 // skipped while a collider's box clears it (world.cpp near callback), contacts go away when the
-// body lifts off, settings are validated, and world.contact_solver picks the Bullet classes.
+// body lifts off, settings are validated, world.contact_solver picks the Bullet classes, and
+// world.solver_tolerance_mps ends the solver's sweeps early without changing what rests or slides.
 
 #include "sim/world/world.hpp"
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <typeinfo>
 #include <vector>
 
+#include "sim/objects/scene_objects.hpp"
 #include "sim/world/ground_contact.hpp"
 
 namespace aerowrench::sim {
@@ -104,6 +108,9 @@ TEST(World, RejectsBadSettingsAndSteps) {
               std::string::npos)
         << e.what();
   }
+  settings = WorldSettings{};
+  settings.solver_tolerance_mps = -1e-5;
+  EXPECT_THROW(World{settings}, std::invalid_argument);
   World world;
   EXPECT_THROW(world.step(0.0), std::invalid_argument);
   EXPECT_THROW(world.step(-1e-3), std::invalid_argument);
@@ -128,6 +135,87 @@ TEST(World, ContactSolverPicksStockOrProjectClasses) {
   EXPECT_NE(typeid(project.bullet_world()), typeid(btMultiBodyDynamicsWorld));
   EXPECT_NE(typeid(*project.bullet_world().getConstraintSolver()),
             typeid(btMultiBodyConstraintSolver));
+}
+
+// Free 5 cm cubes of 0.1 kg on the ground, never asleep, stepped at 1 ms.
+struct Cubes {
+  World world;
+  SceneObjects objects{world};
+
+  Cubes(double tolerance_mps, double warm_start, const std::vector<Eigen::Vector3d>& centres_W,
+        const Eigen::Vector3d& v0_mps = Eigen::Vector3d::Zero())
+      : world(settings(tolerance_mps, warm_start)) {
+    for (std::size_t i = 0; i < centres_W.size(); ++i) {
+      SceneObjectSpec spec;
+      spec.name = "cube_" + std::to_string(i);
+      spec.geometry.box_size_m = Eigen::Vector3d::Constant(0.05);
+      spec.mass_kg = 0.1;
+      spec.X_WO.translation() = centres_W[i];
+      spec.v_WO_mps = v0_mps;
+      objects.add(spec);
+    }
+  }
+  static WorldSettings settings(double tolerance_mps, double warm_start) {
+    WorldSettings s;
+    s.solver_tolerance_mps = tolerance_mps;
+    s.solver_warm_start = warm_start;
+    s.sleep_speed_mps = 0.0;
+    s.sleep_angular_speed_radps = 0.0;
+    return s;
+  }
+  // Bullet's count of the sweeps it ran in the last island it solved.
+  int sweeps() {
+    return static_cast<btSequentialImpulseConstraintSolver*>(
+               world.bullet_world().getConstraintSolver())
+        ->m_analyticsData.m_numIterationsUsed;
+  }
+};
+
+std::vector<Eigen::Vector3d> tower() {
+  return {{0, 0, 0.025}, {0, 0, 0.075}, {0, 0, 0.125}, {0, 0, 0.175}};
+}
+
+// A tower of four cubes at rest for 1 s: with a tolerance of 0.1 mm/s and the warm start from the
+// whole last impulse the solver ends its sweeps early in most steps (measured: a mean of 30 of
+// 50, 41 % of the steps still run all 50), where it runs all 50 in every step with the defaults;
+// the tower stays where it was and the two runs agree to 0.6 µm (measured).
+TEST(World, SolverToleranceEndsTheSweepsOfRestingContactsEarly) {
+  Cubes all(0.0, 0.85, tower());
+  Cubes early(1e-4, 1.0, tower());
+  int early_sweeps = 0;
+  for (int k = 0; k < 1000; ++k) {
+    all.world.step(1e-3);
+    early.world.step(1e-3);
+    EXPECT_EQ(all.sweeps(), 50);
+    early_sweeps += early.sweeps();
+  }
+  EXPECT_LE(early_sweeps, 40 * 1000);
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d p_all = all.objects.pose_W(i).translation();
+    const Eigen::Vector3d p_early = early.objects.pose_W(i).translation();
+    EXPECT_LT((p_all - tower()[static_cast<std::size_t>(i)]).norm(), 1e-3) << "cube " << i;
+    EXPECT_LT((p_early - p_all).norm(), 2e-6) << "cube " << i;
+  }
+}
+
+// A cube sliding at 1 m/s stops about v²/(2 μ g) = 7.97 cm away (μ = 0.8 · 0.8; Bullet's stop is
+// 3 % short, 7.71 cm). With the tolerance and the warm start it stops 0.29 mm (0.4 %) shorter
+// (measured): the price of sweeps that end while a sliding contact's rows still change by up to
+// 0.1 mm/s.
+TEST(World, SolverToleranceKeepsASlidingCubesStop) {
+  const std::vector<Eigen::Vector3d> start = {{0, 0, 0.025}};
+  Cubes all(0.0, 0.85, start, Eigen::Vector3d(1.0, 0, 0));
+  Cubes early(1e-4, 1.0, start, Eigen::Vector3d(1.0, 0, 0));
+  for (int k = 0; k < 500; ++k) {
+    all.world.step(1e-3);
+    early.world.step(1e-3);
+  }
+  const double expected_m = 1.0 / (2.0 * 0.64 * 9.80665);
+  const double x_all = all.objects.pose_W(0).translation().x();
+  const double x_early = early.objects.pose_W(0).translation().x();
+  EXPECT_NEAR(x_all, expected_m, 4e-3);
+  EXPECT_NEAR(x_early, x_all, 5e-4);
+  EXPECT_LT(early.objects.linear_velocity_W(0).norm(), 1e-3);
 }
 
 }  // namespace
