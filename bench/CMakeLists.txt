@@ -9,6 +9,12 @@ foreach(source ${bench_sources})
   target_compile_definitions(aerowrench_${name} PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
+# The engine bench runs MuJoCo (libmujoco-dev, as the sim tests) beside Bullet, with the URDF
+# import helper the tests use (test/support/mujoco_urdf.hpp).
+find_package(mujoco REQUIRED)
+target_link_libraries(aerowrench_engine_bench PRIVATE mujoco::mujoco)
+target_include_directories(aerowrench_engine_bench PRIVATE ${PROJECT_SOURCE_DIR}/test)
+
 # Smoke test per bench binary (ctest -L bench): every benchmark once, one iteration
 # (min time 0 s). It fails when the binary exits non-zero (an abort, an exception) or a
 # benchmark reports an error (SkipWithError: a failed run or a failed physical check).
