@@ -1,0 +1,159 @@
+// What the closed loop costs per physics step against the raw step of the same model, side by
+// side in one process (issue 21 targets: the closed loop ≤ 10 % CPU over the raw step for case B
+// and arm_swing; arm_swing ≥ 160× real time on one core, pick_and_place ≥ 150×).
+//
+// Each iteration runs, one after the other:
+//   - closed: experiment::ScenarioRun of the scenario as `aerowrench run` flies it, without log
+//     files: CoSimulation::run (sensors, tasks, failure checks, the controller stack and its
+//     hand-off, ground truth, physical wrench split, energy balance, the rows) and finish()
+//     (metrics and summary). CPU time of the process (all threads);
+//   - raw: a runtime::Plant built from the same config, stepped under the closed loop's rotor
+//     commands (LogRow::rotor_cmd_radps, held over each period) from its initial rotor speeds,
+//     with a runtime::TaskDriver setting the servo targets and the grasps once per period as the
+//     closed loop does: rotors, servos, gripper, Bullet, the grasp monitor, the tasks. Its base
+//     passes through every logged position of the closed loop bit for bit (checked each period;
+//     a mismatch is an error), so both time the same states and the same contacts.
+// Counters: closed_per_step, raw_per_step (CPU seconds per physics step, 8.1u = 8.1 µs),
+// overhead = closed / raw − 1, rtf = simulated seconds per wall second of CoSimulation::run
+// (summary.json's real_time_factor).
+// Run: build/<dir>/bench/aerowrench_closed_loop_bench --benchmark_repetitions=5
+//        --benchmark_report_aggregates_only=true   (one CPU: prefix with taskset -c 1)
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "experiment/runner.hpp"
+#include "experiment/scenario.hpp"
+#include "runtime/plant.hpp"
+#include "runtime/task_driver.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace aerowrench;
+
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Closed {
+  double cpu_s = 0.0;
+  double rtf = 0.0;
+  long steps = 0;
+  std::string status;
+  std::vector<runtime::LogRow> rows;
+};
+
+Closed run_closed(const experiment::Scenario& scenario) {
+  Closed out;
+  const double cpu0 = process_cpu_s();
+  experiment::ScenarioRun run(scenario, experiment::RunOptions{});
+  const double build_cpu_s = process_cpu_s() - cpu0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  const runtime::RunStatus status =
+      run.co_simulation().run(run.duration_s(), run.reference(), run.sink());
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const experiment::RunOutcome outcome = run.finish(status, wall_s);
+  out.cpu_s = process_cpu_s() - cpu0 - build_cpu_s;
+  out.rtf = status.sim_time_s / wall_s;
+  const runtime::CoSimulationConfig& cfg = run.scenario().sim;
+  out.steps = status.periods * std::lround(cfg.controller.period_s / cfg.physics_dt_s);
+  out.status = outcome.status.status;
+  out.rows = run.rows();
+  return out;
+}
+
+struct Raw {
+  double cpu_s = 0.0;
+  int mismatched_period = -1;  // the first period whose base position differs from the log
+};
+
+// The closed loop's physics (co_simulation.cpp physics_period) without the loop around it.
+Raw run_raw(const experiment::Scenario& input, const std::vector<runtime::LogRow>& rows) {
+  experiment::ScenarioRun run(input, experiment::RunOptions{});  // the scenario as flown
+  const runtime::CoSimulationConfig& cfg = run.scenario().sim;
+  runtime::Plant plant(cfg);
+  std::optional<runtime::TaskDriver> tasks;
+  if (plant.sequencer()) tasks.emplace(plant, cfg, run.reference());
+  const double dt = cfg.physics_dt_s;
+  const double T = cfg.controller.period_s;
+  const int steps = static_cast<int>(std::lround(T / dt));
+  sim::Robot& robot = plant.robot();
+  sim::RotorSet& rotors = plant.rotors();
+  rotors.reset(rows.front().rotor_applied_radps);
+  Raw out;
+  const double cpu0 = process_cpu_s();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (out.mismatched_period < 0 && robot.base_pose_W().translation() != rows[k].p_W_m) {
+      out.mismatched_period = static_cast<int>(k);
+    }
+    if (tasks) tasks->step(static_cast<double>(k) * T);
+    const Eigen::VectorXd& command = rows[k].rotor_cmd_radps;
+    for (int i = 0; i < steps; ++i) {
+      rotors.step(command, dt);
+      rotors.apply(robot);
+      if (sim::ServoSet* servos = plant.servos()) servos->apply(robot, dt);
+      if (sim::GripperDrive* gripper = plant.gripper()) gripper->apply(robot, dt);
+      plant.world().step(dt);
+      if (sim::GraspMonitor* monitor = plant.monitor(); monitor && i == steps - 1) {
+        monitor->update(dt);
+      }
+    }
+  }
+  out.cpu_s = process_cpu_s() - cpu0;
+  return out;
+}
+
+void BM_ClosedLoop(benchmark::State& state, const std::string& scenario_path) {
+  const experiment::Scenario scenario =
+      experiment::load_scenario(fs::path(AEROWRENCH_SOURCE_DIR) / "experiments" / scenario_path);
+  double closed_s = 0.0, raw_s = 0.0, rtf_sum = 0.0, overhead_sum = 0.0;
+  long steps = 0;
+  for (auto _ : state) {
+    const Closed closed = run_closed(scenario);
+    if (closed.status != "ok") {
+      state.SkipWithError(("closed loop not ok: " + closed.status).c_str());
+      break;
+    }
+    const Raw raw = run_raw(scenario, closed.rows);
+    if (raw.mismatched_period >= 0) {
+      state.SkipWithError(("the raw steps left the closed loop's states at period " +
+                           std::to_string(raw.mismatched_period))
+                              .c_str());
+      break;
+    }
+    closed_s += closed.cpu_s;
+    raw_s += raw.cpu_s;
+    steps += closed.steps;
+    rtf_sum += closed.rtf;
+    overhead_sum += closed.cpu_s / raw.cpu_s - 1.0;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["closed_per_step"] = closed_s / static_cast<double>(steps);
+  state.counters["raw_per_step"] = raw_s / static_cast<double>(steps);
+  state.counters["overhead"] = overhead_sum / n;
+  state.counters["rtf"] = rtf_sum / n;
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_ClosedLoop, case_b, std::string("paper/case_b_pendulum.yaml"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_ClosedLoop, arm_swing, std::string("manipulation/arm_swing.yaml"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_ClosedLoop, pick_and_place, std::string("manipulation/pick_and_place.yaml"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+BENCHMARK_MAIN();
