@@ -91,10 +91,15 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
     if (config.controller.delay_periods == 0 && i == steps - kPrepareStepsAhead) channel.prepare();
     const BodyStateWorld state = i == 0 ? truth : base_state(robot);
     const BodyStatePaper state_paper = i == 0 ? truth_paper : runtime::to_paper(state);
-    ground_truth.add_step(state_paper, dt);
+    const control::EulerTrig trig(state_paper.eta_rad);
+    ground_truth.add_step(state_paper, trig, dt);
     if (faults.acts_on_rotors()) faults.apply_to_rotors(t_k + i * dt, rotors);
     rotors.step(rotor_command, dt);
-    rotors.apply(robot);
+    if (physical) {
+      rotors.apply(robot, rotor_loads);
+    } else {
+      rotors.apply(robot);
+    }
     if (sim::ServoSet* servos = plant->servos()) servos->apply(robot, dt);
     if (sim::GripperDrive* gripper = plant->gripper()) gripper->apply(robot, dt);
     AppliedWrench aero;
@@ -108,9 +113,9 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
       robot.apply_torque_W(0, total.torque_W_Nm);
       aero = {total.force_W_N, state.p_W_m, total.torque_W_Nm};
     }
-    if (physical) rotors.loads_W(robot, rotor_loads);
     plant->world().step(dt);
-    if (physical) physical->add_step(state_paper, rotor_loads, aero, plant->world(), robot, dt);
+    if (physical)
+      physical->add_step(state_paper, rotor_loads, trig, aero, plant->world(), robot, dt);
     // Its status is read once per period (the tasks, the attachment) and holds no memory of
     // earlier steps, so it is refreshed after the period's last step only.
     if (sim::GraspMonitor* monitor = plant->monitor(); monitor && i == steps - 1) {

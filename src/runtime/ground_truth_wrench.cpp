@@ -19,8 +19,8 @@ void GroundTruthWrench::begin_period(const BodyStatePaper& state, double thrust_
   duration_s_ = 0.0;
 }
 
-void GroundTruthWrench::add_step(const BodyStatePaper& state, double dt_s) {
-  const control::EulerTrig trig(state.eta_rad);
+void GroundTruthWrench::add_step(const BodyStatePaper& state, const control::EulerTrig& trig,
+                                 double dt_s) {
   const control::Mat3 R = control::rotation_from_euler(trig);
   force_integral_ += dt_s * thrust_N_ * R.col(2);  // u R i₃
   const control::Mat3 C =

@@ -83,7 +83,7 @@ void PhysicalWrenchSplit::begin_period(double thrust_cmd_N, const Vec3& torque_c
                                        int carried_object) {
   thrust_cmd_N_ = thrust_cmd_N;
   torque_cmd_B_Nm_ = torque_cmd_B_Nm;
-  bodies_ = robot.body_motions_W();
+  robot.body_motions_W(bodies_);
   objects_ = objects;
   carried_index_ = objects != nullptr ? carried_object : -1;
   if (carried_index_ >= 0) carried_ = objects->motion_W(carried_index_);
@@ -95,10 +95,11 @@ void PhysicalWrenchSplit::begin_period(double thrust_cmd_N, const Vec3& torque_c
 
 void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
                                    const std::vector<sim::RotorLoad>& rotors,
-                                   const AppliedWrench& aero, sim::World& world,
-                                   const sim::Robot& robot, double dt_s) {
-  bodies_after_ = robot.body_motions_W();
-  const std::vector<sim::BodyLoad> contacts = sim::contact_loads_on_bodies(world, robot, dt_s);
+                                   const control::EulerTrig& trig, const AppliedWrench& aero,
+                                   sim::World& world, const sim::Robot& robot, double dt_s) {
+  robot.body_motions_W(bodies_after_);
+  sim::contact_loads_on_bodies(world, robot, dt_s, contacts_);
+  const std::vector<sim::BodyLoad>& contacts = contacts_;
   const sim::BodyMotion& base0 = bodies_[0];
   const sim::BodyMotion& base1 = bodies_after_[0];
   const Vec3 o_W = inertial_to_world(state_at_start.p_I_m);
@@ -142,7 +143,6 @@ void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
       (base1.I_W_kgm2 * base1.w_W_radps - base0.I_W_kgm2 * base0.w_W_radps) / dt_s +
       (base0.c_W_m - o_W).cross(base_inertial.force_W_N);
 
-  const control::EulerTrig trig(state_at_start.eta_rad);
   const control::Mat3 R_I_B = control::rotation_from_euler(trig);
   const control::Mat3 Q = control::euler_rate_to_body_rate(trig);
   control::Vec6 commanded;  // c = [−u R i₃; Qᵀ τ]

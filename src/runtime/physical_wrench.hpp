@@ -32,12 +32,14 @@
 
 #include <vector>
 
+#include "control/euler_kinematics.hpp"
 #include "control/types.hpp"
 #include "runtime/frame_adapter.hpp"
 #include "runtime/wrench_source.hpp"
 #include "sim/actuators/rotor_model.hpp"
 #include "sim/model/robot.hpp"
 #include "sim/objects/scene_objects.hpp"
+#include "sim/world/contact_loads.hpp"
 #include "sim/world/world.hpp"
 
 namespace aerowrench::runtime {
@@ -59,10 +61,12 @@ class PhysicalWrenchSplit {
   // with the links.
   void begin_period(double thrust_cmd_N, const Vec3& torque_cmd_B_Nm, const sim::Robot& robot,
                     const sim::SceneObjects* objects = nullptr, int carried_object = -1);
-  // After each physics step of dt_s [s]: the base state at the step's start (paper frames), the
-  // rotor loads and the disturbance wrench that were applied over it.
+  // After each physics step of dt_s [s]: the base state at the step's start (paper frames) and
+  // its trig (control::EulerTrig(state_at_start.eta_rad)), the rotor loads and the disturbance
+  // wrench that were applied over it.
   void add_step(const BodyStatePaper& state_at_start, const std::vector<sim::RotorLoad>& rotors,
-                const AppliedWrench& aero, sim::World& world, const sim::Robot& robot, double dt_s);
+                const control::EulerTrig& trig, const AppliedWrench& aero, sim::World& world,
+                const sim::Robot& robot, double dt_s);
   // At t_{k+1}: the parts, given the period's unknown wrench (GroundTruthWrench::end_period).
   WrenchSplit end_period(const control::Vec6& unknown_wrench) const;
 
@@ -72,6 +76,7 @@ class PhysicalWrenchSplit {
   Vec3 torque_cmd_B_Nm_ = Vec3::Zero();
   std::vector<sim::BodyMotion> bodies_;  // the motion at the start of the next step
   std::vector<sim::BodyMotion> bodies_after_;
+  std::vector<sim::BodyLoad> contacts_;  // scratch: the contact loads of a step
   const sim::SceneObjects* objects_ = nullptr;
   int carried_index_ = -1;   // the attached object, or −1
   sim::BodyMotion carried_;  // its motion at the start of the next step

@@ -161,6 +161,16 @@ void RotorSet::apply(Robot& robot) const {
   }
 }
 
+void RotorSet::apply(Robot& robot, std::vector<RotorLoad>& loads) const {
+  loads.resize(rotors_.size());
+  for (int i = 0; i < size(); ++i) {
+    RotorLoad& load = loads[static_cast<std::size_t>(i)];
+    load = load_W(robot, i);
+    robot.apply_force_W(load.link, load.force_W_N, load.point_W_m);
+    robot.apply_torque_W(load.link, load.torque_W_Nm);
+  }
+}
+
 void RotorSet::loads_W(const Robot& robot, std::vector<RotorLoad>& loads) const {
   loads.resize(rotors_.size());
   for (int i = 0; i < size(); ++i) loads[static_cast<std::size_t>(i)] = load_W(robot, i);

@@ -134,6 +134,8 @@ class RotorSet {
   // Adds each rotor's thrust (at its hub, along its link's +z) and reaction torque (about
   // its +z) to `robot`, as left by the last step()/reset(). Call before World::step().
   void apply(Robot& robot) const;
+  // The same, and what it added, rotor by rotor, into `loads` (resized to size()).
+  void apply(Robot& robot, std::vector<RotorLoad>& loads) const;
   // What apply() adds, rotor by rotor, into `loads` (resized to size()).
   void loads_W(const Robot& robot, std::vector<RotorLoad>& loads) const;
   // Rotor::set_efficiency of rotor i (0-based).

@@ -728,12 +728,19 @@ Eigen::Matrix3d Robot::inertia_about_com_W() const {
 }
 
 std::vector<BodyMotion> Robot::body_motions_W() const {
+  std::vector<BodyMotion> bodies;
+  body_motions_W(bodies);
+  return bodies;
+}
+
+void Robot::body_motions_W(std::vector<BodyMotion>& bodies) const {
   const int n = multibody_->getNumLinks();
-  btAlignedObjectArray<btVector3> omega, vel;
+  // Per thread, so that a call every physics step allocates nothing after the first.
+  thread_local btAlignedObjectArray<btVector3> omega, vel;
   omega.resize(n + 1);
   vel.resize(n + 1);
   multibody_->compTreeLinkVelocities(&omega[0], &vel[0]);  // in each body's COM frame
-  std::vector<BodyMotion> bodies(static_cast<std::size_t>(n + 1));
+  bodies.resize(static_cast<std::size_t>(n + 1));
   for (int k = -1; k < n; ++k) {
     const auto i = static_cast<std::size_t>(k + 1);
     const btTransform& X_WC = body_pose_W(*multibody_, i);
@@ -745,7 +752,6 @@ std::vector<BodyMotion> Robot::body_motions_W() const {
     b.w_W_radps = R_WC * to_eigen(omega[k + 1]);
     b.I_W_kgm2 = R_WC * to_eigen(bullet_inertia(*multibody_, k)).asDiagonal() * R_WC.transpose();
   }
-  return bodies;
 }
 
 btMultiBodyLinkCollider& Robot::collider(int link) {

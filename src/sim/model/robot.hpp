@@ -164,6 +164,8 @@ class Robot {
   Eigen::Matrix3d inertia_about_com_W() const;  // [kg m²], world axes
   // Every Bullet body, index = Bullet link index + 1 (0: the base), from one pass over the tree.
   std::vector<BodyMotion> body_motions_W() const;
+  // The same into `bodies` (resized), allocating nothing once it has the size.
+  void body_motions_W(std::vector<BodyMotion>& bodies) const;
 
   // ---- Bullet access (for actuators, constraints, contact queries) -------------------------
   btMultiBody& multibody() { return *multibody_; }

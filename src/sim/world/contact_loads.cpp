@@ -57,11 +57,17 @@ void add_contact_loads(World& world, double dt_s, const IndexOf& index_of,
 }  // namespace
 
 std::vector<BodyLoad> contact_loads_on_bodies(World& world, const Robot& robot, double dt_s) {
+  std::vector<BodyLoad> loads;
+  contact_loads_on_bodies(world, robot, dt_s, loads);
+  return loads;
+}
+
+void contact_loads_on_bodies(World& world, const Robot& robot, double dt_s,
+                             std::vector<BodyLoad>& loads) {
   check::require_positive("contact_loads_on_bodies: dt_s", dt_s, "s");
-  std::vector<BodyLoad> loads(static_cast<std::size_t>(robot.multibody().getNumLinks() + 1));
+  loads.assign(static_cast<std::size_t>(robot.multibody().getNumLinks() + 1), BodyLoad{});
   add_contact_loads(
       world, dt_s, [&](const btCollisionObject* object) { return body_of(object, robot); }, loads);
-  return loads;
 }
 
 BodyLoad contact_load_on_object(World& world, const btCollisionObject& object, double dt_s) {

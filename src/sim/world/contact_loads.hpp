@@ -29,6 +29,9 @@ struct BodyLoad {
 // One entry per Bullet body of `robot` (index = Bullet link index + 1, as Robot::body_motions_W),
 // for the step of dt_s [s] (> 0) just taken.
 std::vector<BodyLoad> contact_loads_on_bodies(World& world, const Robot& robot, double dt_s);
+// The same into `loads` (resized), allocating nothing once it has the size.
+void contact_loads_on_bodies(World& world, const Robot& robot, double dt_s,
+                             std::vector<BodyLoad>& loads);
 // The same for one collision object (a scene object's btRigidBody).
 BodyLoad contact_load_on_object(World& world, const btCollisionObject& object, double dt_s);
 
