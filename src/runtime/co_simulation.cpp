@@ -90,8 +90,11 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
     // ahead so that its wake-up overlaps the last physics step.
     if (config.controller.delay_periods == 0 && i == steps - kPrepareStepsAhead) channel.prepare();
     const BodyStateWorld state = i == 0 ? truth : base_state(robot);
-    const BodyStatePaper state_paper = i == 0 ? truth_paper : runtime::to_paper(state);
-    const control::EulerTrig trig(state_paper.eta_rad);
+    const PaperStateTrig paper =
+        i == 0 ? PaperStateTrig{truth_paper, control::EulerTrig(truth_paper.eta_rad)}
+               : to_paper_with_trig(state);
+    const BodyStatePaper& state_paper = paper.state;
+    const control::EulerTrig& trig = paper.trig;
     ground_truth.add_step(state_paper, trig, dt);
     if (faults.acts_on_rotors()) faults.apply_to_rotors(t_k + i * dt, rotors);
     rotors.step(rotor_command, dt);
@@ -104,8 +107,9 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
     if (sim::GripperDrive* gripper = plant->gripper()) gripper->apply(robot, dt);
     AppliedWrench aero;
     if (!disturbances.empty()) {
-      const Eigen::VectorXd speeds = rotors.speeds_radps();
-      for (std::size_t r = 0; r < rotor_speeds.size(); ++r) rotor_speeds[r] = speeds[int(r)];
+      for (std::size_t r = 0; r < rotor_speeds.size(); ++r) {
+        rotor_speeds[r] = rotors.rotor(static_cast<int>(r)).speed_radps();
+      }
       const sim::VehicleState vehicle = disturbance_state(state);
       sim::Wrench total;
       for (auto& d : disturbances) total += d->wrench(t_k + i * dt, vehicle, rotor_speeds);

@@ -9,7 +9,9 @@ Mat3 rotation_paper_from_world(const Eigen::Quaterniond& q_W_B) {
   return P * q_W_B.normalized().toRotationMatrix() * P;
 }
 
-BodyStatePaper to_paper(const BodyStateWorld& world) {
+BodyStatePaper to_paper(const BodyStateWorld& world) { return to_paper_with_trig(world).state; }
+
+PaperStateTrig to_paper_with_trig(const BodyStateWorld& world) {
   BodyStatePaper paper;
   paper.p_I_m = world_to_inertial(world.p_W_m);
   paper.p_dot_I_mps = world_to_inertial(world.v_W_mps);
@@ -17,9 +19,10 @@ BodyStatePaper to_paper(const BodyStateWorld& world) {
   paper.eta_rad = control::euler_from_rotation(R_I_B);
   // ω_Bp = P ω_Bu = P R_W_Buᵀ ω_W = R_I_Bpᵀ P ω_W.
   paper.omega_B_radps = R_I_B.transpose() * world_to_inertial(world.omega_W_radps);
-  const Mat3 Q = control::euler_rate_to_body_rate(paper.eta_rad);
+  const control::EulerTrig trig(paper.eta_rad);
+  const Mat3 Q = control::euler_rate_to_body_rate(trig);
   paper.eta_dot_radps = Q.partialPivLu().solve(paper.omega_B_radps);  // (1c) inverted
-  return paper;
+  return {paper, trig};
 }
 
 }  // namespace aerowrench::runtime

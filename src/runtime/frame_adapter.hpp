@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "control/euler_kinematics.hpp"
 #include "control/types.hpp"
 
 namespace aerowrench::runtime {
@@ -38,6 +39,13 @@ struct BodyStatePaper {
 
 Mat3 rotation_paper_from_world(const Eigen::Quaterniond& q_W_B);
 BodyStatePaper to_paper(const BodyStateWorld& world);
+// to_paper's state with the trig of its η (control::EulerTrig(state.eta_rad)), which it computes
+// anyway: for a caller that needs both every physics step.
+struct PaperStateTrig {
+  BodyStatePaper state;
+  control::EulerTrig trig;
+};
+PaperStateTrig to_paper_with_trig(const BodyStateWorld& world);
 
 // Paper body-frame torque → URDF body-frame torque (and the same for forces).
 inline Vec3 body_paper_to_urdf(const Vec3& v_Bp) { return flip_yz(v_Bp); }

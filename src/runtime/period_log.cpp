@@ -12,11 +12,30 @@ using control::Vec3;
 
 Vec3 euler_world(const Vec3& eta_paper) { return {eta_paper[0], -eta_paper[1], -eta_paper[2]}; }
 
+namespace {
+
+// moment_world of several moments at one attitude η: Qᵀ factored and R_I_B built once per row.
+class WorldMoments {
+ public:
+  explicit WorldMoments(const Vec3& eta_paper) : trig_(eta_paper) {
+    Q_transpose_.compute(control::euler_rate_to_body_rate(trig_).transpose());
+    R_I_B_ = control::rotation_from_euler(trig_);
+  }
+  Vec3 operator()(const Vec3& tau_eta) const {
+    const Vec3 moment_Bp = Q_transpose_.solve(tau_eta);  // τ_η = Qᵀ τ_B
+    return inertial_to_world(R_I_B_ * moment_Bp);
+  }
+
+ private:
+  control::EulerTrig trig_;
+  Eigen::PartialPivLU<control::Mat3> Q_transpose_;
+  control::Mat3 R_I_B_;
+};
+
+}  // namespace
+
 Vec3 moment_world(const Vec3& tau_eta, const Vec3& eta_paper) {
-  const control::Mat3 Q = control::euler_rate_to_body_rate(eta_paper);
-  const Vec3 moment_Bp = Q.transpose().partialPivLu().solve(tau_eta);  // τ_η = Qᵀ τ_B
-  const control::Mat3 R_I_B = control::rotation_from_euler(eta_paper);
-  return inertial_to_world(R_I_B * moment_Bp);
+  return WorldMoments(eta_paper)(tau_eta);
 }
 
 PeriodLog::PeriodLog(const control::PassivityParams& params, double period_s)
@@ -32,16 +51,17 @@ void PeriodLog::begin(double t_s, const BodyStateWorld& truth, const BodyStatePa
   row.p_d_W_m = reference.p_W_m;
   row.eta_W_rad = euler_world(truth_paper.eta_rad);
   row.e_p_norm_m = (truth.p_W_m - reference.p_W_m).norm();
+  const WorldMoments to_world(truth_paper.eta_rad);
   if (truth_last_period) {
     row.truth_paper = *truth_last_period;
     row.f_true_W_N = inertial_to_world(truth_last_period->head<3>());
-    row.tau_true_W_Nm = moment_world(truth_last_period->tail<3>(), truth_paper.eta_rad);
+    row.tau_true_W_Nm = to_world(truth_last_period->tail<3>());
   }
   if (physical_last_period) {
     for (std::size_t i = 0; i < kWrenchSourceCount; ++i) {
       const control::Vec6& part = (*physical_last_period)[i];
       row.physical_W[i].f_W_N = inertial_to_world(part.head<3>());
-      row.physical_W[i].tau_W_Nm = moment_world(part.tail<3>(), truth_paper.eta_rad);
+      row.physical_W[i].tau_W_Nm = to_world(part.tail<3>());
     }
   }
   row.rotor_applied_radps = plant.rotors().speeds_radps();
