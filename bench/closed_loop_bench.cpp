@@ -18,6 +18,20 @@
 // (summary.json's real_time_factor).
 // Run: build/<dir>/bench/aerowrench_closed_loop_bench --benchmark_repetitions=5
 //        --benchmark_report_aggregates_only=true   (one CPU: prefix with taskset -c 1)
+//
+// 2026-12-24, build/release, taskset -c 1, load 1.9 (other work on the 2 cores), medians of 5:
+//   case_b          closed 2.96 µs, raw 2.15 µs per step: overhead 38 %, rtf 341
+//   arm_swing       closed 6.00 µs, raw 4.93 µs:          overhead 22 %, rtf 168 (target 160)
+//   pick_and_place  closed 6.63 µs, raw 5.43 µs:          overhead 22 %, rtf 152 (target 150)
+// The 10 % target is not met. Before this cuts (the first run of this bench, load 4, no
+// taskset) case B was at +67 %, arm_swing +41 %, pick_and_place +32 %. In instructions (callgrind,
+// `aerowrench run` of case B, log off, inline controller; load-independent) the loop went from
+// 1366 to 1224 M against the raw step's 907 M (World::step, RotorSet::step and apply): +51 % ->
+// +35 %. What is left per step on case B (M instructions per run): the physical wrench split 119
+// (metrics.physical_wrench: the body motions 61, the contact loads), the state in the paper's
+// frames 57 (Euler angles, Q⁻¹ω), the ground truth 25, the base state 22; per period the
+// observation, the checks and the row's state half 40 (begin_period), the controller and its
+// hand-off 32, the row's completion 13.
 
 #include <benchmark/benchmark.h>
 

@@ -14,6 +14,14 @@
 #   scripts/bench_batch.sh [BUILD_DIR] [EXTRA --set ...]    (default build/release)
 # e.g. scripts/bench_batch.sh build/release runtime.controller_thread=false
 # The machine should be otherwise idle: the ratio measures free cores.
+#
+# 2026-12-24, build/release at load 2.5 (other work on the 2 cores): --jobs 1 28 853 runs/h,
+# --jobs 2 52 212 runs/h (1.81x); one more run adds 4.6 ms to its 111.7 ms loop (4.1 %); in CPU
+# the 10 ms run costs 11 ms against 129 ms for a full run (8.9 %, the target 5 % not met). A 10 ms
+# case-B run in `aerowrench run` is 54 M instructions (callgrind): the program's start 18 M
+# (dynamic relocation: once per worker in a batch), load_scenario 18 M (the URDF parsed for the
+# nominal vehicle 7 M, the inputs' sha256 6 M), ScenarioRun 9 M (the URDF parsed again and the
+# world built by the Plant 7 M), finish 6 M.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-build/release}

@@ -15,6 +15,15 @@
 # 6.4 % of its CPU, arm_swing 7.0 -> 5.2 %, pick_and_place 6.9 -> 4.7 %. What is left is mostly
 # std::to_chars (libstdc++ 12's shortest round-trip, ~80-250 ns a value, ~70 values a row, perf):
 # the 3 % target is not met yet.
+# 2026-12-24, 5 rounds at load 2.0, the binary before and after the closed loop's cuts (bench/
+# closed_loop_bench.cpp), logs identical: case_b_pendulum 9.2 -> 12.1 % (the loop got cheaper,
+# the log did not), arm_swing 9.0 -> 7.8 %, pick_and_place 7.1 -> 6.7 % (5 rounds: +-2 points).
+# In instructions (callgrind, case B, inline): the log adds 173 M to the run's 1281 M (13.5 %),
+# 140 M of it in std::to_chars (466 instructions a value, 79 values a row). The formatter options
+# measured (callgrind, 10^5 random full-precision doubles, -O2): libstdc++ 12's std::to_chars 570
+# instructions a value, fmt 9's fmt::format_to(FMT_COMPILE("{}")) (Dragonbox, libfmt-dev) 505,
+# the same bytes for every value: 12 % of the formatting, 1-2 points of the log's cost, so fmt
+# is not used. The 3 % needs a binary log with a converter (not done).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-build/release}
