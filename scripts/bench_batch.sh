@@ -17,7 +17,11 @@
 #
 # 2026-12-24, build/release at load 2.5 (other work on the 2 cores): --jobs 1 28 853 runs/h,
 # --jobs 2 52 212 runs/h (1.81x); one more run adds 4.6 ms to its 111.7 ms loop (4.1 %); in CPU
-# the 10 ms run costs 11 ms against 129 ms for a full run (8.9 %, the target 5 % not met). A 10 ms
+# the 10 ms run costs 11 ms against 129 ms for a full run (8.9 %, the target 5 % not met). The
+# binary before and after the closed loop's cuts (bench/closed_loop_bench.cpp), one after the
+# other at load 1.3: --jobs 1 25 894 -> 26 893 runs/h, --jobs 2 45 477 -> 52 416 (1.76x -> 1.95x;
+# a third run at load 1.4 gave 0.95x when other work took a core), wall overhead 4.2 -> 3.8 %,
+# CPU fixed cost 8.0 -> 9.4 % (11-12 ms of a run that got cheaper: 140 -> 130 ms). A 10 ms
 # case-B run in `aerowrench run` is 54 M instructions (callgrind): the program's start 18 M
 # (dynamic relocation: once per worker in a batch), load_scenario 18 M (the URDF parsed for the
 # nominal vehicle 7 M, the inputs' sha256 6 M), ScenarioRun 9 M (the URDF parsed again and the
