@@ -1,7 +1,7 @@
 #!/bin/bash
-# What writing log.csv costs a run (issue 21 target: <= 3 % of the run's CPU): `aerowrench run`
-# of each scenario with the log on and off, alternated REPS rounds, medians of the process's CPU
-# (user + sys) and wall seconds. With a second binary (BEFORE) both binaries run alternated too,
+# What writing the log costs a run (issue 21 target: <= 3 % of the run's CPU): `aerowrench run`
+# of each scenario with log.csv, with the binary log.bin (log.format: binary) and with no log,
+# alternated REPS rounds, medians of the process's CPU (user + sys) and wall seconds. With a second binary (BEFORE) both binaries run alternated too,
 # and their log.csv files are compared byte for byte.
 #
 #   scripts/bench_log.sh [BUILD_DIR] [REPS] [BEFORE_BINARY]
@@ -24,6 +24,14 @@
 # instructions a value, fmt 9's fmt::format_to(FMT_COMPILE("{}")) (Dragonbox, libfmt-dev) 505,
 # the same bytes for every value: 12 % of the formatting, 1-2 points of the log's cost, so fmt
 # is not used. The 3 % needs a binary log with a converter (not done).
+# 2026-12-24, the binary log (log.format: binary, runtime/binary_log_writer.hpp), 7 rounds at load
+# 1.3-1.5, the pose log off in all three modes: log.csv costs case_b_pendulum 11.4 %, arm_swing
+# 7.2 %, pick_and_place 7.8 %; log.bin 3.4 %, 3.1 %, 4.1 % in this CPU measure, which holds the
+# kernel's time as noise. Exact: callgrind, case B inline, 1286.5 M instructions with log.bin
+# against 1282.4 M without a log (+0.3 %); perf stat -r 11..15 user time with log.bin equal to
+# no log within 0.5 % (case B 134.3 / 134.9 ms, arm_swing 234.0 / 231.4, pick 343.5 / 348.7),
+# log.csv +12.4 %, +5.4 %, +3.8 %. log.csv stays the default (every figure and tool reads it);
+# log.bin meets the 3 % target.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-build/release}
@@ -46,15 +54,22 @@ def timed(argv):
         sys.exit(f"failed ({status}): {' '.join(argv)}")
     return wall, usage.ru_utime + usage.ru_stime
 print(f"load before: {open('/proc/loadavg').read().split()[:3]}")
+# The pose log off in every mode: with log.csv=false its "auto" writes none (its own cost:
+# bench/pose_log_bench.cpp, docs/log-format.md).
+NO_POSES = ["--set", "log.poses=off"]
+MODES = {"true": ["--set", "log.csv=true"] + NO_POSES, "false": ["--set", "log.csv=false"] + NO_POSES,
+         "binary": ["--set", "log.format=binary"] + NO_POSES}
 rows = {}
 for scenario in scenarios:
     path = f"{root}/experiments/{scenario}.yaml"
     name = os.path.basename(scenario)
     for _ in range(reps):
         for label, binary in binaries.items():
-            for log in ("true", "false"):
+            for log, settings in MODES.items():
+                if log == "binary" and label == "before":
+                    continue  # an older binary may not know log.format
                 out = f"{work}/{label}_{name}_{log}"
-                argv = [binary, "run", path, "--out", out, "--set", f"log.csv={log}"]
+                argv = [binary, "run", path, "--out", out] + settings
                 rows.setdefault((name, label, log), []).append(timed(argv))
     if before:
         same = filecmp.cmp(f"{work}/after_{name}_true/log.csv", f"{work}/before_{name}_true/log.csv",
@@ -62,14 +77,15 @@ for scenario in scenarios:
         print(f"{name}: log.csv before and after {'identical' if same else 'DIFFER'}")
 print(f"load after:  {open('/proc/loadavg').read().split()[:3]}")
 print(f"medians of {reps}; the log's cost = (CPU with log) / (CPU without) - 1")
-print(f"{'scenario':<18}{'binary':>8}{'cpu log on':>12}{'cpu log off':>13}{'log cost':>10}"
-      f"{'wall on/off':>13}")
+print(f"{'scenario':<18}{'binary':>8}{'log':>8}{'cpu log on':>12}{'cpu log off':>13}"
+      f"{'log cost':>10}{'wall on/off':>13}")
 for (name, label, log) in sorted(rows):
-    if log != "true":
+    if log == "false":
         continue
-    on, off = rows[(name, label, "true")], rows[(name, label, "false")]
+    on, off = rows[(name, label, log)], rows[(name, label, "false")]
     con, coff = statistics.median(c for _, c in on), statistics.median(c for _, c in off)
     won, woff = statistics.median(w for w, _ in on), statistics.median(w for w, _ in off)
-    print(f"{name:<18}{label:>8}{con:>12.3f}{coff:>13.3f}{100 * (con / coff - 1):>9.1f}%"
+    kind = "log.bin" if log == "binary" else "log.csv"
+    print(f"{name:<18}{label:>8}{kind:>8}{con:>12.3f}{coff:>13.3f}{100 * (con / coff - 1):>9.1f}%"
           f"{won / woff:>13.3f}")
 PY

@@ -40,8 +40,11 @@ void add_report_command(CLI::App& app);
 // compensation, table and plots.
 void add_manipulation_command(CLI::App& app);
 
-// `aerowrench replay RUN_DIR [--out DIR] [--ghost RUN_DIR2]`: a folder that plays the run in a
-// browser (replay_command.cpp, docs/replay.md).
+// `aerowrench replay RUN_DIR [--out DIR] [--ghost RUN_DIR2 | --beside RUN_DIR2]`: a folder that
+// plays the run in a browser (replay_command.cpp, docs/replay.md).
 void add_replay_command(CLI::App& app);
+
+// `aerowrench log2csv RUN_DIR|LOG.bin [--out FILE]`: a binary log as log.csv (log2csv_command.cpp).
+void add_log2csv_command(CLI::App& app);
 
 }  // namespace aerowrench::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   aerowrench::cli::add_report_command(app);
   aerowrench::cli::add_manipulation_command(app);
   aerowrench::cli::add_replay_command(app);
+  aerowrench::cli::add_log2csv_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {  // a subcommand's own exit code (commands.hpp)

@@ -10,7 +10,9 @@
 #include "experiment/fan_passes.hpp"
 #include "experiment/inputs_digest.hpp"
 #include "experiment/joint_summary.hpp"
+#include "experiment/log_conversion.hpp"
 #include "experiment/pose_log.hpp"
+#include "runtime/binary_log_writer.hpp"
 #include "runtime/csv_log_writer.hpp"
 #include "runtime/pose_log_writer.hpp"
 #include "sim/world/bullet_info.hpp"
@@ -188,10 +190,17 @@ ScenarioRun::ScenarioRun(const Scenario& input, const RunOptions& options)
   if (!options.out_dir.empty()) {
     std::filesystem::create_directories(options.out_dir);
     if (scenario.write_log) {
-      log_ = std::make_unique<runtime::CsvLogWriter>(
-          options.out_dir / "log.csv", co_simulation_->rotor_count(),
-          co_simulation_->logged_joint_names(), co_simulation_->logs_tool_position(),
-          scenario.sim.physical_wrench);
+      const runtime::LogLayout layout{
+          co_simulation_->rotor_count(), co_simulation_->logged_joint_names(),
+          co_simulation_->logs_tool_position(), scenario.sim.physical_wrench};
+      if (scenario.log_format == "binary") {
+        log_ = std::make_unique<runtime::BinaryLogWriter>(options.out_dir / "log.bin", layout,
+                                                          binary_log_header(layout));
+      } else {
+        log_ = std::make_unique<runtime::CsvLogWriter>(
+            options.out_dir / "log.csv", layout.rotor_count, layout.joint_names,
+            layout.tool_columns, layout.physical_wrench_columns);
+      }
     }
     if (writes_pose_log(scenario, *co_simulation_)) {
       poses_ = std::make_unique<runtime::PoseLogWriter>(

@@ -1,6 +1,7 @@
 #pragma once
 // Runs one scenario: checks the gains, builds the co-simulation, flies the trajectory, writes
-// DIR/log.csv (one row per control period, runtime/csv_log_writer.hpp) and DIR/summary.json.
+// DIR/log.csv (one row per control period, runtime/csv_log_writer.hpp; log.bin with log.format:
+// binary, runtime/binary_log_writer.hpp) and DIR/summary.json.
 //
 // summary.json keys: status ("ok" or the failure kind: nan, diverged, crashed, saturated),
 // reason, sim_time_s, wall_time_s, real_time_factor, the metrics of metrics.hpp over the
@@ -19,7 +20,7 @@
 #include "experiment/physical_wrench_metrics.hpp"
 #include "experiment/scenario.hpp"
 #include "runtime/co_simulation.hpp"
-#include "runtime/csv_log_writer.hpp"
+#include "runtime/log_writer.hpp"
 #include "runtime/pose_log_writer.hpp"
 
 namespace aerowrench::experiment {
@@ -76,7 +77,7 @@ class ScenarioRun {
   control::GainCheckInput gain_input_;
   control::GainCheckReport gains_;
   std::unique_ptr<runtime::CoSimulation> co_simulation_;
-  std::unique_ptr<runtime::CsvLogWriter> log_;
+  std::unique_ptr<runtime::LogWriter> log_;        // log.csv or log.bin (log.format)
   std::unique_ptr<runtime::PoseLogWriter> poses_;  // poses.bin (experiment/pose_log.hpp)
   std::vector<runtime::LogRow> rows_;
   double duration_s_ = 0.0;

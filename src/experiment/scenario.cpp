@@ -383,6 +383,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   read_metrics(r.child("metrics"), s);
   YamlReader log = r.child("log");
   log.read("csv", s.write_log);
+  log.read("format", s.log_format);
+  if (s.log_format != "csv" && s.log_format != "binary") {
+    log.fail("format", "'" + s.log_format + "': expected csv or binary");
+  }
   read_pose_log(log, s);
   log.finish();
   r.finish();

@@ -55,6 +55,9 @@ struct Scenario {
   // The pose log poses.bin (log.poses, log.pose_rate_hz; docs/log-format.md): "auto" writes it
   // when the robot has a moving joint or the scene has objects; "on", "off".
   std::string pose_log = "auto";
+  // log.format: "csv" writes log.csv, "binary" log.bin (float64 rows; aerowrench log2csv
+  // converts it to the same log.csv byte for byte).
+  std::string log_format = "csv";
   double pose_rate_hz = 0.0;  // [Hz]; 0: the control rate 1/T
 };
 

@@ -1,8 +1,8 @@
 #include "runtime/csv_log_writer.hpp"
 
-#include <charconv>
 #include <stdexcept>
 
+#include "runtime/csv_format.hpp"
 #include "runtime/log_columns.hpp"
 
 namespace aerowrench::runtime {
@@ -54,14 +54,7 @@ void CsvLogWriter::write(const LogRow& row) {
   values_.clear();
   append_log_values(row, layout_, values_);
   line_.clear();
-  char buffer[32];
-  for (std::size_t i = 0; i < values_.size(); ++i) {
-    if (i > 0) line_.push_back(',');
-    // Shortest representation that reads back to the same double: logs compare bit for bit.
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), values_[i]);
-    line_.append(buffer, result.ptr);
-  }
-  line_.push_back('\n');
+  append_csv_line(values_, line_);  // shortest round-trip form: logs compare bit for bit
   std::fwrite(line_.data(), 1, line_.size(), file_);
   if (++unflushed_ >= flush_every_) {
     std::fflush(file_);

@@ -12,10 +12,11 @@
 
 #include "runtime/log_columns.hpp"
 #include "runtime/log_row.hpp"
+#include "runtime/log_writer.hpp"
 
 namespace aerowrench::runtime {
 
-class CsvLogWriter {
+class CsvLogWriter final : public LogWriter {
  public:
   // Throws std::runtime_error naming the path when it cannot be opened. rotor_count: the
   // columns rotor_cmd_<i>_radps, rotor_applied_<i>_radps, i = 1..rotor_count. tool_columns: also
@@ -25,13 +26,13 @@ class CsvLogWriter {
   CsvLogWriter(std::filesystem::path path, int rotor_count,
                const std::vector<std::string>& joint_names, bool tool_columns = false,
                bool physical_wrench_columns = false, int flush_every = 100);
-  ~CsvLogWriter();
+  ~CsvLogWriter() override;
   CsvLogWriter(const CsvLogWriter&) = delete;
   CsvLogWriter& operator=(const CsvLogWriter&) = delete;
 
-  void write(const LogRow& row);
+  void write(const LogRow& row) override;
   // Flushes, closes and renames PATH.part to PATH. Idempotent.
-  void close();
+  void close() override;
 
   static std::vector<std::string> column_names(int rotor_count,
                                                const std::vector<std::string>& joint_names,
