@@ -23,6 +23,11 @@
 //   case_b          closed 2.96 µs, raw 2.15 µs per step: overhead 38 %, rtf 341
 //   arm_swing       closed 6.00 µs, raw 4.93 µs:          overhead 22 %, rtf 168 (target 160)
 //   pick_and_place  closed 6.63 µs, raw 5.43 µs:          overhead 22 %, rtf 152 (target 150)
+// 2026-12-24, the same, load 0.6, medians of 5, with the *_no_split variants (the loop without
+// metrics.physical_wrench, which the shipped scenarios turn on):
+//   case_b 2.76 vs 2.03 µs: +36 %, rtf 365;   case_b_no_split 2.49 vs 2.03: +23 %, rtf 405
+//   arm_swing 5.83 vs 4.80: +22 %, rtf 173;    arm_swing_no_split 5.36 vs 4.79: +12 %, rtf 188
+//   pick_and_place 6.47 vs 5.31: +22 %, rtf 156
 // The 10 % target is not met. Before this cuts (the first run of this bench, load 4, no
 // taskset) case B was at +67 %, arm_swing +41 %, pick_and_place +32 %. In instructions (callgrind,
 // `aerowrench run` of case B, log off, inline controller; load-independent) the loop went from
@@ -128,9 +133,13 @@ Raw run_raw(const experiment::Scenario& input, const std::vector<runtime::LogRow
   return out;
 }
 
-void BM_ClosedLoop(benchmark::State& state, const std::string& scenario_path) {
-  const experiment::Scenario scenario =
-      experiment::load_scenario(fs::path(AEROWRENCH_SOURCE_DIR) / "experiments" / scenario_path);
+// `overrides`: --set entries, e.g. metrics.physical_wrench=false (the *_no_split variants: the
+// loop without the physical wrench split, an opt-in measurement that the shipped scenarios turn
+// on).
+void BM_ClosedLoop(benchmark::State& state, const std::string& scenario_path,
+                   const std::vector<std::string>& overrides) {
+  const experiment::Scenario scenario = experiment::load_scenario(
+      fs::path(AEROWRENCH_SOURCE_DIR) / "experiments" / scenario_path, overrides);
   double closed_s = 0.0, raw_s = 0.0, rtf_sum = 0.0, overhead_sum = 0.0;
   long steps = 0;
   for (auto _ : state) {
@@ -161,13 +170,25 @@ void BM_ClosedLoop(benchmark::State& state, const std::string& scenario_path) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_ClosedLoop, case_b, std::string("paper/case_b_pendulum.yaml"))
+const std::vector<std::string> kAsShipped{};
+const std::vector<std::string> kNoSplit{"metrics.physical_wrench=false"};
+
+BENCHMARK_CAPTURE(BM_ClosedLoop, case_b, std::string("paper/case_b_pendulum.yaml"), kAsShipped)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_ClosedLoop, arm_swing, std::string("manipulation/arm_swing.yaml"))
+BENCHMARK_CAPTURE(BM_ClosedLoop, case_b_no_split, std::string("paper/case_b_pendulum.yaml"),
+                  kNoSplit)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_ClosedLoop, pick_and_place, std::string("manipulation/pick_and_place.yaml"))
+BENCHMARK_CAPTURE(BM_ClosedLoop, arm_swing, std::string("manipulation/arm_swing.yaml"), kAsShipped)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_ClosedLoop, arm_swing_no_split, std::string("manipulation/arm_swing.yaml"),
+                  kNoSplit)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_ClosedLoop, pick_and_place, std::string("manipulation/pick_and_place.yaml"),
+                  kAsShipped)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
