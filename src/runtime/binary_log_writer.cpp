@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "runtime/part_file.hpp"
+
 namespace aerowrench::runtime {
 namespace {
 
@@ -56,13 +58,6 @@ void BinaryLogWriter::write(const LogRow& row) {
   }
 }
 
-void BinaryLogWriter::close() {
-  if (!file_) return;
-  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
-  std::fclose(file_);
-  file_ = nullptr;
-  if (!ok) throw std::runtime_error(part_path_.string() + ": write failed");
-  std::filesystem::rename(part_path_, path_);
-}
+void BinaryLogWriter::close() { close_part_file(file_, part_path_, path_); }
 
 }  // namespace aerowrench::runtime

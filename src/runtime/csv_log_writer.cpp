@@ -4,6 +4,7 @@
 
 #include "runtime/csv_format.hpp"
 #include "runtime/log_columns.hpp"
+#include "runtime/part_file.hpp"
 
 namespace aerowrench::runtime {
 namespace {
@@ -62,13 +63,6 @@ void CsvLogWriter::write(const LogRow& row) {
   }
 }
 
-void CsvLogWriter::close() {
-  if (file_ == nullptr) return;
-  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
-  std::fclose(file_);
-  file_ = nullptr;
-  if (!ok) throw std::runtime_error(part_path_.string() + ": write failed");
-  std::filesystem::rename(part_path_, path_);
-}
+void CsvLogWriter::close() { close_part_file(file_, part_path_, path_); }
 
 }  // namespace aerowrench::runtime

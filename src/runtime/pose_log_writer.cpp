@@ -5,6 +5,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "runtime/part_file.hpp"
+
 namespace aerowrench::runtime {
 namespace {
 
@@ -72,13 +74,6 @@ void PoseLogWriter::write(double t_s, const std::vector<Eigen::Isometry3d>& X_W)
   }
 }
 
-void PoseLogWriter::close() {
-  if (!file_) return;
-  const bool ok = std::fflush(file_) == 0;
-  std::fclose(file_);
-  file_ = nullptr;
-  if (!ok) throw std::runtime_error(part_path_.string() + ": write failed");
-  std::filesystem::rename(part_path_, path_);
-}
+void PoseLogWriter::close() { close_part_file(file_, part_path_, path_); }
 
 }  // namespace aerowrench::runtime

@@ -3,28 +3,20 @@
 // not a binary log is bad input (exit 2, naming the file).
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "support/cli_command.hpp"
 #include "support/temp_files.hpp"
 
 namespace {
 
 const std::filesystem::path kSource(AEROWRENCH_SOURCE_DIR);
 
-int exit_code_of(const std::string& command, std::string& out) {
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+using aerowrench::test_support::exit_code_of;
+using aerowrench::test_support::quoted;
 
 TEST(Log2csvCommand, ConvertsARunDirectoryToTheCsvRunsLog) {
   const auto dir = aerowrench::test_support::fresh_dir("log2csv_command", "run");
