@@ -133,6 +133,64 @@ nlohmann::json physical_wrench_json(const PhysicalWrenchMetrics& m) {
       {"estimator_moment_rms_error_vs_external_Nm", m.estimator_moment_rms_error_vs_external_Nm}};
 }
 
+// summary.json `fan_passes` (fan_passes.hpp) of the scenario's fans.
+nlohmann::json fan_passes_json(const Scenario& scenario, const std::vector<runtime::LogRow>& rows) {
+  std::vector<sim::FanJetParams> fans;
+  for (std::size_t i = 0; i < scenario.disturbances.count("fan"); ++i) {
+    fans.push_back(scenario.disturbances.params<sim::FanJetParams>("fan", i));
+  }
+  nlohmann::json passes = nlohmann::json::array();
+  for (const FanPass& p : fan_passes(rows, fans)) {
+    passes.push_back({{"fan", p.fan}, {"t_begin_s", p.t_begin_s}, {"t_end_s", p.t_end_s}});
+  }
+  return passes;
+}
+
+// summary.json `tasks`, `tasks_ok` and the grasp keys of a run with tasks.
+void add_tasks_json(nlohmann::json& j, const runtime::RunStatus& status,
+                    const std::vector<runtime::LogRow>& rows) {
+  nlohmann::json tasks = nlohmann::json::array();
+  for (const runtime::TaskRecord& t : status.tasks) {
+    tasks.push_back({{"name", t.name},
+                     {"kind", std::string(runtime::to_string(t.kind))},
+                     {"status", std::string(runtime::to_string(t.status))},
+                     {"start_s", t.start_s},
+                     {"end_s", t.end_s},
+                     {"message", t.message}});
+    add_task_means(tasks.back(), rows, t);
+  }
+  j["tasks"] = tasks;
+  j["tasks_ok"] = status.tasks_ok;
+  j["max_grasp_drift_m"] = status.max_grasp_drift_m;
+  j["grasp_slip_s"] = status.grasp_slip_s;
+  j["object_final_position_m"] = vector_json(status.object_final_p_W_m);
+}
+
+// summary.json `faults` and `fault_events` of a run with faults.
+void add_faults_json(nlohmann::json& j, const runtime::RunStatus& status) {
+  nlohmann::json faults = nlohmann::json::array();
+  for (const runtime::FaultRecord& f : status.faults) {
+    faults.push_back(
+        {{"kind", std::string(f.fault->kind())},
+         {"target", f.fault->target()},
+         {"start_s", f.fault->start_s},
+         {"end_s",
+          std::isfinite(f.fault->end_s) ? nlohmann::json(f.fault->end_s) : nlohmann::json()},
+         {"detected", f.detected},
+         {"detected_at_s", f.detected ? nlohmann::json(f.detected_at_s) : nlohmann::json()},
+         {"detector", f.detector}});
+  }
+  j["faults"] = faults;
+  nlohmann::json events = nlohmann::json::array();
+  for (const runtime::FaultEvent& e : status.fault_events) {
+    events.push_back({{"kind", std::string(runtime::to_string(e.kind))},
+                      {"target", e.target},
+                      {"t_s", e.t_s},
+                      {"message", e.message}});
+  }
+  j["fault_events"] = events;
+}
+
 }  // namespace
 
 std::pair<double, double> metrics_window(const Scenario& s, double sim_time_s) {
@@ -288,17 +346,7 @@ RunOutcome ScenarioRun::finish(const runtime::RunStatus& status, double wall_tim
         compute_physical_wrench_metrics(rows, outcome.metrics_begin_s, outcome.metrics_end_s);
     j["physical_wrench"] = physical_wrench_json(*outcome.physical_wrench);
   }
-  if (const std::size_t count = scenario.disturbances.count("fan"); count > 0) {
-    std::vector<sim::FanJetParams> fans;
-    for (std::size_t i = 0; i < count; ++i) {
-      fans.push_back(scenario.disturbances.params<sim::FanJetParams>("fan", i));
-    }
-    nlohmann::json passes = nlohmann::json::array();
-    for (const FanPass& p : fan_passes(rows, fans)) {
-      passes.push_back({{"fan", p.fan}, {"t_begin_s", p.t_begin_s}, {"t_end_s", p.t_end_s}});
-    }
-    j["fan_passes"] = passes;
-  }
+  if (scenario.disturbances.count("fan") > 0) j["fan_passes"] = fan_passes_json(scenario, rows);
   if (scenario.hold) {
     const auto& segment =
         scenario.trajectory.segments()[*scenario.trajectory.find_segment(scenario.hold->segment)];
@@ -311,46 +359,8 @@ RunOutcome ScenarioRun::finish(const runtime::RunStatus& status, double wall_tim
     j["hold_mean_f_hat_N"] = vector_json(*outcome.hold_mean_f_hat_W_N);
     j["hold_mean_f_true_N"] = vector_json(*outcome.hold_mean_f_true_W_N);
   }
-  if (!scenario.sim.tasks.empty()) {
-    nlohmann::json tasks = nlohmann::json::array();
-    for (const runtime::TaskRecord& t : outcome.status.tasks) {
-      tasks.push_back({{"name", t.name},
-                       {"kind", std::string(runtime::to_string(t.kind))},
-                       {"status", std::string(runtime::to_string(t.status))},
-                       {"start_s", t.start_s},
-                       {"end_s", t.end_s},
-                       {"message", t.message}});
-      add_task_means(tasks.back(), rows, t);
-    }
-    j["tasks"] = tasks;
-    j["tasks_ok"] = outcome.status.tasks_ok;
-    j["max_grasp_drift_m"] = outcome.status.max_grasp_drift_m;
-    j["grasp_slip_s"] = outcome.status.grasp_slip_s;
-    j["object_final_position_m"] = vector_json(outcome.status.object_final_p_W_m);
-  }
-  if (!scenario.sim.faults.empty()) {
-    nlohmann::json faults = nlohmann::json::array();
-    for (const runtime::FaultRecord& f : outcome.status.faults) {
-      faults.push_back(
-          {{"kind", std::string(f.fault->kind())},
-           {"target", f.fault->target()},
-           {"start_s", f.fault->start_s},
-           {"end_s",
-            std::isfinite(f.fault->end_s) ? nlohmann::json(f.fault->end_s) : nlohmann::json()},
-           {"detected", f.detected},
-           {"detected_at_s", f.detected ? nlohmann::json(f.detected_at_s) : nlohmann::json()},
-           {"detector", f.detector}});
-    }
-    j["faults"] = faults;
-    nlohmann::json events = nlohmann::json::array();
-    for (const runtime::FaultEvent& e : outcome.status.fault_events) {
-      events.push_back({{"kind", std::string(runtime::to_string(e.kind))},
-                        {"target", e.target},
-                        {"t_s", e.t_s},
-                        {"message", e.message}});
-    }
-    j["fault_events"] = events;
-  }
+  if (!scenario.sim.tasks.empty()) add_tasks_json(j, outcome.status, rows);
+  if (!scenario.sim.faults.empty()) add_faults_json(j, outcome.status);
   j["seed"] = scenario.seed;
   j["scenario"] = scenario.name;
   j["scenario_file"] = scenario.file.string();

@@ -118,8 +118,9 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
       aero = {total.force_W_N, state.p_W_m, total.torque_W_Nm};
     }
     plant->world().step(dt);
-    if (physical)
+    if (physical) {
       physical->add_step(state_paper, rotor_loads, trig, aero, plant->world(), robot, dt);
+    }
     // Its status is read once per period (the tasks, the attachment) and holds no memory of
     // earlier steps, so it is refreshed after the period's last step only.
     if (sim::GraspMonitor* monitor = plant->monitor(); monitor && i == steps - 1) {

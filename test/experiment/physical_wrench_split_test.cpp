@@ -77,8 +77,8 @@ double source_rms(const Columns& log, const std::string& stem, const std::string
 }
 
 // Tolerances: every period within 5 % of the run's rms unknown wrench and the rms within 0.2 %.
-// Measured: arm_swing's median period closes to 4e-6 N; the worst is arm_swing at 3.91 s (0.047 N of
-// 4.6 N rms, 0.0068 N m of 0.23 N m), when a joint stops within a step — the semi-implicit step
+// Measured: arm_swing's median period closes to 4e-6 N; the worst is arm_swing at 3.91 s (0.047 N
+// of 4.6 N rms, 0.0068 N m of 0.23 N m), when a joint stops within a step — the semi-implicit step
 // evaluates the links' momentum at the step's start, an O(dt) difference under such jolts.
 void expect_sources_add_up(const Columns& log) {
   for (const auto& [quantity, unit] : {std::pair{"f", "N"}, std::pair{"tau", "Nm"}}) {

@@ -290,21 +290,18 @@
     phaseEl.textContent = phaseAt(time);
   }
 
-  // Shows only run `shown`'s bodies and decorations (beside), or all of them.
+  // Hides the bodies and decorations of every run but run `shown` (beside).
   function showRun(shown) {
     runs.forEach((r, index) => {
-      const visible = shown === null || index === shown;
-      for (const group of r.groups) if (group) group.visible = group.visible && visible;
-      for (const d of r.decorations) d.visible = d.visible && visible;
+      if (index === shown) return;
+      for (const group of r.groups) if (group) group.visible = false;
+      for (const d of r.decorations) d.visible = false;
     });
   }
   function render() {
     const width = view.clientWidth, height = view.clientHeight;
     if (!beside || !ghostBox.checked) {
-      for (const r of runs.slice(1)) {
-        for (const group of r.groups) if (group && beside) group.visible = false;
-        if (beside) for (const d of r.decorations) d.visible = false;
-      }
+      if (beside) showRun(0);  // the second run hidden: the first one over the whole window
       renderer.setScissorTest(false);
       renderer.setViewport(0, 0, width, height);
       camera.aspect = width / height;

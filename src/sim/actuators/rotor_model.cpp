@@ -153,27 +153,25 @@ RotorLoad RotorSet::load_W(const Robot& robot, int i) const {
   return load;
 }
 
+namespace {
+
+void add_load(Robot& robot, const RotorLoad& load) {
+  robot.apply_force_W(load.link, load.force_W_N, load.point_W_m);
+  robot.apply_torque_W(load.link, load.torque_W_Nm);
+}
+
+}  // namespace
+
 void RotorSet::apply(Robot& robot) const {
-  for (int i = 0; i < size(); ++i) {
-    const RotorLoad load = load_W(robot, i);
-    robot.apply_force_W(load.link, load.force_W_N, load.point_W_m);
-    robot.apply_torque_W(load.link, load.torque_W_Nm);
-  }
+  for (int i = 0; i < size(); ++i) add_load(robot, load_W(robot, i));
 }
 
 void RotorSet::apply(Robot& robot, std::vector<RotorLoad>& loads) const {
   loads.resize(rotors_.size());
   for (int i = 0; i < size(); ++i) {
-    RotorLoad& load = loads[static_cast<std::size_t>(i)];
-    load = load_W(robot, i);
-    robot.apply_force_W(load.link, load.force_W_N, load.point_W_m);
-    robot.apply_torque_W(load.link, load.torque_W_Nm);
+    loads[static_cast<std::size_t>(i)] = load_W(robot, i);
+    add_load(robot, loads[static_cast<std::size_t>(i)]);
   }
-}
-
-void RotorSet::loads_W(const Robot& robot, std::vector<RotorLoad>& loads) const {
-  loads.resize(rotors_.size());
-  for (int i = 0; i < size(); ++i) loads[static_cast<std::size_t>(i)] = load_W(robot, i);
 }
 
 Eigen::VectorXd RotorSet::commanded_speeds_radps() const {

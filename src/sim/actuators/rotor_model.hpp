@@ -136,8 +136,6 @@ class RotorSet {
   void apply(Robot& robot) const;
   // The same, and what it added, rotor by rotor, into `loads` (resized to size()).
   void apply(Robot& robot, std::vector<RotorLoad>& loads) const;
-  // What apply() adds, rotor by rotor, into `loads` (resized to size()).
-  void loads_W(const Robot& robot, std::vector<RotorLoad>& loads) const;
   // Rotor::set_efficiency of rotor i (0-based).
   void set_efficiency(int i, double efficiency) {
     rotors_.at(static_cast<std::size_t>(i)).set_efficiency(efficiency);
