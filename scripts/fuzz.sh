@@ -7,6 +7,9 @@
 # memory) is saved in build/fuzz/findings/<target>/, printed in base64 so that the log keeps it,
 # and makes the script exit 1 after every target has run. Fix it, then add the input to
 # test/bad_input/ with its expected message: the normal test suite replays it from then on.
+# Debian's libraries (TinyXML, urdfdom, yaml-cpp, assimp) are not instrumented: ASan sees their
+# bad reads only where they call memcpy and the like, so a finding there may not recur when its
+# input is run alone. valgrind sees them: `valgrind build/release/aerowrench inspect INPUT`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}

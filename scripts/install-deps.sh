@@ -8,12 +8,14 @@ packages=(
   libbullet-dev libbullet-extras-dev
   liburdfdom-dev libassimp-dev
   liborocos-kdl-dev  # numeric inverse kinematics (src/sim/model/arm_kinematics.cpp)
+  libutfcpp-dev  # a URDF checked as UTF-8 before TinyXML reads it (src/sim/model/xml_text.hpp)
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libqhull-dev  # mujocoConfig.cmake lists /usr/include/libqhull_r
   python3-matplotlib python3-numpy
   pybind11-dev python3-pybind11 python3-pytest  # the Python module and its tests (python/)
   slurm-wlm munge  # the local cluster of the slurm tests (scripts/with_slurm.sh)
+  valgrind  # memcheck on every URDF (test/memcheck/urdf_inputs.sh)
   libjs-three chromium  # aerowrench replay copies three.js r111; its page's test (ctest -L browser)
 )
 

@@ -38,6 +38,17 @@ set_property(SOURCE cli/bad_input_test.cpp APPEND PROPERTY OBJECT_DEPENDS
              ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/expected_messages.tsv)
 target_compile_definitions(aerowrench_cli_tests PRIVATE AEROWRENCH_BINARY="$<TARGET_FILE:aerowrench>")
 add_dependencies(aerowrench_cli_tests aerowrench)
+# Every URDF of the project through `aerowrench inspect` under valgrind's memcheck, which sees
+# inside the uninstrumented TinyXML, urdfdom and assimp; not in the sanitizer builds (memcheck
+# cannot run them). Skipped (77) without valgrind, a failure then with
+# AEROWRENCH_REQUIRE_VALGRIND=1 (.ci/run). ctest -L memcheck.
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME memcheck.urdf_inputs
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/memcheck/urdf_inputs.sh $<TARGET_FILE:aerowrench>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(memcheck.urdf_inputs PROPERTIES LABELS memcheck SKIP_RETURN_CODE 77
+                       TIMEOUT 600)
+endif()
 # Each layer sees its own headers and those below only (cmake/aerowrench_layers.cmake).
 add_subdirectory(structure)
 # cmake --install into a fresh prefix, the installed executable, a find_package(aerowrench)

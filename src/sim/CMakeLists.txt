@@ -31,9 +31,11 @@ if(AEROWRENCH_SIM_SOURCES)
   # config defines no target, only orocos_kdl_INCLUDE_DIRS and orocos_kdl_LIBRARIES; kept out of
   # the public headers.
   find_package(orocos_kdl 1.4 REQUIRED)
+  # utfcpp (libutfcpp-dev, header-only): model/xml_text.cpp checks a URDF is UTF-8 before TinyXML.
+  find_package(utf8cpp 3 REQUIRED)
   aerowrench_layer_includes(aerowrench_sim sim PUBLIC)  # sim only: not control
   target_include_directories(aerowrench_sim PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(aerowrench_sim PUBLIC aerowrench::check PkgConfig::BULLET Eigen3::Eigen
                         PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp yaml-cpp
-                                ${orocos_kdl_LIBRARIES})
+                                ${orocos_kdl_LIBRARIES} $<BUILD_INTERFACE:utf8cpp>)
 endif()

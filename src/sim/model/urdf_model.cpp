@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -16,6 +15,7 @@
 
 #include "sim/model/input_file.hpp"
 #include "sim/model/model_error.hpp"
+#include "sim/model/xml_text.hpp"
 
 namespace aerowrench::sim {
 namespace {
@@ -819,13 +819,13 @@ bool is_existing_file(const std::filesystem::path& path) {
   return std::filesystem::is_regular_file(path, error);
 }
 
+// A package.xml that cannot be read, is over 1 MiB or is not UTF-8 text declares nothing.
 bool package_xml_declares(const std::filesystem::path& directory, const std::string& package) {
-  std::ifstream in(directory / "package.xml");
-  if (!in) return false;
-  std::ostringstream content;
-  content << in.rdbuf();
+  const InputFile input =
+      read_input_file(directory / "package.xml", std::uintmax_t{1} << 20, "a package.xml");
+  if (!input.error.empty() || !xml_text_problem(input.text).empty()) return false;
   TiXmlDocument document;
-  document.Parse(content.str().c_str());
+  document.Parse(input.text.c_str());
   const TiXmlElement* root = document.FirstChildElement("package");
   const TiXmlElement* name = root ? root->FirstChildElement("name") : nullptr;
   return name != nullptr && name->GetText() != nullptr && package == name->GetText();
@@ -1016,6 +1016,8 @@ UrdfModel parse_urdf_string(const std::string& urdf_xml, const std::filesystem::
           input_size_problem(urdf_xml.size(), kMaxUrdfInputBytes, "a URDF file");
       !problem.empty())
     fail(source_path, "the URDF " + problem);
+  if (const std::string problem = xml_text_problem(urdf_xml); !problem.empty())
+    fail(source_path, "not a valid URDF: " + problem);
   reject_xacro(urdf_xml, source_path);
   TiXmlDocument document;
   const TiXmlElement& robot = parse_xml(urdf_xml, source_path, document);
