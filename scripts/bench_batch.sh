@@ -6,8 +6,8 @@
 #     wall_time_s), relative to that loop (target <= 5 % of a case-B run); it covers handing the
 #     run to a worker, scenario and URDF load, world build, metrics, output and the parent's
 #     bookkeeping. The batch's one-time start (the program's, the warm-up run, the first worker)
-#     is printed apart. And the same in CPU time (a run of 10 ms against a full run, 5 each, the
-#     batch's start included), which other load disturbs less;
+#     is printed apart. And the same in CPU time, which other load disturbs less: what one more
+#     run of 10 ms adds (batches of 5 and 25) against a full run, the batch's start apart;
 #   - the parent's peak RSS for a batch of 10 and of 100 short runs (flat in the run count);
 #   - whether results.csv is identical for --jobs 1, --jobs 2 and 2 shards merged.
 #
@@ -15,17 +15,16 @@
 # e.g. scripts/bench_batch.sh build/release runtime.controller_thread=false
 # The machine should be otherwise idle: the ratio measures free cores.
 #
-# 2026-12-24, build/release at load 2.5 (other work on the 2 cores): --jobs 1 28 853 runs/h,
-# --jobs 2 52 212 runs/h (1.81x); one more run adds 4.6 ms to its 111.7 ms loop (4.1 %); in CPU
-# the 10 ms run costs 11 ms against 129 ms for a full run (8.9 %, the target 5 % not met). The
-# binary before and after the closed loop's cuts (bench/closed_loop_bench.cpp), one after the
-# other at load 1.3: --jobs 1 25 894 -> 26 893 runs/h, --jobs 2 45 477 -> 52 416 (1.76x -> 1.95x;
-# a third run at load 1.4 gave 0.95x when other work took a core), wall overhead 4.2 -> 3.8 %,
-# CPU fixed cost 8.0 -> 9.4 % (11-12 ms of a run that got cheaper: 140 -> 130 ms). A 10 ms
-# case-B run in `aerowrench run` is 54 M instructions (callgrind): the program's start 18 M
-# (dynamic relocation: once per worker in a batch), load_scenario 18 M (the URDF parsed for the
-# nominal vehicle 7 M, the inputs' sha256 6 M), ScenarioRun 9 M (the URDF parsed again and the
-# world built by the Plant 7 M), finish 6 M.
+# 2026-12-24 12:09, build/release, load 0.8-1.1, three runs one after the other: --jobs 1
+# 28 900-29 200 runs/h, --jobs 2 54 100-54 500 runs/h (1.83-1.87x); one more run adds 4.9-5.6 ms
+# to its 110-114 ms loop (4.5-4.9 %); in CPU a run's fixed cost is 4.7-5.0 ms of a 118-120 ms
+# case-B run (3.9-4.1 %), the batch's one-time start 30-34 ms. (Until then the CPU figure was a
+# 10 ms run's whole cost in a batch of 5, a fifth of the batch's start included: 11-12 ms, 8.9 %.)
+# Where a run's fixed cost goes, from callgrind on `aerowrench run` of a 10 ms case-B run (54 M
+# instructions; a full run is 1281 M): the program's start 18 M (dynamic relocation: once per
+# batch, the workers are forks of it), load_scenario 18 M (the URDF parsed for the nominal
+# vehicle 7 M, the inputs' sha256 6 M), ScenarioRun 9 M (the URDF parsed again and the world
+# built by the Plant 7 M), finish 6 M; the rest of the 4.7 ms is the kernel's (pipes, files).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-build/release}
@@ -94,26 +93,39 @@ PY
 }
 loop8=$(loops "$work/j1")
 loop24=$(loops "$work/j24")
-# CPU time per run (user + sys of the batch and its children, insensitive to other load):
-# batches of 5 full case-B runs and of 5 runs of 10 ms (fork, scenario and URDF load, world
-# build, output, the parent's bookkeeping), --jobs 1.
+# CPU time (user + sys of the batch and its children, which other load disturbs less), medians
+# of 5 batches each at --jobs 1: 5 full case-B runs, and 5 and 25 runs of 10 ms. A run's fixed
+# cost is what one more 10 ms run adds (the 25 against the 5, over 20: scenario and URDF load,
+# world build, output, the parent's bookkeeping); the batch's one-time start (the program's, the
+# plan, the first worker's fork) is the 5 short runs less five of those; a full run is the 5 full
+# runs less that start, over 5.
 cpu=$(/usr/bin/python3 - "$exe" "$root/experiments/paper/case_b_pendulum.yaml" "$work" \
   "$@" <<'PY'
-import os, resource, subprocess, sys
+import os, resource, shutil, statistics, subprocess, sys
 exe, base, work, extra = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
-def cpu_per_run(name, sets, n=5):
+def cpu(name, sets, n):
     sweep = os.path.join(work, name + ".yaml")
     with open(sweep, "w") as f:
         f.write(f"name: {name}\nbase: {base}\nwrite_logs: false\nset: {{{sets}}}\n"
                 f"repetitions: {{count: {n}, first_seed: 1}}\n")
-    args = [exe, "batch", sweep, "--out", os.path.join(work, name), "--jobs", "1"]
+    out = os.path.join(work, name)
+    args = [exe, "batch", sweep, "--out", out, "--jobs", "1"]
     for o in extra:
         args += ["--set", o]
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    subprocess.run(args, check=True, stdout=subprocess.DEVNULL)
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return (after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime) / n
-print(cpu_per_run("cpu_full", ""), cpu_per_run("cpu_empty", "duration_s: 0.01"))
+    samples = []
+    for _ in range(5):
+        shutil.rmtree(out, ignore_errors=True)
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        subprocess.run(args, check=True, stdout=subprocess.DEVNULL)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        samples.append(after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime)
+    return statistics.median(samples)
+full5 = cpu("cpu_full", "", 5)
+short5 = cpu("cpu_short5", "duration_s: 0.01", 5)
+short25 = cpu("cpu_short25", "duration_s: 0.01", 25)
+fixed = (short25 - short5) / 20
+start = short5 - 5 * fixed
+print((full5 - start) / 5, fixed, start)
 PY
 )
 short 10
@@ -140,8 +152,8 @@ if cmp -s "$work/j1/results.csv" "$work/j2/results.csv" &&
 import sys
 t1, t2, t24, loop8, loop24 = (float(x) for x in sys.argv[1:6])
 rss10, rss100, same, extra = int(sys.argv[6]), int(sys.argv[7]), sys.argv[8], sys.argv[9]
-cpu_full, cpu_empty = float(sys.argv[10]), float(sys.argv[11])
-wrss10, wrss100 = int(sys.argv[12]), int(sys.argv[13])
+cpu_full, cpu_fixed, cpu_start = (float(x) for x in sys.argv[10:13])
+wrss10, wrss100 = int(sys.argv[13]), int(sys.argv[14])
 runs = 8
 per_run = (t24 - t1) / 16
 loop = (loop24 - loop8) / 16
@@ -152,8 +164,9 @@ print(f"  --jobs 2: {t2:7.2f} s  {runs / t2 * 3600:8.0f} runs/hour   speedup {t1
 print(f"  one more run at --jobs 1: {per_run * 1000:.1f} ms, of which its simulation loop {loop * 1000:.1f} ms:"
       f" overhead {(per_run - loop) * 1000:.1f} ms = {(per_run - loop) / loop * 100:.1f} % (target <= 5 %)")
 print(f"  the batch's one-time start: {start * 1000:.0f} ms")
-print(f"  CPU per run (batch + child): full case-B run {cpu_full * 1000:.0f} ms, 10 ms run {cpu_empty * 1000:.0f} ms:"
-      f" fixed cost {cpu_empty / cpu_full * 100:.1f} % of a run (target <= 5 %)")
+print(f"  CPU (batch + children): a full case-B run {cpu_full * 1000:.1f} ms; a run's fixed cost"
+      f" {cpu_fixed * 1000:.1f} ms = {cpu_fixed / cpu_full * 100:.1f} % of it (target <= 5 %);"
+      f" the batch's one-time start {cpu_start * 1000:.0f} ms")
 print(f"  parent peak RSS: {rss10 / 1024:.1f} MiB for 10 runs, {rss100 / 1024:.1f} MiB for 100 runs")
 print(f"  largest process (a worker): {wrss10 / 1024:.1f} MiB for 10 runs, {wrss100 / 1024:.1f} MiB for 100 runs")
 print(f"  results.csv identical for --jobs 1, --jobs 2, 2 shards merged: {same}")
