@@ -21,6 +21,21 @@ EulerTrig::EulerTrig(const Vec3& eta_rad)
       sin_psi(std::sin(eta_rad[2])),
       cos_psi(std::cos(eta_rad[2])) {}
 
+EulerTrig::EulerTrig(const Mat3& R_I_B) {
+  const double roll_length = std::sqrt(R_I_B(2, 1) * R_I_B(2, 1) + R_I_B(2, 2) * R_I_B(2, 2));
+  const double yaw_length = std::sqrt(R_I_B(0, 0) * R_I_B(0, 0) + R_I_B(1, 0) * R_I_B(1, 0));
+  if (!(roll_length > 0.0) || !(yaw_length > 0.0)) {
+    *this = EulerTrig(euler_from_rotation(R_I_B));
+    return;
+  }
+  sin_phi = R_I_B(2, 1) / roll_length;
+  cos_phi = R_I_B(2, 2) / roll_length;
+  sin_theta = std::clamp(-R_I_B(2, 0), -1.0, 1.0);
+  cos_theta = std::sqrt((1.0 - sin_theta) * (1.0 + sin_theta));
+  sin_psi = R_I_B(1, 0) / yaw_length;
+  cos_psi = R_I_B(0, 0) / yaw_length;
+}
+
 Mat3 rotation_from_euler(const Vec3& eta_rad) { return rotation_from_euler(EulerTrig(eta_rad)); }
 
 Mat3 rotation_from_euler(const EulerTrig& t) {
@@ -46,6 +61,16 @@ Mat3 euler_rate_to_body_rate(const EulerTrig& t) {
       0.0, cphi, cth * sphi,   //
       0.0, -sphi, cth * cphi;  // (1c)
   return Q;
+}
+
+Mat3 body_rate_to_euler_rate(const EulerTrig& t) {
+  const double sphi = t.sin_phi, cphi = t.cos_phi;
+  const double tan_theta = t.sin_theta / t.cos_theta;
+  Mat3 Q_inverse;
+  Q_inverse << 1.0, sphi * tan_theta, cphi * tan_theta,  //
+      0.0, cphi, -sphi,                                  //
+      0.0, sphi / t.cos_theta, cphi / t.cos_theta;       // (1c) inverted
+  return Q_inverse;
 }
 
 Mat3 euler_rate_to_body_rate_derivative(const Vec3& eta_rad, const Vec3& eta_dot_radps) {

@@ -91,7 +91,8 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
     if (config.controller.delay_periods == 0 && i == steps - kPrepareStepsAhead) channel.prepare();
     const BodyStateWorld state = i == 0 ? truth : base_state(robot);
     const PaperStateTrig paper =
-        i == 0 ? PaperStateTrig{truth_paper, control::EulerTrig(truth_paper.eta_rad)}
+        i == 0 ? PaperStateTrig{truth_paper,
+                                control::EulerTrig(rotation_paper_from_world(truth.q_W_B))}
                : to_paper_with_trig(state);
     const BodyStatePaper& state_paper = paper.state;
     const control::EulerTrig& trig = paper.trig;

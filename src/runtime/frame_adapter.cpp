@@ -19,9 +19,8 @@ PaperStateTrig to_paper_with_trig(const BodyStateWorld& world) {
   paper.eta_rad = control::euler_from_rotation(R_I_B);
   // ω_Bp = P ω_Bu = P R_W_Buᵀ ω_W = R_I_Bpᵀ P ω_W.
   paper.omega_B_radps = R_I_B.transpose() * world_to_inertial(world.omega_W_radps);
-  const control::EulerTrig trig(paper.eta_rad);
-  const Mat3 Q = control::euler_rate_to_body_rate(trig);
-  paper.eta_dot_radps = Q.partialPivLu().solve(paper.omega_B_radps);  // (1c) inverted
+  const control::EulerTrig trig(R_I_B);
+  paper.eta_dot_radps = control::body_rate_to_euler_rate(trig) * paper.omega_B_radps;  // (1c)
   return {paper, trig};
 }
 

@@ -39,8 +39,9 @@ struct BodyStatePaper {
 
 Mat3 rotation_paper_from_world(const Eigen::Quaterniond& q_W_B);
 BodyStatePaper to_paper(const BodyStateWorld& world);
-// to_paper's state with the trig of its η (control::EulerTrig(state.eta_rad)), which it computes
-// anyway: for a caller that needs both every physics step.
+// to_paper's state with the trig of its η, which it computes anyway (read from the rotation:
+// control::EulerTrig(R_I_B), equal to control::EulerTrig(state.eta_rad) to rounding): for a
+// caller that needs both every physics step.
 struct PaperStateTrig {
   BodyStatePaper state;
   control::EulerTrig trig;

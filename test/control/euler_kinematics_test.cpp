@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -129,6 +130,50 @@ TEST(EulerKinematics, BodyRateEqualsRotationDerivative) {
     EXPECT_LT((vee(S) - euler_rate_to_body_rate(eta) * eta_dot).norm(),
               kDerivativeTolerance * scale)
         << eta.transpose() << " | " << eta_dot.transpose();
+  }
+}
+
+// The trig read from R (no sine or cosine) against that of the angles euler_from_rotation
+// finds, on rotations built independently (Eigen::AngleAxis), to 4 ulp of 1.
+TEST(EulerKinematics, TrigFromTheRotationIsThatOfItsAngles) {
+  RandomStates states(6);
+  for (int i = 0; i < kSamples; ++i) {
+    const Mat3 R = rotation_by_angle_axis(states.eta_rad());
+    const EulerTrig from_R(R), from_angles(euler_from_rotation(R));
+    constexpr double kUlps = 4.0 * std::numeric_limits<double>::epsilon();
+    EXPECT_NEAR(from_R.sin_phi, from_angles.sin_phi, kUlps);
+    EXPECT_NEAR(from_R.cos_phi, from_angles.cos_phi, kUlps);
+    EXPECT_NEAR(from_R.sin_theta, from_angles.sin_theta, kUlps);
+    EXPECT_NEAR(from_R.cos_theta, from_angles.cos_theta, kUlps);
+    EXPECT_NEAR(from_R.sin_psi, from_angles.sin_psi, kUlps);
+    EXPECT_NEAR(from_R.cos_psi, from_angles.cos_psi, kUlps);
+    EXPECT_GE(from_R.cos_theta, 0.0);
+  }
+}
+
+// At a pitch of exactly π/2 the rows it divides by vanish: the angles' own trig, finite.
+TEST(EulerKinematics, TrigFromTheRotationAtThePitchSingularity) {
+  Mat3 R;
+  R << 0.0, 0.0, 1.0,  //
+      0.0, 1.0, 0.0,   //
+      -1.0, 0.0, 0.0;  // Ry(π/2)
+  const EulerTrig from_R(R), from_angles(euler_from_rotation(R));
+  EXPECT_EQ(from_R.sin_theta, from_angles.sin_theta);
+  EXPECT_EQ(from_R.cos_theta, from_angles.cos_theta);
+  EXPECT_EQ(from_R.sin_phi, from_angles.sin_phi);
+  EXPECT_EQ(from_R.cos_psi, from_angles.cos_psi);
+}
+
+// The closed-form Q⁻¹ against Eigen's inverse of Q, and Q⁻¹Q = I, away from the singularity.
+TEST(EulerKinematics, BodyRateToEulerRateInvertsQ) {
+  RandomStates states(7);
+  for (int i = 0; i < kSamples; ++i) {
+    const EulerTrig trig(states.eta_rad());
+    const Mat3 Q = euler_rate_to_body_rate(trig);
+    const Mat3 Q_inverse = body_rate_to_euler_rate(trig);
+    const double scale = 1.0 / (trig.cos_theta * trig.cos_theta);  // |Q⁻¹| grows as 1/cθ
+    EXPECT_LT((Q_inverse * Q - Mat3::Identity()).norm(), 1e-14 * scale);
+    EXPECT_LT((Q_inverse - Q.inverse()).norm(), 1e-14 * scale);
   }
 }
 
