@@ -69,15 +69,16 @@ struct CoSimulation::Impl {
   int pose_every_periods = 1;
   std::vector<Eigen::Isometry3d> pose_scratch;
 
-  // 3. The physics steps of the period starting at t_k (truth: the state at t_k), the rotors
-  // commanded rotor_command. Adds every step's state to the ground truth.
-  void physics_period(double t_k, const BodyStateWorld& truth, const BodyStatePaper& truth_paper,
+  // 3. The physics steps of the period starting at t_k (truth: the state at t_k; truth_paper: it in
+  // the paper's frames, with its trig), the rotors commanded rotor_command. Adds every step's
+  // state to the ground truth.
+  void physics_period(double t_k, const BodyStateWorld& truth, const PaperStateTrig& truth_paper,
                       const Eigen::VectorXd& rotor_command, const FaultEffects& faults,
                       GroundTruthWrench& ground_truth, ControllerChannel& channel);
 };
 
 void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
-                                        const BodyStatePaper& truth_paper,
+                                        const PaperStateTrig& truth_paper,
                                         const Eigen::VectorXd& rotor_command,
                                         const FaultEffects& faults, GroundTruthWrench& ground_truth,
                                         ControllerChannel& channel) {
@@ -90,10 +91,7 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
     // ahead so that its wake-up overlaps the last physics step.
     if (config.controller.delay_periods == 0 && i == steps - kPrepareStepsAhead) channel.prepare();
     const BodyStateWorld state = i == 0 ? truth : base_state(robot);
-    const PaperStateTrig paper =
-        i == 0 ? PaperStateTrig{truth_paper,
-                                control::EulerTrig(rotation_paper_from_world(truth.q_W_B))}
-               : to_paper_with_trig(state);
+    const PaperStateTrig paper = i == 0 ? truth_paper : to_paper_with_trig(state);
     const BodyStatePaper& state_paper = paper.state;
     const control::EulerTrig& trig = paper.trig;
     ground_truth.add_step(state_paper, trig, dt);
@@ -239,6 +237,7 @@ struct CoSimulation::Stepping {
   double saturated_since_s = -1.0;
   std::optional<control::Vec6> truth_last_period;
   std::optional<WrenchSplit> physical_last_period;
+  control::EulerTrig truth_trig{Vec3(0.0, 0.0, 0.0)};  // that of observation.truth_paper's η
   int periods = 0;
   int k = 0;
   bool estimates_ahead = false;  // step by step: the observation carries r_k
@@ -322,7 +321,9 @@ const PeriodObservation* CoSimulation::begin_period() {
     s.poses->sample(s.pose_scratch);
     s.pose_sink(t_k, s.pose_scratch);
   }
-  const BodyStatePaper truth_paper = runtime::to_paper(truth);
+  const PaperStateTrig truth_with_trig = runtime::to_paper_with_trig(truth);
+  const BodyStatePaper& truth_paper = truth_with_trig.state;
+  run.truth_trig = truth_with_trig.trig;
   if (k > 0) {
     run.truth_last_period = run.ground_truth.end_period(truth_paper);
     if (s.physical) run.physical_last_period = s.physical->end_period(*run.truth_last_period);
@@ -424,7 +425,8 @@ void CoSimulation::end_period(const std::optional<ExternalCommand>& command,
   }
 
   // 3. Physics over the period.
-  s.physics_period(t_k, run.observation.truth, run.observation.truth_paper, run.rotor_command,
+  s.physics_period(t_k, run.observation.truth,
+                   PaperStateTrig{run.observation.truth_paper, run.truth_trig}, run.rotor_command,
                    run.faults, run.ground_truth, run.channel);
   ++run.status.periods;
   ++run.k;

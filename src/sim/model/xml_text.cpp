@@ -3,6 +3,7 @@
 #include <utf8.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdio>
 
 namespace aerowrench::sim {
@@ -10,7 +11,8 @@ namespace aerowrench::sim {
 namespace {
 
 std::string where(std::string_view text, std::size_t offset) {
-  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n');
+  const auto line =
+      1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
   return "line " + std::to_string(line) + ", byte " + std::to_string(offset + 1) + " of the file";
 }
 
