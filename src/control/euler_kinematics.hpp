@@ -12,6 +12,7 @@ Mat3 skew(const Vec3& a);
 
 // The sines and cosines of η, to build several of the matrices below at one η from one set.
 struct EulerTrig {
+  EulerTrig() = default;  // those of η = 0
   explicit EulerTrig(const Vec3& eta_rad);
   // Those of η = euler_from_rotation(R_I_B), read from the entries of R_I_B without a sine or a
   // cosine: with the bottom row [−sθ, sφcθ, cφcθ] and the first column cθ[cψ, sψ, ·]ᵀ of R(η),

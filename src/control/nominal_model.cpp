@@ -1,5 +1,7 @@
 #include "control/nominal_model.hpp"
 
+#include <Eigen/Geometry>
+
 #include "control/euler_kinematics.hpp"
 
 namespace aerowrench::control {
@@ -30,6 +32,15 @@ Mat3 euler_coriolis_matrix(const EulerTrig& trig, const Vec3& eta_dot_radps,
   const Vec3 omega_B = Q * eta_dot_radps;  // (1c)
   return -Q.transpose() * skew(inertia_body_kgm2 * omega_B) * Q +
          Q.transpose() * inertia_body_kgm2 * Q_dot;
+}
+
+Vec3 euler_coriolis_transpose_times_rate(const EulerTrig& trig, const Vec3& eta_dot_radps,
+                                         const Mat3& inertia_body_kgm2) {
+  const Mat3 Q = euler_rate_to_body_rate(trig);
+  const Vec3 omega_B = Q * eta_dot_radps;  // (1c)
+  const Vec3 h_B = inertia_body_kgm2 * omega_B;
+  return Q.transpose() * h_B.cross(omega_B) +
+         euler_rate_to_body_rate_derivative(trig, eta_dot_radps).transpose() * h_B;
 }
 
 Mat3 euler_coriolis_matrix_as_printed(const Vec3& eta_rad, const Vec3& eta_dot_radps,

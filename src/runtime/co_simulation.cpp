@@ -90,11 +90,19 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
     // Without compute delay the next sample waits for the controller at once: wake it a step
     // ahead so that its wake-up overlaps the last physics step.
     if (config.controller.delay_periods == 0 && i == steps - kPrepareStepsAhead) channel.prepare();
-    const BodyStateWorld state = i == 0 ? truth : base_state(robot);
-    const PaperStateTrig paper = i == 0 ? truth_paper : to_paper_with_trig(state);
-    const BodyStatePaper& state_paper = paper.state;
-    const control::EulerTrig& trig = paper.trig;
-    ground_truth.add_step(state_paper, trig, dt);
+    // The base at the step's start: the period's truth first, then Bullet's pose as a matrix.
+    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+    Vec3 v_W_mps = truth.v_W_mps, omega_W_radps = truth.omega_W_radps;
+    if (i > 0) {
+      X_WB = robot.base_pose_W();
+      v_W_mps = robot.base_linear_velocity_W();
+      omega_W_radps = robot.base_angular_velocity_W();
+    }
+    const Vec3 p_W_m = i == 0 ? truth.p_W_m : Vec3(X_WB.translation());
+    const StepStatePaper state_paper =
+        i == 0 ? to_paper_step(truth_paper.state, truth_paper.trig)
+               : to_paper_step(p_W_m, v_W_mps, X_WB.linear(), omega_W_radps);
+    ground_truth.add_step(state_paper, dt);
     if (faults.acts_on_rotors()) faults.apply_to_rotors(t_k + i * dt, rotors);
     rotors.step(rotor_command, dt);
     if (physical) {
@@ -109,16 +117,22 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
       for (std::size_t r = 0; r < rotor_speeds.size(); ++r) {
         rotor_speeds[r] = rotors.rotor(static_cast<int>(r)).speed_radps();
       }
-      const sim::VehicleState vehicle = disturbance_state(state);
+      sim::VehicleState vehicle = disturbance_state(truth);
+      if (i > 0) {
+        vehicle.p_W_m = p_W_m;
+        vehicle.v_W_mps = v_W_mps;
+        vehicle.q_W_B = Eigen::Quaterniond(X_WB.linear());
+        vehicle.omega_W_radps = omega_W_radps;
+      }
       sim::Wrench total;
       for (auto& d : disturbances) total += d->wrench(t_k + i * dt, vehicle, rotor_speeds);
-      robot.apply_force_W(0, total.force_W_N, state.p_W_m);
+      robot.apply_force_W(0, total.force_W_N, p_W_m);
       robot.apply_torque_W(0, total.torque_W_Nm);
-      aero = {total.force_W_N, state.p_W_m, total.torque_W_Nm};
+      aero = {total.force_W_N, p_W_m, total.torque_W_Nm};
     }
     plant->world().step(dt);
     if (physical) {
-      physical->add_step(state_paper, rotor_loads, trig, aero, plant->world(), robot, dt);
+      physical->add_step(state_paper, rotor_loads, aero, plant->world(), robot, dt);
     }
     // Its status is read once per period (the tasks, the attachment) and holds no memory of
     // earlier steps, so it is refreshed after the period's last step only.

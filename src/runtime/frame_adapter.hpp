@@ -48,6 +48,25 @@ struct PaperStateTrig {
 };
 PaperStateTrig to_paper_with_trig(const BodyStateWorld& world);
 
+// The base at the start of one physics step in the paper's coordinates, as the per-step ground
+// truth and physical wrench split read it: no Euler angles (their trig instead, which spares
+// three atan2 a step), and R(η) and Q(η) of (1) formed once for both.
+struct StepStatePaper {
+  Vec3 p_I_m = Vec3::Zero();
+  Vec3 p_dot_I_mps = Vec3::Zero();
+  Vec3 eta_dot_radps = Vec3::Zero();
+  control::EulerTrig trig;
+  Mat3 R_I_B = Mat3::Identity();  // control::rotation_from_euler(trig)
+  Mat3 Q = Mat3::Identity();      // control::euler_rate_to_body_rate(trig), (1c)
+};
+// From a state in the paper's coordinates and the trig of its η.
+StepStatePaper to_paper_step(const BodyStatePaper& state, const control::EulerTrig& trig);
+// From the simulation's state with the orientation as a rotation matrix R_W_B (no quaternion):
+// to_paper_with_trig without the angles, R_I_B = P R_W_B P itself rather than rebuilt from the
+// trig.
+StepStatePaper to_paper_step(const Vec3& p_W_m, const Vec3& v_W_mps, const Mat3& R_W_B,
+                             const Vec3& omega_W_radps);
+
 // Paper body-frame torque → URDF body-frame torque (and the same for forces).
 inline Vec3 body_paper_to_urdf(const Vec3& v_Bp) { return flip_yz(v_Bp); }
 // Inertial (z down) → world (z up) vectors.

@@ -19,15 +19,11 @@ void GroundTruthWrench::begin_period(const BodyStatePaper& state, double thrust_
   duration_s_ = 0.0;
 }
 
-void GroundTruthWrench::add_step(const BodyStatePaper& state, const control::EulerTrig& trig,
-                                 double dt_s) {
-  const control::Mat3 R = control::rotation_from_euler(trig);
-  force_integral_ += dt_s * thrust_N_ * R.col(2);  // u R i₃
-  const control::Mat3 C =
-      control::euler_coriolis_matrix(trig, state.eta_dot_radps, nominal_.inertia_body_kgm2);
-  const control::Mat3 Q = control::euler_rate_to_body_rate(trig);
-  moment_integral_ +=
-      dt_s * (C.transpose() * state.eta_dot_radps + Q.transpose() * torque_B_Nm_);  // (9)
+void GroundTruthWrench::add_step(const StepStatePaper& state, double dt_s) {
+  force_integral_ += dt_s * thrust_N_ * state.R_I_B.col(2);  // u R i₃
+  const control::Vec3 CT_eta_dot = control::euler_coriolis_transpose_times_rate(
+      state.trig, state.eta_dot_radps, nominal_.inertia_body_kgm2);
+  moment_integral_ += dt_s * (CT_eta_dot + state.Q.transpose() * torque_B_Nm_);  // (9)
   duration_s_ += dt_s;
 }
 

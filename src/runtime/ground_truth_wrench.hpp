@@ -22,9 +22,8 @@ class GroundTruthWrench {
 
   // At t_k: the state and the command acting over [t_k, t_{k+1}].
   void begin_period(const BodyStatePaper& state, double thrust_N, const control::Vec3& torque_B_Nm);
-  // At the start of every physics step of the period: the state, its trig
-  // (control::EulerTrig(state.eta_rad)) and the step's length dt_s [s].
-  void add_step(const BodyStatePaper& state, const control::EulerTrig& trig, double dt_s);
+  // At the start of every physics step of the period: the state and the step's length dt_s [s].
+  void add_step(const StepStatePaper& state, double dt_s);
   // At t_{k+1}: [f̄_u Σi [N]; τ̄_u [N m]] over the period.
   control::Vec6 end_period(const BodyStatePaper& state) const;
 

@@ -18,12 +18,11 @@ struct WrenchAtBase {
   }
 };
 
-// [f Σi; Qᵀ τ_B] of a W force and moment, with R(η) and Q(η) of the base's attitude.
-control::Vec6 to_estimator_coordinates(const WrenchAtBase& w, const control::Mat3& R_I_B,
-                                       const control::Mat3& Q) {
+// [f Σi; Qᵀ τ_B] of a W force and moment, with QT_RT = Q(η)ᵀ R(η)ᵀ of the base's attitude.
+control::Vec6 to_estimator_coordinates(const WrenchAtBase& w, const control::Mat3& QT_RT) {
   control::Vec6 out;
   out.head<3>() = world_to_inertial(w.force_W_N);
-  out.tail<3>() = Q.transpose() * (R_I_B.transpose() * world_to_inertial(w.moment_W_Nm));  // (9)
+  out.tail<3>() = QT_RT * world_to_inertial(w.moment_W_Nm);  // (9)
   return out;
 }
 
@@ -46,8 +45,7 @@ class MovingLinksMomentum {
                 const sim::BodyLoad& contact) {
     const Vec3 dv = b1.v_W_mps - b0.v_W_mps;
     momentum_change_W_ += b0.mass_kg * dv;
-    angular_momentum_change_O_W_ +=
-        b0.mass_kg * b0.c_W_m.cross(dv) + (b1.I_W_kgm2 * b1.w_W_radps - b0.I_W_kgm2 * b0.w_W_radps);
+    angular_momentum_change_O_W_ += b0.mass_kg * b0.c_W_m.cross(dv) + (b1.h_W_Nms - b0.h_W_Nms);
     gravity_moment_O_W_ += b0.c_W_m.cross(b0.mass_kg * gravity_W_mps2_);
     mass_kg_ += b0.mass_kg;
     add_external(contact.force_W_N, contact.moment_about_W_origin_Nm);
@@ -93,10 +91,10 @@ void PhysicalWrenchSplit::begin_period(double thrust_cmd_N, const Vec3& torque_c
   duration_s_ = 0.0;
 }
 
-void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
+void PhysicalWrenchSplit::add_step(const StepStatePaper& state_at_start,
                                    const std::vector<sim::RotorLoad>& rotors,
-                                   const control::EulerTrig& trig, const AppliedWrench& aero,
-                                   sim::World& world, const sim::Robot& robot, double dt_s) {
+                                   const AppliedWrench& aero, sim::World& world,
+                                   const sim::Robot& robot, double dt_s) {
   robot.body_motions_W(bodies_after_);
   sim::contact_loads_on_bodies(world, robot, dt_s, contacts_);
   const std::vector<sim::BodyLoad>& contacts = contacts_;
@@ -107,8 +105,15 @@ void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
   // The base: rotors on it, the disturbances, its contacts; the rotors elsewhere load the links.
   WrenchAtBase on_base_rotors, on_base_aero, on_base_contacts;
   MovingLinksMomentum links(gravity_W_mps2_);
-  for (const sim::RotorLoad& rotor : rotors) {
-    if (robot.bullet_link_index(rotor.link) < 0) {
+  if (rotor_on_base_.size() != rotors.size()) {  // the rotor links are fixed over a run
+    rotor_on_base_.resize(rotors.size());
+    for (std::size_t r = 0; r < rotors.size(); ++r) {
+      rotor_on_base_[r] = robot.bullet_link_index(rotors[r].link) < 0 ? 1 : 0;
+    }
+  }
+  for (std::size_t r = 0; r < rotors.size(); ++r) {
+    const sim::RotorLoad& rotor = rotors[r];
+    if (rotor_on_base_[r] != 0) {
       on_base_rotors.add(rotor.force_W_N, rotor.point_W_m, o_W);
       on_base_rotors.moment_W_Nm += rotor.torque_W_Nm;
     } else {
@@ -140,24 +145,23 @@ void PhysicalWrenchSplit::add_step(const BodyStatePaper& state_at_start,
   base_inertial.force_W_N =
       base0.mass_kg * ((base1.v_W_mps - base0.v_W_mps) / dt_s - gravity_W_mps2_);
   base_inertial.moment_W_Nm =
-      (base1.I_W_kgm2 * base1.w_W_radps - base0.I_W_kgm2 * base0.w_W_radps) / dt_s +
-      (base0.c_W_m - o_W).cross(base_inertial.force_W_N);
+      (base1.h_W_Nms - base0.h_W_Nms) / dt_s + (base0.c_W_m - o_W).cross(base_inertial.force_W_N);
 
-  const control::Mat3 R_I_B = control::rotation_from_euler(trig);
-  const control::Mat3 Q = control::euler_rate_to_body_rate(trig);
+  const control::Mat3& Q = state_at_start.Q;
+  const control::Mat3 QT_RT = Q.transpose() * state_at_start.R_I_B.transpose();
   control::Vec6 commanded;  // c = [−u R i₃; Qᵀ τ]
-  commanded.head<3>() = -thrust_cmd_N_ * R_I_B.col(2);
+  commanded.head<3>() = -thrust_cmd_N_ * state_at_start.R_I_B.col(2);
   commanded.tail<3>() = Q.transpose() * torque_cmd_B_Nm_;
   integral_[source_index(WrenchSource::joints)] +=
-      dt_s * to_estimator_coordinates(on_base_joints, R_I_B, Q);
+      dt_s * to_estimator_coordinates(on_base_joints, QT_RT);
   integral_[source_index(WrenchSource::aero)] +=
-      dt_s * to_estimator_coordinates(on_base_aero, R_I_B, Q);
+      dt_s * to_estimator_coordinates(on_base_aero, QT_RT);
   integral_[source_index(WrenchSource::contacts)] +=
-      dt_s * to_estimator_coordinates(on_base_contacts, R_I_B, Q);
+      dt_s * to_estimator_coordinates(on_base_contacts, QT_RT);
   integral_[source_index(WrenchSource::actuator)] +=
-      dt_s * (to_estimator_coordinates(on_base_rotors, R_I_B, Q) - commanded);
+      dt_s * (to_estimator_coordinates(on_base_rotors, QT_RT) - commanded);
   commanded_integral_ += dt_s * commanded;
-  base_inertial_integral_ += dt_s * to_estimator_coordinates(base_inertial, R_I_B, Q);
+  base_inertial_integral_ += dt_s * to_estimator_coordinates(base_inertial, QT_RT);
   duration_s_ += dt_s;
   bodies_.swap(bodies_after_);
 }

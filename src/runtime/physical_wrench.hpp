@@ -61,12 +61,10 @@ class PhysicalWrenchSplit {
   // with the links.
   void begin_period(double thrust_cmd_N, const Vec3& torque_cmd_B_Nm, const sim::Robot& robot,
                     const sim::SceneObjects* objects = nullptr, int carried_object = -1);
-  // After each physics step of dt_s [s]: the base state at the step's start (paper frames) and
-  // its trig (control::EulerTrig(state_at_start.eta_rad)), the rotor loads and the disturbance
-  // wrench that were applied over it.
-  void add_step(const BodyStatePaper& state_at_start, const std::vector<sim::RotorLoad>& rotors,
-                const control::EulerTrig& trig, const AppliedWrench& aero, sim::World& world,
-                const sim::Robot& robot, double dt_s);
+  // After each physics step of dt_s [s]: the base state at the step's start (paper frames), the
+  // rotor loads and the disturbance wrench that were applied over it.
+  void add_step(const StepStatePaper& state_at_start, const std::vector<sim::RotorLoad>& rotors,
+                const AppliedWrench& aero, sim::World& world, const sim::Robot& robot, double dt_s);
   // At t_{k+1}: the parts, given the period's unknown wrench (GroundTruthWrench::end_period).
   WrenchSplit end_period(const control::Vec6& unknown_wrench) const;
 
@@ -77,6 +75,7 @@ class PhysicalWrenchSplit {
   std::vector<sim::BodyMotion> bodies_;  // the motion at the start of the next step
   std::vector<sim::BodyMotion> bodies_after_;
   std::vector<sim::BodyLoad> contacts_;  // scratch: the contact loads of a step
+  std::vector<char> rotor_on_base_;      // per rotor of add_step: is its link merged into the base
   const sim::SceneObjects* objects_ = nullptr;
   int carried_index_ = -1;   // the attached object, or −1
   sim::BodyMotion carried_;  // its motion at the start of the next step

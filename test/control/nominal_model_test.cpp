@@ -196,6 +196,22 @@ TEST_P(NominalModelTest, CoriolisTermAlongEtaDotIsTheRigidBodyTerm) {
   }
 }
 
+// Cᵀη̇ without C: equal to the matrix's transpose times η̇, and to Ṁη̇ − Cη̇ by (8) with Ṁ from
+// finite differences of M.
+TEST_P(NominalModelTest, CoriolisTransposeTimesRateMatchesTheMatrix) {
+  RandomStates states(17);
+  for (int i = 0; i < kSamples; ++i) {
+    const Vec3 eta = states.eta_rad(), eta_dot = states.vector(4.0);
+    const Mat3 C = euler_coriolis_matrix(eta, eta_dot, inertia());
+    const Vec3 fast = euler_coriolis_transpose_times_rate(EulerTrig(eta), eta_dot, inertia());
+    const double scale = scale_of(inertia(), eta_dot) * eta_dot.norm();
+    EXPECT_LT((fast - C.transpose() * eta_dot).norm(), 1e-15 * scale) << "sample " << i;
+    const Vec3 by_sum =
+        inertia_matrix_derivative_by_differences(eta, eta_dot, inertia()) * eta_dot - C * eta_dot;
+    EXPECT_LT((fast - by_sum).norm(), kRelativeTolerance * scale) << "sample " << i;
+  }
+}
+
 // Rigid-body state integrated on SO(3), independent of the Euler-angle model.
 struct BodyState {
   Eigen::Quaterniond attitude;  // body to inertial

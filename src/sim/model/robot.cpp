@@ -494,10 +494,10 @@ Eigen::Vector3d Robot::base_angular_velocity_W() const {
 }
 
 Eigen::Vector3d Robot::base_linear_velocity_W() const {
-  // v_o = v_c + ω × (p_o − p_c)
-  const Eigen::Vector3d p_c = to_eigen(multibody_->getBasePos());
-  const Eigen::Vector3d p_o = base_pose_W().translation();
-  return to_eigen(multibody_->getBaseVel()) + base_angular_velocity_W().cross(p_o - p_c);
+  // v_o = v_c + ω × (p_o − p_c), with p_o − p_c = R_WC p_CL (the link origin in the COM frame)
+  const Eigen::Vector3d c_to_o_W =
+      to_eigen(multibody_->getBaseWorldTransform().getBasis()) * X_CL_[0].translation();
+  return to_eigen(multibody_->getBaseVel()) + base_angular_velocity_W().cross(c_to_o_W);
 }
 
 void Robot::set_base_pose_W(const Eigen::Isometry3d& X_WB) {
@@ -749,8 +749,9 @@ void Robot::body_motions_W(std::vector<BodyMotion>& bodies) const {
     b.mass_kg = bullet_mass(*multibody_, k);
     b.c_W_m = to_eigen(X_WC.getOrigin());
     b.v_W_mps = R_WC * to_eigen(vel[k + 1]);
-    b.w_W_radps = R_WC * to_eigen(omega[k + 1]);
-    b.I_W_kgm2 = R_WC * to_eigen(bullet_inertia(*multibody_, k)).asDiagonal() * R_WC.transpose();
+    const Eigen::Vector3d w_C = to_eigen(omega[k + 1]);
+    b.w_W_radps = R_WC * w_C;
+    b.h_W_Nms = R_WC * to_eigen(bullet_inertia(*multibody_, k)).cwiseProduct(w_C);
   }
 }
 

@@ -264,7 +264,7 @@ BodyMotion SceneObjects::motion_W(int i) const {
   for (int k = 0; k < 3; ++k) {
     if (inverse_principal[k] > 0.0) principal[k] = 1.0 / inverse_principal[k];
   }
-  m.I_W_kgm2 = R_WC * principal.asDiagonal() * R_WC.transpose();
+  m.h_W_Nms = R_WC * principal.cwiseProduct(R_WC.transpose() * m.w_W_radps);
   return m;
 }
 
