@@ -43,10 +43,10 @@ class MovingLinksMomentum {
   // One body's motion at the step's start and end, and its contact loads.
   void add_body(const sim::BodyMotion& b0, const sim::BodyMotion& b1,
                 const sim::BodyLoad& contact) {
-    const Vec3 dv = b1.v_W_mps - b0.v_W_mps;
-    momentum_change_W_ += b0.mass_kg * dv;
-    angular_momentum_change_O_W_ += b0.mass_kg * b0.c_W_m.cross(dv) + (b1.h_W_Nms - b0.h_W_Nms);
-    gravity_moment_O_W_ += b0.c_W_m.cross(b0.mass_kg * gravity_W_mps2_);
+    const Vec3 dp = b0.mass_kg * (b1.v_W_mps - b0.v_W_mps);
+    momentum_change_W_ += dp;
+    angular_momentum_change_O_W_ += b0.c_W_m.cross(dp) + (b1.h_W_Nms - b0.h_W_Nms);
+    first_moment_W_kgm_ += b0.mass_kg * b0.c_W_m;
     mass_kg_ += b0.mass_kg;
     add_external(contact.force_W_N, contact.moment_about_W_origin_Nm);
   }
@@ -56,7 +56,8 @@ class MovingLinksMomentum {
         momentum_change_W_ / dt_s - mass_kg_ * gravity_W_mps2_ - external_force_W_;
     WrenchAtBase reaction;
     reaction.force_W_N = -base_on_links_W;
-    reaction.moment_W_Nm = -(angular_momentum_change_O_W_ / dt_s - gravity_moment_O_W_ -
+    const Vec3 gravity_moment_O_W = first_moment_W_kgm_.cross(gravity_W_mps2_);  // Σ c_i × m_i g
+    reaction.moment_W_Nm = -(angular_momentum_change_O_W_ / dt_s - gravity_moment_O_W -
                              external_moment_O_W_ - o_W_m.cross(base_on_links_W));
     return reaction;
   }
@@ -65,7 +66,7 @@ class MovingLinksMomentum {
   Vec3 gravity_W_mps2_;
   Vec3 momentum_change_W_ = Vec3::Zero();
   Vec3 angular_momentum_change_O_W_ = Vec3::Zero();
-  Vec3 gravity_moment_O_W_ = Vec3::Zero();
+  Vec3 first_moment_W_kgm_ = Vec3::Zero();  // Σ m_i c_i
   Vec3 external_force_W_ = Vec3::Zero();
   Vec3 external_moment_O_W_ = Vec3::Zero();  // about the world origin
   double mass_kg_ = 0.0;

@@ -749,9 +749,8 @@ void Robot::body_motions_W(std::vector<BodyMotion>& bodies) const {
     b.mass_kg = bullet_mass(*multibody_, k);
     b.c_W_m = to_eigen(X_WC.getOrigin());
     b.v_W_mps = R_WC * to_eigen(vel[k + 1]);
-    const Eigen::Vector3d w_C = to_eigen(omega[k + 1]);
-    b.w_W_radps = R_WC * w_C;
-    b.h_W_Nms = R_WC * to_eigen(bullet_inertia(*multibody_, k)).cwiseProduct(w_C);
+    b.h_W_Nms =
+        R_WC * to_eigen(bullet_inertia(*multibody_, k)).cwiseProduct(to_eigen(omega[k + 1]));
   }
 }
 

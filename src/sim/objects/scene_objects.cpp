@@ -257,14 +257,13 @@ BodyMotion SceneObjects::motion_W(int i) const {
   m.mass_kg = mass_kg(i);
   m.c_W_m = to_eigen(b.getCenterOfMassPosition());
   m.v_W_mps = to_eigen(b.getLinearVelocity());
-  m.w_W_radps = to_eigen(b.getAngularVelocity());
   const Eigen::Matrix3d R_WC = to_eigen(b.getWorldTransform().getBasis());
   const btVector3 inverse_principal = b.getInvInertiaDiagLocal();
   Eigen::Vector3d principal = Eigen::Vector3d::Zero();
   for (int k = 0; k < 3; ++k) {
     if (inverse_principal[k] > 0.0) principal[k] = 1.0 / inverse_principal[k];
   }
-  m.h_W_Nms = R_WC * principal.cwiseProduct(R_WC.transpose() * m.w_W_radps);
+  m.h_W_Nms = R_WC * principal.cwiseProduct(R_WC.transpose() * to_eigen(b.getAngularVelocity()));
   return m;
 }
 
