@@ -19,24 +19,32 @@
 // Run: build/<dir>/bench/aerowrench_closed_loop_bench --benchmark_repetitions=5
 //        --benchmark_report_aggregates_only=true   (one CPU: prefix with taskset -c 1)
 //
-// 2026-12-24, build/release, taskset -c 1, load 1.9 (other work on the 2 cores), medians of 5:
-//   case_b          closed 2.96 µs, raw 2.15 µs per step: overhead 38 %, rtf 341
-//   arm_swing       closed 6.00 µs, raw 4.93 µs:          overhead 22 %, rtf 168 (target 160)
-//   pick_and_place  closed 6.63 µs, raw 5.43 µs:          overhead 22 %, rtf 152 (target 150)
-// 2026-12-24, the same, load 0.6, medians of 5, with the *_no_split variants (the loop without
-// metrics.physical_wrench, which the shipped scenarios turn on):
-//   case_b 2.76 vs 2.03 µs: +36 %, rtf 365;   case_b_no_split 2.49 vs 2.03: +23 %, rtf 405
-//   arm_swing 5.83 vs 4.80: +22 %, rtf 173;    arm_swing_no_split 5.36 vs 4.79: +12 %, rtf 188
-//   pick_and_place 6.47 vs 5.31: +22 %, rtf 156
-// The 10 % target is not met. Before this cuts (the first run of this bench, load 4, no
-// taskset) case B was at +67 %, arm_swing +41 %, pick_and_place +32 %. In instructions (callgrind,
-// `aerowrench run` of case B, log off, inline controller; load-independent) the loop went from
-// 1366 to 1224 M against the raw step's 907 M (World::step, RotorSet::step and apply): +51 % ->
-// +35 %. What is left per step on case B (M instructions per run): the physical wrench split 119
-// (metrics.physical_wrench: the body motions 61, the contact loads), the state in the paper's
-// frames 57 (Euler angles, Q⁻¹ω), the ground truth 25, the base state 22; per period the
-// observation, the checks and the row's state half 40 (begin_period), the controller and its
-// hand-off 32, the row's completion 13.
+// 2026-12-24 (later), build/release, taskset -c 1, load 1.0-1.2, medians of 5, this tree and the
+// one before its cuts (71b0a6c) alternated three times; overhead, then closed and raw µs/step:
+//                        before (71b0a6c)                  after
+//   case_b               +33..+36 % (2.73-2.76, 2.00-2.07)  +26..+27 % (2.55-2.60, 2.01-2.07)
+//   case_b_no_split      +19..+20 %                         +15..+16 %
+//   arm_swing            +20 %      (5.67-5.70, 4.73-4.75)  +16..+17 % (5.57-5.62, 4.78-4.84)
+//   arm_swing_no_split   +10 %                              +9..+10 %  (5.22-5.29, 4.77-4.84)
+//   pick_and_place       +20..+21 %                         +17..+18 %
+// rtf: case_b 365-371 -> 388-395, arm_swing 177-178 -> 180-181 (target 160), pick_and_place
+// 157-158 -> 158-161 (target 150). The 10 % target is met by arm_swing without the physical
+// wrench split only. Before this cuts (the first run of this bench, load 4, no taskset)
+// case B was at +67 %, arm_swing +41 %, pick_and_place +32 %.
+// Where it goes, in instructions (callgrind, `aerowrench run`, log off, inline controller;
+// load-independent), against the raw step (World::step, RotorSet::step and apply, servos,
+// gripper):
+//   case B, 10 s: loop 283.0 M against raw 227.4 M (+24.5 %): the split 22.9 (its body motions
+//     11.3), the base's state in the paper's frames for it and the ground truth 6.2, the ground
+//     truth's sums 2.8; per period 23.3 M, 10.3 % of the raw step by itself: the controller
+//     (ControllerStack::step) 7.8, the sample, the sensors' noise, the checks and the row's state
+//     half (begin_period) 8.8, the row's completion with its energy balance 3.3, the split's and
+//     ground truth's period ends 1.8. So case B cannot reach +10 % while every period observes,
+//     checks and logs: its raw step is 2.0 µs, 20 µs a period, its per-period work ~2.3 µs.
+//     Without the split: 259.0 against 226.6 M (+14.3 %).
+//   arm_swing, 35 s: 2455.0 against 2152.8 M (+14.0 %): the split 155 (compTreeLinkVelocities
+//     for 7 bodies 65 of it), per period 120 (5.6 %); without the split 2296.3 against 2150.1 M
+//     (+6.8 %).
 
 #include <benchmark/benchmark.h>
 
