@@ -1,7 +1,5 @@
 #include "runtime/period_log.hpp"
 
-#include <Eigen/LU>
-
 #include "control/angle_wrap.hpp"
 #include "control/euler_kinematics.hpp"
 #include "runtime/passivity_sample.hpp"
@@ -14,22 +12,21 @@ Vec3 euler_world(const Vec3& eta_paper) { return {eta_paper[0], -eta_paper[1], -
 
 namespace {
 
-// moment_world of several moments at one attitude η: Qᵀ factored and R_I_B built once per row.
+// moment_world of several moments at one attitude η: R_I_B Q⁻ᵀ built once per row (Q⁻¹ of (1c)
+// in closed form).
 class WorldMoments {
  public:
-  explicit WorldMoments(const Vec3& eta_paper) : trig_(eta_paper) {
-    Q_transpose_.compute(control::euler_rate_to_body_rate(trig_).transpose());
-    R_I_B_ = control::rotation_from_euler(trig_);
+  explicit WorldMoments(const Vec3& eta_paper) {
+    const control::EulerTrig trig(eta_paper);
+    R_I_B_Q_inverse_transpose_ =
+        control::rotation_from_euler(trig) * control::body_rate_to_euler_rate(trig).transpose();
   }
   Vec3 operator()(const Vec3& tau_eta) const {
-    const Vec3 moment_Bp = Q_transpose_.solve(tau_eta);  // τ_η = Qᵀ τ_B
-    return inertial_to_world(R_I_B_ * moment_Bp);
+    return inertial_to_world(R_I_B_Q_inverse_transpose_ * tau_eta);  // τ_η = Qᵀ τ_B
   }
 
  private:
-  control::EulerTrig trig_;
-  Eigen::PartialPivLU<control::Mat3> Q_transpose_;
-  control::Mat3 R_I_B_;
+  control::Mat3 R_I_B_Q_inverse_transpose_;
 };
 
 }  // namespace
