@@ -40,7 +40,8 @@
 //     (ControllerStack::step) 7.8, the sample, the sensors' noise, the checks and the row's state
 //     half (begin_period) 8.8, the row's completion with its energy balance 3.3, the split's and
 //     ground truth's period ends 1.8. So case B cannot reach +10 % while every period observes,
-//     checks and logs: its raw step is 2.0 µs, 20 µs a period, its per-period work ~2.3 µs.
+//     checks and logs: 23.3 k instructions a period against the raw physics' 227 k (2.0 µs a
+//     step).
 //     Without the split: 259.0 against 226.6 M (+14.3 %).
 //   arm_swing, 35 s: 2455.0 against 2152.8 M (+14.0 %): the split 155 (compTreeLinkVelocities
 //     for 7 bodies 65 of it), per period 120 (5.6 %); without the split 2296.3 against 2150.1 M

@@ -90,18 +90,21 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
     // Without compute delay the next sample waits for the controller at once: wake it a step
     // ahead so that its wake-up overlaps the last physics step.
     if (config.controller.delay_periods == 0 && i == steps - kPrepareStepsAhead) channel.prepare();
-    // The base at the step's start: the period's truth first, then Bullet's pose as a matrix.
-    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-    Vec3 v_W_mps = truth.v_W_mps, omega_W_radps = truth.omega_W_radps;
-    if (i > 0) {
-      X_WB = robot.base_pose_W();
+    // The base at the step's start: the period's truth first, then Bullet's state with its pose
+    // as a matrix (a quaternion only for the disturbances).
+    Vec3 p_W_m = truth.p_W_m, v_W_mps = truth.v_W_mps, omega_W_radps = truth.omega_W_radps;
+    Mat3 R_W_B = Mat3::Identity();
+    StepStatePaper state_paper;
+    if (i == 0) {
+      state_paper = to_paper_step(truth_paper.state, truth_paper.trig);
+    } else {
+      const Eigen::Isometry3d X_WB = robot.base_pose_W();
+      p_W_m = X_WB.translation();
+      R_W_B = X_WB.linear();
       v_W_mps = robot.base_linear_velocity_W();
       omega_W_radps = robot.base_angular_velocity_W();
+      state_paper = to_paper_step(p_W_m, v_W_mps, R_W_B, omega_W_radps);
     }
-    const Vec3 p_W_m = i == 0 ? truth.p_W_m : Vec3(X_WB.translation());
-    const StepStatePaper state_paper =
-        i == 0 ? to_paper_step(truth_paper.state, truth_paper.trig)
-               : to_paper_step(p_W_m, v_W_mps, X_WB.linear(), omega_W_radps);
     ground_truth.add_step(state_paper, dt);
     if (faults.acts_on_rotors()) faults.apply_to_rotors(t_k + i * dt, rotors);
     rotors.step(rotor_command, dt);
@@ -121,7 +124,7 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
       if (i > 0) {
         vehicle.p_W_m = p_W_m;
         vehicle.v_W_mps = v_W_mps;
-        vehicle.q_W_B = Eigen::Quaterniond(X_WB.linear());
+        vehicle.q_W_B = Eigen::Quaterniond(R_W_B);
         vehicle.omega_W_radps = omega_W_radps;
       }
       sim::Wrench total;
@@ -251,7 +254,7 @@ struct CoSimulation::Stepping {
   double saturated_since_s = -1.0;
   std::optional<control::Vec6> truth_last_period;
   std::optional<WrenchSplit> physical_last_period;
-  control::EulerTrig truth_trig{Vec3(0.0, 0.0, 0.0)};  // that of observation.truth_paper's η
+  control::EulerTrig truth_trig;  // that of observation.truth_paper's η
   int periods = 0;
   int k = 0;
   bool estimates_ahead = false;  // step by step: the observation carries r_k
