@@ -1,7 +1,5 @@
 #include "control/attitude_controller.hpp"
 
-#include <cmath>
-
 #include "control/angle_wrap.hpp"
 #include "control/euler_kinematics.hpp"
 #include "control/nominal_model.hpp"
@@ -21,16 +19,17 @@ AttitudeControlResult attitude_control(const Vec3& eta_rad, const Vec3& eta_dot_
   const Vec3 eta_ddot_r = reference.eta_ddot_d_radps2 - nu * result.e_eta_dot_radps;  // (15)
   result.v_eta_radps = result.e_eta_dot_radps + nu * result.e_eta_rad;                // (15)
 
-  const Mat3 M = euler_inertia_matrix(eta_rad, inertia_body_kgm2);
-  const Mat3 C = coriolis(eta_rad, eta_dot_radps, inertia_body_kgm2);
+  const EulerTrig trig(eta_rad);
+  const Mat3 M = euler_inertia_matrix(trig, inertia_body_kgm2);
+  const Mat3 C = coriolis(trig, eta_dot_radps, inertia_body_kgm2);
   const Vec3 euler_torque = M * eta_ddot_r + C * eta_dot_r - tau_hat_u_Nm -
                             gains.damping_Nms_per_rad.cwiseProduct(result.v_eta_radps) -
                             gains.stiffness_Nm_per_rad.cwiseProduct(result.e_eta_rad);  // (15)
 
   // τ_b = Q^{−T} euler_torque. With η̇ = W ω_b, W = Q^{−1}
   //   W = [1  sφ tθ  cφ tθ;  0  cφ  −sφ;  0  sφ/cθ  cφ/cθ],  so τ_b = Wᵀ euler_torque.
-  const double sphi = std::sin(eta_rad(0)), cphi = std::cos(eta_rad(0));
-  const double tth = std::tan(eta_rad(1)), secth = 1.0 / std::cos(eta_rad(1));
+  const double sphi = trig.sin_phi, cphi = trig.cos_phi;
+  const double tth = trig.sin_theta / trig.cos_theta, secth = 1.0 / trig.cos_theta;
   const double a = euler_torque(0), b = euler_torque(1), c = euler_torque(2);
   result.torque_B_Nm = Vec3(a,                                             //
                             sphi * tth * a + cphi * b + sphi * secth * c,  //

@@ -7,7 +7,11 @@
 namespace aerowrench::control {
 
 Mat3 euler_inertia_matrix(const Vec3& eta_rad, const Mat3& inertia_body_kgm2) {
-  const Mat3 Q = euler_rate_to_body_rate(eta_rad);
+  return euler_inertia_matrix(EulerTrig(eta_rad), inertia_body_kgm2);
+}
+
+Mat3 euler_inertia_matrix(const EulerTrig& trig, const Mat3& inertia_body_kgm2) {
+  const Mat3 Q = euler_rate_to_body_rate(trig);
   return Q.transpose() * inertia_body_kgm2 * Q;  // (4b)
 }
 
@@ -45,8 +49,13 @@ Vec3 euler_coriolis_transpose_times_rate(const EulerTrig& trig, const Vec3& eta_
 
 Mat3 euler_coriolis_matrix_as_printed(const Vec3& eta_rad, const Vec3& eta_dot_radps,
                                       const Mat3& inertia_body_kgm2) {
-  const Mat3 Q = euler_rate_to_body_rate(eta_rad);
-  const Mat3 Q_dot = euler_rate_to_body_rate_derivative(eta_rad, eta_dot_radps);
+  return euler_coriolis_matrix_as_printed(EulerTrig(eta_rad), eta_dot_radps, inertia_body_kgm2);
+}
+
+Mat3 euler_coriolis_matrix_as_printed(const EulerTrig& trig, const Vec3& eta_dot_radps,
+                                      const Mat3& inertia_body_kgm2) {
+  const Mat3 Q = euler_rate_to_body_rate(trig);
+  const Mat3 Q_dot = euler_rate_to_body_rate_derivative(trig, eta_dot_radps);
   const Vec3 omega_B = Q * eta_dot_radps;
   return Q.transpose() * skew(omega_B) * inertia_body_kgm2 * Q +
          Q.transpose() * inertia_body_kgm2 * Q_dot;  // printed under (4b)

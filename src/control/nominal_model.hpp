@@ -14,13 +14,16 @@
 
 namespace aerowrench::control {
 
-// A factorization C(η, η̇) [kg m²/s] of (4b): euler_coriolis_matrix, or, only to demonstrate the
-// paper's misprint, euler_coriolis_matrix_as_printed.
-using CoriolisMatrixFn = Mat3 (*)(const Vec3& eta_rad, const Vec3& eta_dot_radps,
+// A factorization C(η, η̇) [kg m²/s] of (4b) at the attitude whose sines and cosines are `trig`:
+// euler_coriolis_matrix, or, only to demonstrate the paper's misprint,
+// euler_coriolis_matrix_as_printed. (The callers have the trig of η already: the controller and
+// the estimator form it once per sample.)
+using CoriolisMatrixFn = Mat3 (*)(const EulerTrig& trig, const Vec3& eta_dot_radps,
                                   const Mat3& inertia_body_kgm2);
 
 // M(η) = Qᵀ I_b Q, (4b).
 Mat3 euler_inertia_matrix(const Vec3& eta_rad, const Mat3& inertia_body_kgm2);
+Mat3 euler_inertia_matrix(const EulerTrig& trig, const Mat3& inertia_body_kgm2);
 
 // dM/dt along η̇.
 Mat3 euler_inertia_matrix_derivative(const Vec3& eta_rad, const Vec3& eta_dot_radps,
@@ -39,6 +42,8 @@ Vec3 euler_coriolis_transpose_times_rate(const EulerTrig& trig, const Vec3& eta_
 
 // The closed form printed under (4b). Kept only so tests can show it fails (8); never use it.
 Mat3 euler_coriolis_matrix_as_printed(const Vec3& eta_rad, const Vec3& eta_dot_radps,
+                                      const Mat3& inertia_body_kgm2);
+Mat3 euler_coriolis_matrix_as_printed(const EulerTrig& trig, const Vec3& eta_dot_radps,
                                       const Mat3& inertia_body_kgm2);
 
 }  // namespace aerowrench::control

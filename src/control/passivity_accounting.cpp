@@ -36,11 +36,12 @@ PassivityTerms passivity_terms(const PassivitySample& s, const PassivityParams& 
   const Vec3 v_eta = s.eta_dot_radps - s.eta_dot_d_radps + nu * e_eta;  // v_η = ė_η + ν e_η
 
   const Vec3 i3(0.0, 0.0, 1.0);
+  const EulerTrig trig(s.eta_rad);
   const Vec3 delta =
-      rotation_from_euler(s.eta_inverted_d_rad) * i3 - rotation_from_euler(s.eta_rad) * i3;  // (18)
-  const Vec3 f_tilde = s.f_u_I_N - s.f_hat_used_I_N;                         // f̃, before (17)
-  const Vec3 tau_tilde = s.tau_u_Nm - s.tau_hat_used_Nm;                     // τ̃, after (20)
-  const Mat3 M = euler_inertia_matrix(s.eta_rad, params.inertia_body_kgm2);  // M(η), (4b)
+      rotation_from_euler(s.eta_inverted_d_rad) * i3 - rotation_from_euler(trig) * i3;  // (18)
+  const Vec3 f_tilde = s.f_u_I_N - s.f_hat_used_I_N;                    // f̃, before (17)
+  const Vec3 tau_tilde = s.tau_u_Nm - s.tau_hat_used_Nm;                // τ̃, after (20)
+  const Mat3 M = euler_inertia_matrix(trig, params.inertia_body_kgm2);  // M(η), (4b)
 
   PassivityTerms t;
   t.storage_translational_J =

@@ -108,16 +108,17 @@ const Vec6& EstimatorFilter::step(const Vec6& w_mean) {
 WrenchEstimator::SampleTerms WrenchEstimator::terms_of(const EstimatorInput& in) const {
   SampleTerms t;
   const Mat3& inertia = nominal_.inertia_body_kgm2;
-  const Mat3 R = rotation_from_euler(in.eta_rad);
-  t.Q = euler_rate_to_body_rate(in.eta_rad);
-  t.Q_dot = euler_rate_to_body_rate_derivative(in.eta_rad, in.eta_dot_radps);
+  const EulerTrig trig(in.eta_rad);
+  const Mat3 R = rotation_from_euler(trig);
+  t.Q = euler_rate_to_body_rate(trig);
+  t.Q_dot = euler_rate_to_body_rate_derivative(trig, in.eta_dot_radps);
   const Vec3 omega_B = t.Q * in.eta_dot_radps;                   // (1c)
   t.momentum.head<3>() = nominal_.mass_kg * in.p_dot_I_mps;      // (7)
   t.momentum.tail<3>() = t.Q.transpose() * (inertia * omega_B);  // (7): M(η)η̇ = QᵀI_bω
   t.thrust_axis_I = R.col(2);                                    // R i3
   t.thrust_axis_rate_I = R.col(0) * omega_B.y() - R.col(1) * omega_B.x();  // R(ω × i3), (2b)
   t.coriolis_term =
-      coriolis_(in.eta_rad, in.eta_dot_radps, inertia).transpose() * in.eta_dot_radps;  // (9)
+      coriolis_(trig, in.eta_dot_radps, inertia).transpose() * in.eta_dot_radps;  // (9)
   return t;
 }
 

@@ -25,11 +25,11 @@ constexpr int kPrepareStepsAhead = 1;
 
 BodyStateWorld base_state(const sim::Robot& robot) {
   BodyStateWorld s;
-  const Eigen::Isometry3d X_WB = robot.base_pose_W();
-  s.p_W_m = X_WB.translation();
-  s.q_W_B = Eigen::Quaterniond(X_WB.linear());
-  s.v_W_mps = robot.base_linear_velocity_W();
-  s.omega_W_radps = robot.base_angular_velocity_W();
+  const sim::Robot::BaseMotionW base = robot.base_motion_W();
+  s.p_W_m = base.X_WB.translation();
+  s.q_W_B = Eigen::Quaterniond(base.X_WB.linear());
+  s.v_W_mps = base.v_W_mps;
+  s.omega_W_radps = base.omega_W_radps;
   return s;
 }
 
@@ -98,11 +98,11 @@ void CoSimulation::Impl::physics_period(double t_k, const BodyStateWorld& truth,
     if (i == 0) {
       state_paper = to_paper_step(truth_paper.state, truth_paper.trig);
     } else {
-      const Eigen::Isometry3d X_WB = robot.base_pose_W();
-      p_W_m = X_WB.translation();
-      R_W_B = X_WB.linear();
-      v_W_mps = robot.base_linear_velocity_W();
-      omega_W_radps = robot.base_angular_velocity_W();
+      const sim::Robot::BaseMotionW base = robot.base_motion_W();
+      p_W_m = base.X_WB.translation();
+      R_W_B = base.X_WB.linear();
+      v_W_mps = base.v_W_mps;
+      omega_W_radps = base.omega_W_radps;
       state_paper = to_paper_step(p_W_m, v_W_mps, R_W_B, omega_W_radps);
     }
     ground_truth.add_step(state_paper, dt);
@@ -306,6 +306,7 @@ void CoSimulation::start_run(double duration_s, ReferenceFunction reference, Row
                                              .mix(initial_thrust_N, Vec3::Zero())
                                              .rotor_speeds_radps;
 
+  if (s.physical) s.physical.emplace(cfg.world.gravity_W);  // a run starts from the robot's motion
   const BodyStateWorld truth = base_state(robot);
   auto stack =
       std::make_unique<ControllerStack>(cfg.controller, runtime::to_paper(truth), initial_thrust_N);

@@ -82,7 +82,9 @@ void PhysicalWrenchSplit::begin_period(double thrust_cmd_N, const Vec3& torque_c
                                        int carried_object) {
   thrust_cmd_N_ = thrust_cmd_N;
   torque_cmd_B_Nm_ = torque_cmd_B_Nm;
-  robot.body_motions_W(bodies_);
+  // Between periods nothing but a physics step moves the robot: the last step's end motion is
+  // the period's start.
+  if (!bodies_at_last_step_end_) robot.body_motions_W(bodies_);
   objects_ = objects;
   carried_index_ = objects != nullptr ? carried_object : -1;
   if (carried_index_ >= 0) carried_ = objects->motion_W(carried_index_);
@@ -165,6 +167,7 @@ void PhysicalWrenchSplit::add_step(const StepStatePaper& state_at_start,
   base_inertial_integral_ += dt_s * to_estimator_coordinates(base_inertial, QT_RT);
   duration_s_ += dt_s;
   bodies_.swap(bodies_after_);
+  bodies_at_last_step_end_ = true;
 }
 
 WrenchSplit PhysicalWrenchSplit::end_period(const control::Vec6& unknown_wrench) const {

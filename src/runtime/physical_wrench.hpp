@@ -56,9 +56,10 @@ class PhysicalWrenchSplit {
   explicit PhysicalWrenchSplit(const Eigen::Vector3d& gravity_W_mps2);
 
   // At t_k, before the period's first step: the command held over it (as
-  // GroundTruthWrench::begin_period) and the robot's motion then; carried_object (>= 0): the
-  // object of `objects` attached to the robot over this period (grasp.attach), which moves
-  // with the links.
+  // GroundTruthWrench::begin_period) and the robot's motion then (read from the robot before the
+  // first add_step only: after it, the robot must be moved by physics steps alone, each followed
+  // by add_step); carried_object (>= 0): the object of `objects` attached to the robot over this
+  // period (grasp.attach), which moves with the links.
   void begin_period(double thrust_cmd_N, const Vec3& torque_cmd_B_Nm, const sim::Robot& robot,
                     const sim::SceneObjects* objects = nullptr, int carried_object = -1);
   // After each physics step of dt_s [s]: the base state at the step's start (paper frames), the
@@ -74,8 +75,9 @@ class PhysicalWrenchSplit {
   Vec3 torque_cmd_B_Nm_ = Vec3::Zero();
   std::vector<sim::BodyMotion> bodies_;  // the motion at the start of the next step
   std::vector<sim::BodyMotion> bodies_after_;
-  std::vector<sim::BodyLoad> contacts_;  // scratch: the contact loads of a step
-  std::vector<char> rotor_on_base_;      // per rotor of add_step: is its link merged into the base
+  bool bodies_at_last_step_end_ = false;  // bodies_ holds the motion after the last add_step
+  std::vector<sim::BodyLoad> contacts_;   // scratch: the contact loads of a step
+  std::vector<char> rotor_on_base_;       // per rotor of add_step: is its link merged into the base
   const sim::SceneObjects* objects_ = nullptr;
   int carried_index_ = -1;   // the attached object, or −1
   sim::BodyMotion carried_;  // its motion at the start of the next step

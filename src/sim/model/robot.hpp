@@ -123,6 +123,14 @@ class Robot {
   Eigen::Isometry3d base_pose_W() const;            // X_WB
   Eigen::Vector3d base_linear_velocity_W() const;   // of the root link frame origin [m/s]
   Eigen::Vector3d base_angular_velocity_W() const;  // [rad/s]
+  // The three above at once, from one evaluation of Bullet's base transform (each of them builds
+  // it from the base quaternion).
+  struct BaseMotionW {
+    Eigen::Isometry3d X_WB;
+    Eigen::Vector3d v_W_mps;  // of the root link frame origin
+    Eigen::Vector3d omega_W_radps;
+  };
+  BaseMotionW base_motion_W() const;
   void set_base_pose_W(const Eigen::Isometry3d& X_WB);
   void set_base_velocity_W(const Eigen::Vector3d& v_WB, const Eigen::Vector3d& w_WB);
 

@@ -135,6 +135,35 @@ TEST(Robot, LinkPosesFromBulletEqualTheUrdfComposedByHand) {
   }
 }
 
+// base_motion_W is base_pose_W, base_linear_velocity_W and base_angular_velocity_W from one
+// evaluation of Bullet's base transform: the same numbers bit for bit, and the root link origin's
+// velocity that set_base_velocity_W was given (to rounding; the COM of these bases is off it).
+TEST(Robot, BaseMotionIsThePoseAndVelocitiesReadOneByOne) {
+  std::mt19937 generator(20261224);
+  std::uniform_real_distribution<double> speed(-3.0, 3.0);
+  for (const char* name : kShippedModels) {
+    SCOPED_TRACE(name);
+    World world(no_ground());
+    Robot& robot = world.load_robot(model_path(name));
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::Vector3d v_W(speed(generator), speed(generator), speed(generator));
+      const Eigen::Vector3d w_W(speed(generator), speed(generator), speed(generator));
+      robot.set_base_pose_W(random_pose(generator));
+      robot.set_base_velocity_W(v_W, w_W);
+      const Robot::BaseMotionW m = robot.base_motion_W();
+      const Eigen::Isometry3d X_WB = robot.base_pose_W();
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(m.X_WB.translation()[i], X_WB.translation()[i]);
+        EXPECT_EQ(m.v_W_mps[i], robot.base_linear_velocity_W()[i]);
+        EXPECT_EQ(m.omega_W_radps[i], robot.base_angular_velocity_W()[i]);
+        for (int j = 0; j < 3; ++j) EXPECT_EQ(m.X_WB.linear()(i, j), X_WB.linear()(i, j));
+      }
+      EXPECT_LT((m.v_W_mps - v_W).norm(), 1e-12);
+      EXPECT_LT((m.omega_W_radps - w_W).norm(), 1e-12);
+    }
+  }
+}
+
 // The whole-body mass properties from Bullet's per-link masses and principal inertias equal
 // those computed from the URDF inertials (model_kinematics), at random joint positions: this
 // checks the diagonalization of the non-diagonal tensors and the COM frames, and with merged
