@@ -41,9 +41,15 @@ Mat3 euler_coriolis_matrix(const EulerTrig& trig, const Vec3& eta_dot_radps,
 Vec3 euler_coriolis_transpose_times_rate(const EulerTrig& trig, const Vec3& eta_dot_radps,
                                          const Mat3& inertia_body_kgm2) {
   const Mat3 Q = euler_rate_to_body_rate(trig);
-  const Vec3 omega_B = Q * eta_dot_radps;  // (1c)
-  const Vec3 h_B = inertia_body_kgm2 * omega_B;
-  return Q.transpose() * h_B.cross(omega_B) +
+  return euler_coriolis_transpose_times_rate(trig, Q, Q * eta_dot_radps, eta_dot_radps,
+                                             inertia_body_kgm2);  // ω = Qη̇, (1c)
+}
+
+Vec3 euler_coriolis_transpose_times_rate(const EulerTrig& trig, const Mat3& Q,
+                                         const Vec3& omega_B_radps, const Vec3& eta_dot_radps,
+                                         const Mat3& inertia_body_kgm2) {
+  const Vec3 h_B = inertia_body_kgm2 * omega_B_radps;
+  return Q.transpose() * h_B.cross(omega_B_radps) +
          euler_rate_to_body_rate_derivative(trig, eta_dot_radps).transpose() * h_B;
 }
 

@@ -39,6 +39,10 @@ Mat3 euler_coriolis_matrix(const EulerTrig& trig, const Vec3& eta_dot_radps,
 //   Cᵀη̇ = QᵀS(h)Qη̇ + Q̇ᵀI_bQη̇ = Qᵀ(h × ω) + Q̇ᵀh   (the estimator's (12) and (4b) by (8)).
 Vec3 euler_coriolis_transpose_times_rate(const EulerTrig& trig, const Vec3& eta_dot_radps,
                                          const Mat3& inertia_body_kgm2);
+// The same with Q(η) and ω = Q η̇ [rad/s] already at hand.
+Vec3 euler_coriolis_transpose_times_rate(const EulerTrig& trig, const Mat3& Q,
+                                         const Vec3& omega_B_radps, const Vec3& eta_dot_radps,
+                                         const Mat3& inertia_body_kgm2);
 
 // The closed form printed under (4b). Kept only so tests can show it fails (8); never use it.
 Mat3 euler_coriolis_matrix_as_printed(const Vec3& eta_rad, const Vec3& eta_dot_radps,

@@ -5,8 +5,7 @@
 namespace aerowrench::runtime {
 
 Mat3 rotation_paper_from_world(const Eigen::Quaterniond& q_W_B) {
-  const Mat3 P = Vec3(1.0, -1.0, -1.0).asDiagonal();
-  return P * q_W_B.normalized().toRotationMatrix() * P;
+  return flip_yz(Mat3(q_W_B.normalized().toRotationMatrix()));
 }
 
 BodyStatePaper to_paper(const BodyStateWorld& world) { return to_paper_with_trig(world).state; }
@@ -29,6 +28,7 @@ StepStatePaper to_paper_step(const BodyStatePaper& state, const control::EulerTr
   step.p_I_m = state.p_I_m;
   step.p_dot_I_mps = state.p_dot_I_mps;
   step.eta_dot_radps = state.eta_dot_radps;
+  step.omega_B_radps = state.omega_B_radps;
   step.trig = trig;
   step.R_I_B = control::rotation_from_euler(trig);
   step.Q = control::euler_rate_to_body_rate(trig);
@@ -40,11 +40,10 @@ StepStatePaper to_paper_step(const Vec3& p_W_m, const Vec3& v_W_mps, const Mat3&
   StepStatePaper step;
   step.p_I_m = world_to_inertial(p_W_m);
   step.p_dot_I_mps = world_to_inertial(v_W_mps);
-  const Mat3 P = Vec3(1.0, -1.0, -1.0).asDiagonal();
-  step.R_I_B = P * R_W_B * P;
+  step.R_I_B = flip_yz(R_W_B);
   step.trig = control::EulerTrig(step.R_I_B);
-  const Vec3 omega_B_radps = step.R_I_B.transpose() * world_to_inertial(omega_W_radps);
-  step.eta_dot_radps = control::body_rate_to_euler_rate(step.trig) * omega_B_radps;  // (1c)
+  step.omega_B_radps = step.R_I_B.transpose() * world_to_inertial(omega_W_radps);
+  step.eta_dot_radps = control::body_rate_to_euler_rate(step.trig) * step.omega_B_radps;  // (1c)
   step.Q = control::euler_rate_to_body_rate(step.trig);
   return step;
 }

@@ -19,6 +19,13 @@ using control::Vec3;
 
 // Applies P = diag(1, −1, −1) to a vector (either direction: P is its own inverse).
 inline Vec3 flip_yz(const Vec3& v) { return {v.x(), -v.y(), -v.z()}; }
+// P R P of a rotation between W and B_u (R_I_Bp = P R_W_Bu P): the signs of rows and columns y, z.
+inline Mat3 flip_yz(const Mat3& R) {
+  Mat3 out = R;
+  out.block<1, 2>(0, 1) = -R.block<1, 2>(0, 1);
+  out.block<2, 1>(1, 0) = -R.block<2, 1>(1, 0);
+  return out;
+}
 
 // Rigid-body state of the vehicle as the simulation reports it.
 struct BodyStateWorld {
@@ -55,6 +62,7 @@ struct StepStatePaper {
   Vec3 p_I_m = Vec3::Zero();
   Vec3 p_dot_I_mps = Vec3::Zero();
   Vec3 eta_dot_radps = Vec3::Zero();
+  Vec3 omega_B_radps = Vec3::Zero();  // paper body frame; Q η̇ to rounding
   control::EulerTrig trig;
   Mat3 R_I_B = Mat3::Identity();  // control::rotation_from_euler(trig)
   Mat3 Q = Mat3::Identity();      // control::euler_rate_to_body_rate(trig), (1c)

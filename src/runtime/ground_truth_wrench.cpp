@@ -22,7 +22,7 @@ void GroundTruthWrench::begin_period(const BodyStatePaper& state, double thrust_
 void GroundTruthWrench::add_step(const StepStatePaper& state, double dt_s) {
   force_integral_ += dt_s * thrust_N_ * state.R_I_B.col(2);  // u R i₃
   const control::Vec3 CT_eta_dot = control::euler_coriolis_transpose_times_rate(
-      state.trig, state.eta_dot_radps, nominal_.inertia_body_kgm2);
+      state.trig, state.Q, state.omega_B_radps, state.eta_dot_radps, nominal_.inertia_body_kgm2);
   moment_integral_ += dt_s * (CT_eta_dot + state.Q.transpose() * torque_B_Nm_);  // (9)
   duration_s_ += dt_s;
 }

@@ -67,5 +67,33 @@ TEST(FrameAdapter, PaperRotationMapsBodyVectorsLikeTheWorldOne) {
   EXPECT_TRUE((R_I_B * flip_yz(v_Bu)).isApprox(world_to_inertial(v_W), 1e-12));
 }
 
+// The per-step state read from a rotation matrix is the period's state without the angles: the
+// same position, velocity, rates and body rate, and R(η), Q(η) of its η; flip_yz of a matrix is
+// P R P with P = diag(1, −1, −1) multiplied out.
+TEST(FrameAdapter, StepStateFromARotationMatrixIsThePaperStateWithoutTheAngles) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Mat3 P = Vec3(1.0, -1.0, -1.0).asDiagonal();
+  for (int i = 0; i < 200; ++i) {
+    BodyStateWorld world;
+    world.p_W_m = 5.0 * Vec3(u(rng), u(rng), u(rng));
+    world.v_W_mps = 2.0 * Vec3(u(rng), u(rng), u(rng));
+    world.q_W_B = world_quaternion_from_zyx(1.4 * u(rng), 1.4 * u(rng), 3.0 * u(rng));
+    world.omega_W_radps = 3.0 * Vec3(u(rng), u(rng), u(rng));
+    const Mat3 R_W_B = world.q_W_B.toRotationMatrix();
+    EXPECT_EQ(flip_yz(R_W_B), Mat3(P * R_W_B * P));
+    const BodyStatePaper paper = to_paper(world);
+    const StepStatePaper step =
+        to_paper_step(world.p_W_m, world.v_W_mps, R_W_B, world.omega_W_radps);
+    EXPECT_EQ(step.p_I_m, paper.p_I_m);
+    EXPECT_EQ(step.p_dot_I_mps, paper.p_dot_I_mps);
+    EXPECT_LT((step.eta_dot_radps - paper.eta_dot_radps).norm(), 1e-11);
+    EXPECT_LT((step.omega_B_radps - paper.omega_B_radps).norm(), 1e-12);
+    EXPECT_LT((step.omega_B_radps - step.Q * step.eta_dot_radps).norm(), 1e-11);
+    EXPECT_LT((step.R_I_B - control::rotation_from_euler(paper.eta_rad)).norm(), 1e-12);
+    EXPECT_LT((step.Q - control::euler_rate_to_body_rate(paper.eta_rad)).norm(), 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace aerowrench::runtime
