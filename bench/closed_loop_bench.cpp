@@ -19,33 +19,36 @@
 // Run: build/<dir>/bench/aerowrench_closed_loop_bench --benchmark_repetitions=5
 //        --benchmark_report_aggregates_only=true   (one CPU: prefix with taskset -c 1)
 //
-// 2026-12-24 (later), build/release, taskset -c 1, load 1.0-1.2, medians of 5, this tree and the
-// one before its cuts (71b0a6c) alternated three times; overhead, then closed and raw µs/step:
-//                        before (71b0a6c)                  after
-//   case_b               +33..+36 % (2.73-2.76, 2.00-2.07)  +26..+27 % (2.55-2.60, 2.01-2.07)
-//   case_b_no_split      +19..+20 %                         +15..+16 %
-//   arm_swing            +20 %      (5.67-5.70, 4.73-4.75)  +16..+17 % (5.57-5.62, 4.78-4.84)
-//   arm_swing_no_split   +10 %                              +9..+10 %  (5.22-5.29, 4.77-4.84)
-//   pick_and_place       +20..+21 %                         +17..+18 %
-// rtf: case_b 365-371 -> 388-395, arm_swing 177-178 -> 180-181 (target 160), pick_and_place
-// 157-158 -> 158-161 (target 150). The 10 % target is met by arm_swing without the physical
-// wrench split only. Before this issue's cuts (the first run of this bench, load 4, no taskset)
-// case B was at +67 %, arm_swing +41 %, pick_and_place +32 %.
+// 2026-12-24 (last), build/release, taskset -c 1, load 0.1-0.7, medians of 5, this tree and the
+// one before its last cuts (b3a6834) alternated three times; overhead, then closed µs/step (raw
+// 2.00-2.04 for case B, 4.76-4.81 for arm_swing in both):
+//                        before (b3a6834)          after
+//   case_b               +28..+29 % (2.57-2.63)    +25..+26 % (2.52-2.53)
+//   case_b_no_split      +16..+17 %                +15 %
+//   arm_swing            +16..+17 % (5.53-5.59)    +15 %      (5.48-5.52)
+//   arm_swing_no_split   +9 %                      +8 %
+//   pick_and_place       +18 %                     +17 %
+// rtf: case_b 385-393 -> 398-400, arm_swing 181-182 -> 183-184 (target 160), pick_and_place
+// 161-162 -> 162-164 (target 150). The 10 % target is met by arm_swing without the physical
+// wrench split only. Earlier in the issue, alternated with 71b0a6c (load 1.0-1.2): case B
+// +33..+36 %, arm_swing +20 %; before its first cuts (load 4, no taskset) case B was at +67 %,
+// arm_swing +41 %, pick_and_place +32 %.
 // Where it goes, in instructions (callgrind, `aerowrench run`, log off, inline controller;
 // load-independent), against the raw step (World::step, RotorSet::step and apply, servos,
 // gripper):
-//   case B, 10 s: loop 283.0 M against raw 227.4 M (+24.5 %): the split 22.9 (its body motions
-//     11.3), the base's state in the paper's frames for it and the ground truth 6.2, the ground
-//     truth's sums 2.8; per period 23.3 M, 10.3 % of the raw step by itself: the controller
-//     (ControllerStack::step) 7.8, the sample, the sensors' noise, the checks and the row's state
-//     half (begin_period) 8.8, the row's completion with its energy balance 3.3, the split's and
-//     ground truth's period ends 1.8. So case B cannot reach +10 % while every period observes,
-//     checks and logs: 23.3 k instructions a period against the raw physics' 227 k (2.0 µs a
-//     step).
-//     Without the split: 259.0 against 226.6 M (+14.3 %).
-//   arm_swing, 35 s: 2455.0 against 2152.8 M (+14.0 %): the split 155 (compTreeLinkVelocities
-//     for 7 bodies 65 of it), per period 120 (5.6 %); without the split 2296.3 against 2150.1 M
-//     (+6.8 %).
+//   case B, 10 s: loop 277.0 M against raw 227.4 M (+21.8 %; 282.7 at b3a6834, +24.3 %): the
+//     split 22.9 by itself (10.1 % of the raw step; 10.4 its body motions, compTreeLinkVelocities
+//     7.0 of those), the rest of the per-step bookkeeping (the base's state in the paper's frames,
+//     the ground truth's sums) 8.7, per period 19.2 (8.5 %): the controller
+//     (ControllerStack::step) 6.1; begin_period 7.9 (the sample, the sensors' noise, the checks,
+//     the row's state half, the ground truth's and the split's period ends); the row's completion
+//     with its energy balance 2.6; the period starts of both 0.6; the row sink 0.6. So case B
+//     cannot reach +10 % with the split on: the split's per-step accounting alone is 10 % of a
+//     2.0 µs step of this model, and each period observes, checks and logs. Without the split:
+//     254.1 against 226.7 M (+12.1 %; +14.3 % before the last cuts).
+//   arm_swing, 35 s: 2428.5 against 2153.1 M (+12.8 %; was +14.0 %): the split 148.8 (6.9 %;
+//     compTreeLinkVelocities for 7 bodies 58.8 of it); without the split 2279.7 against 2150.6 M
+//     (+6.0 %; was +6.8 %).
 
 #include <benchmark/benchmark.h>
 

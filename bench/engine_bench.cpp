@@ -44,6 +44,10 @@
 //   bullet_tolerance_warm_start_1 366 µs (5.72 per manifold, 0.96: within MuJoCo's). The boxes
 //   end 25 µm from their start in Bullet with or without the options, 0.86 mm in MuJoCo (soft
 //   contacts).
+//   Tighter tolerances with warm start 1 (registered for two runs, 2026-12-24 later, load 3.1-3.5,
+//   medians of 5; MuJoCo 5.87-5.90 µs per pair, the two registered variants 5.63-5.69 and
+//   9.16-9.17 per manifold): 7e-5 6.62 µs per manifold (1.13), 5e-5 8.20 (1.40), 3e-5 9.13-9.26,
+//   1e-5 9.17-9.23, 1e-6 9.26-9.46 (1.55-1.60): below 1e-4 the sweeps rarely end early.
 // Why Bullet's manifolds cost what they do, under callgrind (load-independent; boxes/bullet,
 // --benchmark_min_time=0): 81 % of the instructions are the solver's sweeps
 // (btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations: 50 sweeps of 768
