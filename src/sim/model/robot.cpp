@@ -502,12 +502,9 @@ Eigen::Vector3d Robot::base_linear_velocity_W() const {
 
 Robot::BaseMotionW Robot::base_motion_W() const {
   const btTransform X_WC = multibody_->getBaseWorldTransform();
-  const Eigen::Matrix3d R_WC = to_eigen(X_WC.getBasis());
-  const Eigen::Vector3d c_to_o_W = R_WC * X_CL_[0].translation();  // p_o − p_c
+  const Eigen::Vector3d c_to_o_W = to_eigen(X_WC.getBasis()) * X_CL_[0].translation();  // p_o − p_c
   BaseMotionW m;
-  m.X_WB.linear().noalias() = R_WC * X_CL_[0].linear();
-  m.X_WB.translation() = c_to_o_W + to_eigen(X_WC.getOrigin());
-  m.X_WB.makeAffine();
+  m.X_WB = compose(X_WC, X_CL_[0]);
   m.omega_W_radps = to_eigen(multibody_->getBaseOmega());
   m.v_W_mps = to_eigen(multibody_->getBaseVel()) +
               m.omega_W_radps.cross(c_to_o_W);  // v_c + ω × (p_o − p_c)
