@@ -29,8 +29,12 @@
 //   arm_swing_no_split   +9 %                      +8 %
 //   pick_and_place       +18 %                     +17 %
 // rtf: case_b 385-393 -> 398-400, arm_swing 181-182 -> 183-184 (target 160), pick_and_place
-// 161-162 -> 162-164 (target 150). The 10 % target is met by arm_swing without the physical
-// wrench split only. Earlier in the issue, alternated with 71b0a6c (load 1.0-1.2): case B
+// 161-162 -> 162-164 (target 150). With the solver's early end of the sweeps as the default
+// (world.solver_tolerance_mps 1e-4, solver_warm_start 1; three runs, taskset -c 1, load 1.3-1.7):
+// pick_and_place raw 5.10-5.15 µs/step, +16..+18 %, rtf 168-170; case_b +24..+25 % (rtf 409-411),
+// no split +15 %; arm_swing +14..+15 % (rtf 185-186), no split +8 % (case B and arm_swing hold no
+// object: their costs did not move). The 10 % target is met by arm_swing without the
+// physical wrench split only. Earlier in the issue, alternated with 71b0a6c (load 1.0-1.2): case B
 // +33..+36 %, arm_swing +20 %; before its first cuts (load 4, no taskset) case B was at +67 %,
 // arm_swing +41 %, pick_and_place +32 %.
 // Where it goes, in instructions (callgrind, `aerowrench run`, log off, inline controller;

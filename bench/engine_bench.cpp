@@ -21,11 +21,12 @@
 // does not load, a vehicle that leaves 1.5 ± 0.5 m or tilts more than 0.2 rad, a box that moves
 // more than 5 mm, a non-finite state, or masses that differ between the engines by 1e-6.
 //
-// Bullet variants of boxes (the world keys of docs/scenario.md; the defaults are unchanged):
-//   - bullet_tolerance: world.solver_tolerance_mps = 1e-4 (the sweeps end once none changes a
-//     row's velocity by more than 0.1 mm/s);
-//   - bullet_tolerance_warm_start_1: the same with world.solver_warm_start = 1 (each contact
-//     starts from its whole last impulse, not Bullet's 85 %), so that resting contacts meet it.
+// Bullet variants of boxes (the world keys of docs/scenario.md); boxes/bullet has the defaults,
+// the solver's early end of the sweeps at 1e-4 m/s with the warm start from each contact's whole
+// last impulse (world.solver_tolerance_mps 1e-4, world.solver_warm_start 1):
+//   - bullet_all_sweeps: tolerance 0 and warm start 0.85, Bullet's own settings (every step runs
+//     all 50 sweeps; the defaults before 2026-12-24's last commits);
+//   - bullet_warm_start_0.85: tolerance 1e-4 with Bullet's warm start 0.85.
 //
 // Run: build/release/bench/aerowrench_engine_bench --benchmark_repetitions=5
 //        --benchmark_enable_random_interleaving=true
@@ -39,23 +40,30 @@
 //   hexa_arm 4.93 / 10.14 (0.49), small_quad 0.91 / 1.46 (0.62). In hover neither engine has a
 //   contact (0 manifolds, 0 contacts): these are steps of the multibody, its actuation and the
 //   broad phase.
-//   boxes 588 / 382 µs (1.54): 9.19 µs per manifold (64) against 5.97 µs per MuJoCo pair (64
-//   pairs, 256 contacts). bullet_tolerance 556 µs (8.69 per manifold, 1.45);
-//   bullet_tolerance_warm_start_1 366 µs (5.72 per manifold, 0.96: within MuJoCo's). The boxes
-//   end 25 µm from their start in Bullet with or without the options, 0.86 mm in MuJoCo (soft
-//   contacts).
+//   boxes 588 / 382 µs (1.54) at tolerance 0 and warm start 0.85: 9.19 µs per manifold (64)
+//   against 5.97 µs per MuJoCo pair (64 pairs, 256 contacts); tolerance 1e-4 alone 556 µs (8.69
+//   per manifold, 1.45); with warm start 1 (now the defaults) 366 µs (5.72 per manifold, 0.96:
+//   within MuJoCo's). The boxes end 25 µm from their start in Bullet with or without the options,
+//   0.86 mm in MuJoCo (soft contacts).
 //   Tighter tolerances with warm start 1 (registered for two runs, 2026-12-24 later, load 3.1-3.5,
 //   medians of 5; MuJoCo 5.87-5.90 µs per pair, the two registered variants 5.63-5.69 and
 //   9.16-9.17 per manifold): 7e-5 6.62 µs per manifold (1.13), 5e-5 8.20 (1.40), 3e-5 9.13-9.26,
 //   1e-5 9.17-9.23, 1e-6 9.26-9.46 (1.55-1.60): below 1e-4 the sweeps rarely end early.
-// Why Bullet's manifolds cost what they do, under callgrind (load-independent; boxes/bullet,
-// --benchmark_min_time=0): 81 % of the instructions are the solver's sweeps
-// (btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations: 50 sweeps of 768
-// rows, a normal and two friction rows per contact point, every step), 7 % collision detection.
-// Bullet ends the sweeps early only below m_leastSquaresResidualThreshold, 0 by default. A
-// tolerance alone saves 5 % of the step; with each contact starting from its whole last impulse
+// With those the defaults (2026-12-24, last; taskset -c 1, load 1.7-1.9, medians of 5, same run):
+//   boxes/bullet 358 µs, 5.60 µs per manifold against MuJoCo's 5.90 per pair (0.95);
+//   bullet_all_sweeps 594 µs (9.29, 1.57); bullet_warm_start_0.85 550 µs (8.59, 1.46). The
+//   vehicles in hover, which have no contact row, within a few % of the run above: pelican 0.91
+//   / 2.04 µs (0.45), pelican_pendulum 2.03 / 3.02 (0.67), pelican_arm 3.87 / 6.56 (0.59),
+//   pelican_arm_pendulum 5.02 / 8.01 (0.63), x_quad_arm 2.07 / 4.09 (0.51), hexa_arm 4.79 / 10.21
+//   (0.47), small_quad 0.91 / 1.47 (0.62).
+// Why Bullet's manifolds cost what they did, under callgrind (load-independent; boxes/bullet, then
+// with tolerance 0 and warm start 0.85, --benchmark_min_time=0): 81 % of the instructions are the
+// solver's sweeps (btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations: 50
+// sweeps of 768 rows, a normal and two friction rows per contact point, every step), 7 % collision
+// detection. Bullet ends the sweeps early only below m_leastSquaresResidualThreshold, 0 by default.
+// A tolerance alone saves 5 % of the step; with each contact starting from its whole last impulse
 // instead of 85 % of it, 38 %. Issue 21's 1.1-1.4 ms for 64 touching boxes was another
-// arrangement; this one costs 0.59 ms per step with the defaults.
+// arrangement; this one cost 0.59 ms per step with tolerance 0 and warm start 0.85.
 // (Google Benchmark's "Library was built as DEBUG" warning is about Debian's libbenchmark.)
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -270,12 +278,17 @@ struct BulletBoxes {
   }
 };
 
-// Every box awake (sleeping off); the solver's early end of the sweeps [m/s] and warm start.
-sim::WorldSettings awake_settings(double solver_tolerance_mps = 0.0,
-                                  double solver_warm_start = 0.85) {
+// Every box awake (sleeping off), the solver's keys at their defaults.
+sim::WorldSettings awake_settings() {
   sim::WorldSettings settings;
   settings.sleep_speed_mps = 0.0;
   settings.sleep_angular_speed_radps = 0.0;
+  return settings;
+}
+
+// The same with the solver's early end of the sweeps [m/s] and warm start [-] set.
+sim::WorldSettings awake_settings(double solver_tolerance_mps, double solver_warm_start) {
+  sim::WorldSettings settings = awake_settings();
   settings.solver_tolerance_mps = solver_tolerance_mps;
   settings.solver_warm_start = solver_warm_start;
   return settings;
@@ -521,10 +534,10 @@ void register_benchmarks() {
   }
   benchmark::RegisterBenchmark("boxes/bullet", BM_BulletBoxes, awake_settings())
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("boxes/bullet_tolerance", BM_BulletBoxes, awake_settings(1e-4))
+  benchmark::RegisterBenchmark("boxes/bullet_all_sweeps", BM_BulletBoxes, awake_settings(0.0, 0.85))
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("boxes/bullet_tolerance_warm_start_1", BM_BulletBoxes,
-                               awake_settings(1e-4, 1.0))
+  benchmark::RegisterBenchmark("boxes/bullet_warm_start_0.85", BM_BulletBoxes,
+                               awake_settings(1e-4, 0.85))
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("boxes/mujoco", BM_MujocoBoxes)->Unit(benchmark::kMillisecond);
 }

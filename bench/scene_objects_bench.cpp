@@ -22,6 +22,12 @@
 // pads): resting_none 3.3 µs, resting_rigid_body 11.5, resting_multibody 11.3, held_rigid_body
 // 14.2 (offset 0.59 mm, drift 0.06 nm), held_multibody 14.9 (1.11 mm, 0.23 mm),
 // held_rigid_body_10_iterations 8.7 (0.53 mm, 0.1 nm), attached_rigid_body 12.4 (0.64 mm, 0.7 nm).
+// With the solver's early end of the sweeps as the default (world.solver_tolerance_mps 1e-4,
+// solver_warm_start 1; 2026-12-24, taskset -c 1, load 1.3-1.7, medians of 5): resting_none 3.2 µs,
+// resting_rigid_body 4.5, resting_multibody 6.3, held_rigid_body 14.2 (offset 0.59 mm, drift
+// 0.06 nm), held_multibody 14.9 (1.11 mm, 0.23 mm), held_rigid_body_10_iterations 8.7 (0.53 mm,
+// 0.1 nm), attached_rigid_body 7.9 (0.64 mm, 8 pm): what rests or is attached ends its sweeps
+// early, a box squeezed by the finger drives does not.
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>

@@ -2,7 +2,7 @@
 # 200 random variations of the pick (the box's position within ±5 mm and yaw within ±10° on the
 # table, its mass 0.1–0.3 kg and friction 0.5–1.0, the approach ±3 mm in height), each flown with
 # the contact solver at 10, 20 and 50 iterations, physics steps of 1 and 0.5 ms, and the
-# project's contact solver and Bullet's own: 200 × 3 × 2 × 2 = 2400 runs of 30 s (~25 min on
+# project's contact solver and Bullet's own: 200 × 3 × 2 × 2 = 2400 runs of 30 s (~8 min on
 # two cores). A run holds when the box never moves more than grasp.slip_tolerance_m (1 cm) in the
 # gripper: its tasks_ok and max_grasp_drift_m say so.
 #   aerowrench batch experiments/sweeps/grasp_robustness.yaml --out out/grasp_robustness

@@ -31,7 +31,8 @@
 //    (grasping and resting contacts need more than 10); SOLVER_USE_2_FRICTION_DIRECTIONS is
 //    ORed into the world's solver mode (the mode is only ever ORed into, never assigned: the
 //    world's constructor already sets flags there). Bullet's erp2 = 0.2 is kept. Bullet's early
-//    end of the sweeps (solver_tolerance_mps) is off by default, as in Bullet.
+//    end of the sweeps (solver_tolerance_mps), off in Bullet, is on at 1e-4 with the warm start
+//    from the whole last impulse (solver_warm_start 1, Bullet's 0.85).
 //  - Contacts: friction 0.5 → contact_friction (0.8) on every collider and on the ground (Bullet
 //    multiplies the two sides' coefficients); restitution 0 (no bouncing feet); collision
 //    margin 0.04 m → 1 mm on every convex shape (a 4 cm margin is larger than a finger).
@@ -68,17 +69,17 @@ struct WorldSettings {
   int solver_iterations = 50;
   // The solver ends a step's sweeps early, before solver_iterations, once a whole sweep changed
   // no row's relative velocity (contact normal, friction, joint limit or motor) by more than
-  // this [m/s or rad/s], >= 0; 0: every step runs all solver_iterations sweeps (Bullet's
-  // m_leastSquaresResidualThreshold, 0 by default). With solver_warm_start 1, resting contacts
-  // meet 1e-4 in most steps (a tower of 4 boxes: 30 of 50 sweeps on average; 64 boxes in 16
-  // towers: 0.62 of the step time, bench/engine_bench.cpp); a sliding cube then stops 0.4 %
-  // short (test/sim/world/world_test.cpp).
-  double solver_tolerance_mps = 0.0;
+  // this [m/s or rad/s], >= 0 (Bullet's m_leastSquaresResidualThreshold, 0 there: every step
+  // runs all solver_iterations sweeps). With solver_warm_start 1, resting contacts meet 1e-4 in
+  // most steps (a tower of 4 boxes: 30 of 50 sweeps on average; 64 boxes in 16 towers: 0.62 of
+  // the step time of tolerance 0 and warm start 0.85, bench/engine_bench.cpp); a sliding cube
+  // then stops 0.4 % short (test/sim/world/world_test.cpp).
+  double solver_tolerance_mps = 1e-4;
   // The share of each contact row's last impulse the solver starts a step from, in [0, 1]
   // (Bullet's m_warmstartingFactor; its default 0.85). 1: a resting contact starts at last
   // step's solution, so that solver_tolerance_mps can end its sweeps early; the converged
   // impulses are the same, only the starting point of the sweeps moves.
-  double solver_warm_start = 0.85;
+  double solver_warm_start = 1.0;
   // Contact friction coefficient of every collider (Bullet combines two by product), >= 0.
   double contact_friction = 0.8;
   // Contact restitution of every collider, in [0, 1].

@@ -66,10 +66,12 @@ TEST(SceneObjects, BoxDroppedOnTableRestsOnIt) {
   EXPECT_FALSE(objects.is_static(b));
   for (int k = 0; k < 1500; ++k) world.step(kDt);
   const Eigen::Isometry3d X = objects.pose_W(b);
-  // Centre one half side above the table top, to the collision margin.
+  // Centre one half side above the table top, to the collision margin; where it fell, to 0.25 mm:
+  // it lands at 1.25 m/s, and the solver's warm start from the whole impulse of the impact step
+  // (world.solver_warm_start 1) shifts it 0.10 mm sideways (measured; 0.026 mm at 0.85).
   EXPECT_NEAR(X.translation().z(), 0.5 + 0.02, world.settings().collision_margin_m);
-  EXPECT_NEAR(X.translation().x(), 1.05, 1e-4);
-  EXPECT_NEAR(X.translation().y(), 0.1, 1e-4);
+  EXPECT_NEAR(X.translation().x(), 1.05, 2.5e-4);
+  EXPECT_NEAR(X.translation().y(), 0.1, 2.5e-4);
   EXPECT_LT(objects.linear_velocity_W(b).norm(), 1e-3);
   EXPECT_LT(Eigen::AngleAxisd(X.linear()).angle(), 1e-3);
   // The table has not moved.

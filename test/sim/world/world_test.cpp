@@ -144,7 +144,10 @@ struct Cubes {
 
   Cubes(double tolerance_mps, double warm_start, const std::vector<Eigen::Vector3d>& centres_W,
         const Eigen::Vector3d& v0_mps = Eigen::Vector3d::Zero())
-      : world(settings(tolerance_mps, warm_start)) {
+      : Cubes(settings(tolerance_mps, warm_start), centres_W, v0_mps) {}
+  Cubes(const WorldSettings& s, const std::vector<Eigen::Vector3d>& centres_W,
+        const Eigen::Vector3d& v0_mps = Eigen::Vector3d::Zero())
+      : world(s) {
     for (std::size_t i = 0; i < centres_W.size(); ++i) {
       SceneObjectSpec spec;
       spec.name = "cube_" + std::to_string(i);
@@ -155,12 +158,17 @@ struct Cubes {
       objects.add(spec);
     }
   }
-  static WorldSettings settings(double tolerance_mps, double warm_start) {
+  // The defaults with sleeping off.
+  static WorldSettings settings() {
     WorldSettings s;
-    s.solver_tolerance_mps = tolerance_mps;
-    s.solver_warm_start = warm_start;
     s.sleep_speed_mps = 0.0;
     s.sleep_angular_speed_radps = 0.0;
+    return s;
+  }
+  static WorldSettings settings(double tolerance_mps, double warm_start) {
+    WorldSettings s = settings();
+    s.solver_tolerance_mps = tolerance_mps;
+    s.solver_warm_start = warm_start;
     return s;
   }
   // Bullet's count of the sweeps it ran in the last island it solved.
@@ -177,7 +185,7 @@ std::vector<Eigen::Vector3d> tower() {
 
 // A tower of four cubes at rest for 1 s: with a tolerance of 0.1 mm/s and the warm start from the
 // whole last impulse the solver ends its sweeps early in most steps (measured: a mean of 30 of
-// 50, 41 % of the steps still run all 50), where it runs all 50 in every step with the defaults;
+// 50, 41 % of the steps still run all 50), where it runs all 50 in every step at tolerance 0;
 // the tower stays where it was and the two runs agree to 0.6 µm (measured).
 TEST(World, SolverToleranceEndsTheSweepsOfRestingContactsEarly) {
   Cubes all(0.0, 0.85, tower());
@@ -196,6 +204,18 @@ TEST(World, SolverToleranceEndsTheSweepsOfRestingContactsEarly) {
     EXPECT_LT((p_all - tower()[static_cast<std::size_t>(i)]).norm(), 1e-3) << "cube " << i;
     EXPECT_LT((p_early - p_all).norm(), 2e-6) << "cube " << i;
   }
+}
+
+// The defaults are the early end: a resting tower runs fewer sweeps than the 50 of
+// solver_iterations, as with the keys set (the test above).
+TEST(World, DefaultSolverKeysEndTheSweepsOfRestingContactsEarly) {
+  Cubes defaults(Cubes::settings(), tower());
+  int sweeps = 0;
+  for (int k = 0; k < 1000; ++k) {
+    defaults.world.step(1e-3);
+    sweeps += defaults.sweeps();
+  }
+  EXPECT_LE(sweeps, 40 * 1000);
 }
 
 // A cube sliding at 1 m/s stops about v²/(2 μ g) = 7.97 cm away (μ = 0.8 · 0.8; Bullet's stop is
