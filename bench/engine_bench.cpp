@@ -25,7 +25,7 @@
 // the solver's early end of the sweeps at 1e-4 m/s with the warm start from each contact's whole
 // last impulse (world.solver_tolerance_mps 1e-4, world.solver_warm_start 1):
 //   - bullet_all_sweeps: tolerance 0 and warm start 0.85, Bullet's own settings (every step runs
-//     all 50 sweeps; the defaults before 2026-12-24's last commits);
+//     all 50 sweeps; the defaults before c20ab5f);
 //   - bullet_warm_start_0.85: tolerance 1e-4 with Bullet's warm start 0.85.
 //
 // Run: build/release/bench/aerowrench_engine_bench --benchmark_repetitions=5
@@ -46,23 +46,26 @@
 //   within MuJoCo's). The boxes end 25 µm from their start in Bullet with or without the options,
 //   0.86 mm in MuJoCo (soft contacts).
 //   Tighter tolerances with warm start 1 (registered for two runs, 2026-12-24 later, load 3.1-3.5,
-//   medians of 5; MuJoCo 5.87-5.90 µs per pair, the two registered variants 5.63-5.69 and
-//   9.16-9.17 per manifold): 7e-5 6.62 µs per manifold (1.13), 5e-5 8.20 (1.40), 3e-5 9.13-9.26,
-//   1e-5 9.17-9.23, 1e-6 9.26-9.46 (1.55-1.60): below 1e-4 the sweeps rarely end early.
-// With those the defaults (2026-12-24, last; taskset -c 1, load 1.7-1.9, medians of 5, same run):
+//   medians of 5; MuJoCo 5.87-5.90 µs per pair, the defaults' setting 5.63-5.69 and tolerance
+//   0 with warm start 0.85 9.16-9.17 per manifold): 7e-5 6.62 µs per manifold (1.13), 5e-5 8.20
+//   (1.40), 3e-5 9.13-9.26, 1e-5 9.17-9.23, 1e-6 9.26-9.46 (1.55-1.60): below 1e-4 the sweeps
+//   rarely end early.
+// With those as the defaults (2026-12-24, last; taskset -c 1, load 1.7-1.9, medians of 5, same
+// run):
 //   boxes/bullet 358 µs, 5.60 µs per manifold against MuJoCo's 5.90 per pair (0.95);
 //   bullet_all_sweeps 594 µs (9.29, 1.57); bullet_warm_start_0.85 550 µs (8.59, 1.46). The
 //   vehicles in hover, which have no contact row, within a few % of the run above: pelican 0.91
 //   / 2.04 µs (0.45), pelican_pendulum 2.03 / 3.02 (0.67), pelican_arm 3.87 / 6.56 (0.59),
 //   pelican_arm_pendulum 5.02 / 8.01 (0.63), x_quad_arm 2.07 / 4.09 (0.51), hexa_arm 4.79 / 10.21
 //   (0.47), small_quad 0.91 / 1.47 (0.62).
-// Why Bullet's manifolds cost what they did, under callgrind (load-independent; boxes/bullet, then
-// with tolerance 0 and warm start 0.85, --benchmark_min_time=0): 81 % of the instructions are the
+// Why Bullet's manifolds cost what they did, under callgrind (load-independent; boxes/bullet when
+// it had tolerance 0 and warm start 0.85, the settings of boxes/bullet_all_sweeps now;
+// --benchmark_min_time=0): 81 % of the instructions are the
 // solver's sweeps (btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations: 50
 // sweeps of 768 rows, a normal and two friction rows per contact point, every step), 7 % collision
-// detection. Bullet ends the sweeps early only below m_leastSquaresResidualThreshold, 0 by default.
-// A tolerance alone saves 5 % of the step; with each contact starting from its whole last impulse
-// instead of 85 % of it, 38 %. Issue 21's 1.1-1.4 ms for 64 touching boxes was another
+// detection. Bullet ends the sweeps early only below m_leastSquaresResidualThreshold, 0 by default
+// in Bullet. A tolerance alone saves 5 % of the step; with each contact starting from its whole
+// last impulse instead of 85 % of it, 38 %. Issue 21's 1.1-1.4 ms for 64 touching boxes was another
 // arrangement; this one cost 0.59 ms per step with tolerance 0 and warm start 0.85.
 // (Google Benchmark's "Library was built as DEBUG" warning is about Debian's libbenchmark.)
 

@@ -59,14 +59,16 @@ nominal:
   inertia_diagonal_kgm2: [0.047, 0.051, 0.049]
 
 world:
-  # 10 contact-solver iterations, as the Pelican's scenario (about 1.2x the speed of 50). The grasp
-  # holds for six box positions within 2 mm of this one at 5, 10, 20 and 50 iterations: box drift
-  # in the palm ≤ 1.6 mm, set down within 1 cm of the spot 1 m from its start (1.4 cm of the
-  # target's goal), weight check 0.8 % off, every task ok, in all 24 runs
-  # (test/experiment/hexa_manipulation_test.cpp checks the six at 10); ≤ 2.0 mm in 144 lifts that
-  # also vary the approach height by ±2 mm and arm_velocity_fraction (0.3; 0.5, the default), ≤ 2.3 mm
-  # with 3 N of grip instead of 5. At 2 N (2 μ F = 2.6 N against m (g + a) ≈ 2.4 N at lift-off)
-  # it slips up to 1.2 cm: it holds by friction, with the margin the forces give.
+  # 10 contact-solver iterations, as the Pelican's scenario. The grasp holds for six box positions
+  # within 2 mm of this one at 5, 10, 20 and 50 iterations: box drift in the palm ≤ 2.1 mm, set
+  # down within 1 cm of the spot 1 m from its start, every task ok, in all 24 runs
+  # (test/experiment/hexa_manipulation_test.cpp checks the six at 10). Measured before the
+  # solver's defaults became tolerance 1e-4 and warm start 1 (at tolerance 0, warm start 0.85):
+  # about 1.2x the speed of 50 iterations; the 24 runs ≤ 1.6 mm, 1.4 cm of the target's goal,
+  # weight check 0.8 % off; ≤ 2.0 mm in 144 lifts that also vary the approach height by ±2 mm
+  # and arm_velocity_fraction (0.3; 0.5, the default), ≤ 2.3 mm with 3 N of grip instead of 5.
+  # At 2 N (2 μ F = 2.6 N against m (g + a) ≈ 2.4 N at lift-off) it slipped up to 1.2 cm: it
+  # holds by friction, with the margin the forces give.
   solver_iterations: 10
 
 objects:

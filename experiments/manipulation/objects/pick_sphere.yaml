@@ -20,10 +20,11 @@ nominal:
   drag_coeff_Nms2: 8.0e-7
 
 world:
-  # 10 contact-solver iterations instead of 50, at 1.14x the speed (pick_and_place's real-time
-  # factor 165-168 vs 144-147 on one core): the grasp (the pelican_arm's domed pads, 8 N per finger) holds as well at 10 as at 20
-  # and 50, with either contact solver and dt 1 or 0.5 ms — in 2394 of 2400 random variations of
-  # the box's pose, mass and friction and of the approach height
+  # 10 contact-solver iterations instead of 50, at 1.14x the speed (pick_and_place's
+  # real_time_factor in summary.json, `aerowrench run` on one core: 165-168 vs 144-147): the grasp
+  # (the pelican_arm's domed pads, 8 N per finger) holds as well at 10 as at 20 and 50, with
+  # either contact solver and dt 1 or 0.5 ms — in 2394 of 2400 random variations of the box's
+  # pose, mass and friction and of the approach height
   # (experiments/sweeps/grasp_robustness.yaml; the margins of each parameter: docs/grasping.md).
   # The box sleeps while it rests on a table (sleep_speed_mps), and the fingers wake it.
   solver_iterations: 10

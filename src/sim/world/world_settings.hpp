@@ -71,7 +71,7 @@ struct WorldSettings {
   // no row's relative velocity (contact normal, friction, joint limit or motor) by more than
   // this [m/s or rad/s], >= 0 (Bullet's m_leastSquaresResidualThreshold, 0 there: every step
   // runs all solver_iterations sweeps). With solver_warm_start 1, resting contacts meet 1e-4 in
-  // most steps (a tower of 4 boxes: 30 of 50 sweeps on average; 64 boxes in 16 towers: 0.62 of
+  // most steps (a tower of 4 boxes: 30 of 50 sweeps on average; 64 boxes in 16 towers: 0.60 of
   // the step time of tolerance 0 and warm start 0.85, bench/engine_bench.cpp); a sliding cube
   // then stops 0.4 % short (test/sim/world/world_test.cpp).
   double solver_tolerance_mps = 1e-4;

@@ -206,8 +206,8 @@ TEST(World, SolverToleranceEndsTheSweepsOfRestingContactsEarly) {
   }
 }
 
-// The defaults are the early end: a resting tower runs fewer sweeps than the 50 of
-// solver_iterations, as with the keys set (the test above).
+// The defaults are the early end: a resting tower runs at most 40 of the 50 sweeps of
+// solver_iterations on average, as with the keys set (the test above: 30 measured).
 TEST(World, DefaultSolverKeysEndTheSweepsOfRestingContactsEarly) {
   Cubes defaults(Cubes::settings(), tower());
   int sweeps = 0;
