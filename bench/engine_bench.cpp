@@ -60,13 +60,13 @@
 //   (0.47), small_quad 0.91 / 1.47 (0.62).
 // Why Bullet's manifolds cost what they did, under callgrind (load-independent; boxes/bullet when
 // it had tolerance 0 and warm start 0.85, the settings of boxes/bullet_all_sweeps now;
-// --benchmark_min_time=0): 81 % of the instructions are the
-// solver's sweeps (btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations: 50
-// sweeps of 768 rows, a normal and two friction rows per contact point, every step), 7 % collision
-// detection. Bullet ends the sweeps early only below m_leastSquaresResidualThreshold, 0 by default
-// in Bullet. A tolerance alone saves 5 % of the step; with each contact starting from its whole
-// last impulse instead of 85 % of it, 38 %. Issue 21's 1.1-1.4 ms for 64 touching boxes was another
-// arrangement; this one cost 0.59 ms per step with tolerance 0 and warm start 0.85.
+// --benchmark_min_time=0): 81 % of the instructions are the solver's sweeps
+// (btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyIterations: 50 sweeps of 768 rows, a
+// normal and two friction rows per contact point, every step), 7 % collision detection. Bullet ends
+// the sweeps early only below m_leastSquaresResidualThreshold, 0 by default in Bullet. A tolerance
+// alone saves 5 % of the step; with each contact starting from its whole last impulse instead of 85
+// % of it, 38 %. Issue 21's 1.1-1.4 ms for 64 touching boxes was another arrangement; this one cost
+// 0.59 ms per step with tolerance 0 and warm start 0.85.
 // (Google Benchmark's "Library was built as DEBUG" warning is about Debian's libbenchmark.)
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>

@@ -23,8 +23,9 @@ nominal:
 
 world:
   # 20 contact-solver iterations instead of 50: the friction grasp still holds (box drift in
-  # the palm 0.08 mm, `aerowrench manipulation` checks it) at 1.16x the speed (real-time factor
-  # 125-129 vs 109-110 on one core); at 10 it holds as well (0.08 mm).
+  # the palm 0.08 mm, `aerowrench manipulation` checks it) at 1.16x the speed (summary.json's
+  # real_time_factor, `aerowrench run` on one core: 125-129 vs 109-110); at 10 it holds as well
+  # (0.08 mm).
   solver_iterations: 20
 
 objects:

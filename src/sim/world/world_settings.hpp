@@ -78,7 +78,9 @@ struct WorldSettings {
   // The share of each contact row's last impulse the solver starts a step from, in [0, 1]
   // (Bullet's m_warmstartingFactor; its default 0.85). 1: a resting contact starts at last
   // step's solution, so that solver_tolerance_mps can end its sweeps early; the converged
-  // impulses are the same, only the starting point of the sweeps moves.
+  // impulses are the same, only the starting point of the sweeps moves. After an impact the
+  // whole last impulse is a worse start: a box landing at 1.25 m/s ends 0.10 mm off sideways
+  // (0.026 mm at 0.85; test/sim/objects/scene_objects_test.cpp).
   double solver_warm_start = 1.0;
   // Contact friction coefficient of every collider (Bullet combines two by product), >= 0.
   double contact_friction = 0.8;
