@@ -53,6 +53,22 @@
 //   arm_swing, 35 s: 2428.5 against 2153.1 M (+12.8 %; was +14.0 %): the split 148.8 (6.9 %;
 //     compTreeLinkVelocities for 7 bodies 58.8 of it); without the split 2279.7 against 2150.6 M
 //     (+6.0 %; was +6.8 %).
+//   case B, 40 s, 2026-12-25 (logs cmp-identical with 618f262's on case B, arm_swing,
+//     pick_and_place and case C): the truth's control::EulerTrig(η) is formed once a period for
+//     the ground truth, the row and its energy balance, and the ground truth's M(η)η̇ at t_k is
+//     the one of the last period's end. Without the split 1013.7 against 906.6 M (+11.8 %; +12.4 %
+//     at 618f262), with it 1105.2 against 909.7 M (+21.5 %; +22.0 %). The CPU medians did not
+//     move past the noise (taskset -c 1, load 1.3-2.0, the two trees alternated twice):
+//     case_b_no_split +14.4..+14.8 % before, +14.5..+15.0 % after; case_b +24.7..+24.9 % and
+//     +24.6..+25.3 %. What is left, in M instructions of the 40 s: without the split, per step the
+//     base's state (Robot::base_motion_W 11.0, to_paper_step 10.0), the ground truth's sums 9.0
+//     and the step loop 7.1; per period the controller stack 24.3 (PassivityController 10.3, the
+//     mixer 6.8, the estimator 6.2), the sample and its checks (the sensors 9.3, the fault
+//     detector 3.4, the truth's and the sample's paper-frame conversions 5.1), the row 15.2 (its
+//     state half 4.7, its completion with the energy balance 7.4, the sink 3.1); with the split,
+//     its 86.0 more per step (the bodies' motion 41.5, of which Bullet's
+//     compTreeLinkVelocities 25.3; its sums and frame changes 44.5), 9.5 % of the raw step by
+//     itself.
 
 #include <benchmark/benchmark.h>
 

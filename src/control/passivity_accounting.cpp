@@ -23,6 +23,11 @@ PassivityParams passivity_params(const ControllerParams& controller, double mass
 }
 
 PassivityTerms passivity_terms(const PassivitySample& s, const PassivityParams& params) {
+  return passivity_terms(s, EulerTrig(s.eta_rad), params);
+}
+
+PassivityTerms passivity_terms(const PassivitySample& s, const EulerTrig& trig,
+                               const PassivityParams& params) {
   const Vec3& K_p = params.position_stiffness_N_per_m;
   const Vec3& D_p = params.position_damping_Ns_per_m;
   const Vec3& K_o = params.attitude_stiffness_Nm_per_rad;
@@ -36,7 +41,6 @@ PassivityTerms passivity_terms(const PassivitySample& s, const PassivityParams& 
   const Vec3 v_eta = s.eta_dot_radps - s.eta_dot_d_radps + nu * e_eta;  // v_η = ė_η + ν e_η
 
   const Vec3 i3(0.0, 0.0, 1.0);
-  const EulerTrig trig(s.eta_rad);
   const Vec3 delta =
       rotation_from_euler(s.eta_inverted_d_rad) * i3 - rotation_from_euler(trig) * i3;  // (18)
   const Vec3 f_tilde = s.f_u_I_N - s.f_hat_used_I_N;                    // f̃, before (17)

@@ -25,6 +25,7 @@
 // Frames: the paper's (Σi z down, Euler coordinates for moments).
 
 #include "control/controller_params.hpp"
+#include "control/euler_kinematics.hpp"
 #include "control/types.hpp"
 
 namespace aerowrench::control {
@@ -75,6 +76,9 @@ struct PassivityTerms {
 };
 
 PassivityTerms passivity_terms(const PassivitySample& sample, const PassivityParams& params);
+// The same with trig = EulerTrig(sample.eta_rad), computed once by a caller that has it.
+PassivityTerms passivity_terms(const PassivitySample& sample, const EulerTrig& trig,
+                               const PassivityParams& params);
 
 // The balance over one interval [t_{k−1}, t_k] of length interval_s [s] > 0:
 //   residual = (S_k − S_{k−1})/Δt − ½[(P − D)_{k−1} + (P − D)_k]   (trapezoidal rule) [W],

@@ -254,7 +254,8 @@ struct CoSimulation::Stepping {
   double saturated_since_s = -1.0;
   std::optional<control::Vec6> truth_last_period;
   std::optional<WrenchSplit> physical_last_period;
-  control::EulerTrig truth_trig;  // that of observation.truth_paper's η
+  control::EulerTrig truth_trig;      // that of observation.truth_paper's η, from R_I_B
+  control::EulerTrig truth_eta_trig;  // control::EulerTrig(observation.truth_paper.eta_rad)
   int periods = 0;
   int k = 0;
   bool estimates_ahead = false;  // step by step: the observation carries r_k
@@ -342,8 +343,9 @@ const PeriodObservation* CoSimulation::begin_period() {
   const PaperStateTrig truth_with_trig = runtime::to_paper_with_trig(truth);
   const BodyStatePaper& truth_paper = truth_with_trig.state;
   run.truth_trig = truth_with_trig.trig;
+  run.truth_eta_trig = control::EulerTrig(truth_paper.eta_rad);
   if (k > 0) {
-    run.truth_last_period = run.ground_truth.end_period(truth_paper);
+    run.truth_last_period = run.ground_truth.end_period(truth_paper, run.truth_eta_trig);
     if (s.physical) run.physical_last_period = s.physical->end_period(*run.truth_last_period);
   }
   sim::ServoSet* servos = plant.servos();
@@ -391,8 +393,8 @@ const PeriodObservation* CoSimulation::begin_period() {
       obs.joint_q[i] = robot.joint_position(servos->joint_index(i));
     }
   }
-  run.log.begin(t_k, truth, truth_paper, ref, run.truth_last_period, run.physical_last_period,
-                plant);
+  run.log.begin(t_k, truth, truth_paper, run.truth_eta_trig, ref, run.truth_last_period,
+                run.physical_last_period, plant);
   run.observed = true;
   return &obs;
 }
@@ -434,7 +436,8 @@ void CoSimulation::end_period(const std::optional<ExternalCommand>& command,
     }
     run.emit(response);
   }
-  run.ground_truth.begin_period(run.observation.truth_paper, run.acting_thrust, run.acting_torque);
+  run.ground_truth.begin_period(run.observation.truth_paper, run.truth_eta_trig, run.acting_thrust,
+                                run.acting_torque);
   if (s.physical) {
     const sim::GraspMonitor* monitor = s.plant->monitor();
     s.physical->begin_period(run.acting_thrust, run.acting_torque, s.plant->robot(),

@@ -20,12 +20,14 @@ class GroundTruthWrench {
  public:
   explicit GroundTruthWrench(const control::VehicleParams& nominal);
 
-  // At t_k: the state and the command acting over [t_k, t_{k+1}].
-  void begin_period(const BodyStatePaper& state, double thrust_N, const control::Vec3& torque_B_Nm);
+  // At t_k: the state, eta_trig = control::EulerTrig(state.eta_rad), and the command acting over
+  // [t_k, t_{k+1}]. At the state the last end_period was given, it reuses that M(η)η̇.
+  void begin_period(const BodyStatePaper& state, const control::EulerTrig& eta_trig,
+                    double thrust_N, const control::Vec3& torque_B_Nm);
   // At the start of every physics step of the period: the state and the step's length dt_s [s].
   void add_step(const StepStatePaper& state, double dt_s);
-  // At t_{k+1}: [f̄_u Σi [N]; τ̄_u [N m]] over the period.
-  control::Vec6 end_period(const BodyStatePaper& state) const;
+  // At t_{k+1}: [f̄_u Σi [N]; τ̄_u [N m]] over the period; eta_trig as in begin_period.
+  control::Vec6 end_period(const BodyStatePaper& state, const control::EulerTrig& eta_trig);
 
  private:
   control::VehicleParams nominal_;
@@ -36,6 +38,11 @@ class GroundTruthWrench {
   control::Vec3 force_integral_ = control::Vec3::Zero();      // ∫ u R i₃ dt
   control::Vec3 moment_integral_ = control::Vec3::Zero();     // ∫ (Cᵀη̇ + Qᵀτ) dt
   double duration_s_ = 0.0;
+  // M(η)η̇ at the state of the last end_period, and that state's η, η̇.
+  bool has_end_ = false;
+  control::Vec3 momentum_eta_end_ = control::Vec3::Zero();
+  control::Vec3 eta_end_rad_ = control::Vec3::Zero();
+  control::Vec3 eta_dot_end_radps_ = control::Vec3::Zero();
 };
 
 }  // namespace aerowrench::runtime

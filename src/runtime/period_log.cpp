@@ -10,36 +10,23 @@ using control::Vec3;
 
 Vec3 euler_world(const Vec3& eta_paper) { return {eta_paper[0], -eta_paper[1], -eta_paper[2]}; }
 
-namespace {
+WorldMoments::WorldMoments(const control::EulerTrig& trig)
+    : R_I_B_Q_inverse_transpose_(control::rotation_from_euler(trig) *
+                                 control::body_rate_to_euler_rate(trig).transpose()) {}
 
-// moment_world of several moments at one attitude η: R_I_B Q⁻ᵀ built once per row (Q⁻¹ of (1c)
-// in closed form).
-class WorldMoments {
- public:
-  explicit WorldMoments(const Vec3& eta_paper) {
-    const control::EulerTrig trig(eta_paper);
-    R_I_B_Q_inverse_transpose_ =
-        control::rotation_from_euler(trig) * control::body_rate_to_euler_rate(trig).transpose();
-  }
-  Vec3 operator()(const Vec3& tau_eta) const {
-    return inertial_to_world(R_I_B_Q_inverse_transpose_ * tau_eta);  // τ_η = Qᵀ τ_B
-  }
-
- private:
-  control::Mat3 R_I_B_Q_inverse_transpose_;
-};
-
-}  // namespace
+Vec3 WorldMoments::operator()(const Vec3& tau_eta) const {
+  return inertial_to_world(R_I_B_Q_inverse_transpose_ * tau_eta);  // τ_η = Qᵀ τ_B
+}
 
 Vec3 moment_world(const Vec3& tau_eta, const Vec3& eta_paper) {
-  return WorldMoments(eta_paper)(tau_eta);
+  return WorldMoments(control::EulerTrig(eta_paper))(tau_eta);
 }
 
 PeriodLog::PeriodLog(const control::PassivityParams& params, double period_s)
     : params_(params), period_s_(period_s) {}
 
 void PeriodLog::begin(double t_s, const BodyStateWorld& truth, const BodyStatePaper& truth_paper,
-                      const ReferenceWorld& reference,
+                      const control::EulerTrig& eta_trig, const ReferenceWorld& reference,
                       const std::optional<control::Vec6>& truth_last_period,
                       const std::optional<WrenchSplit>& physical_last_period, Plant& plant) {
   LogRow row;
@@ -48,7 +35,7 @@ void PeriodLog::begin(double t_s, const BodyStateWorld& truth, const BodyStatePa
   row.p_d_W_m = reference.p_W_m;
   row.eta_W_rad = euler_world(truth_paper.eta_rad);
   row.e_p_norm_m = (truth.p_W_m - reference.p_W_m).norm();
-  const WorldMoments to_world(truth_paper.eta_rad);
+  const WorldMoments to_world(eta_trig);
   if (truth_last_period) {
     row.truth_paper = *truth_last_period;
     row.f_true_W_N = inertial_to_world(truth_last_period->head<3>());
@@ -76,17 +63,17 @@ void PeriodLog::begin(double t_s, const BodyStateWorld& truth, const BodyStatePa
   control::FlatReference reference_paper;
   reference_paper.p_d_I_m = world_to_inertial(reference.p_W_m);
   reference_paper.p_dot_d_I_mps = world_to_inertial(reference.v_W_mps);
-  pending_.push_back({std::move(row), truth_paper, reference_paper});
+  pending_.push_back({std::move(row), truth_paper, eta_trig, to_world, reference_paper});
 }
 
 LogRow PeriodLog::complete(const ControlResponse& response) {
   Pending pending = std::move(pending_.front());
   pending_.pop_front();
   LogRow& row = pending.row;
-  const Vec3 eta_paper(row.eta_W_rad[0], -row.eta_W_rad[1], -row.eta_W_rad[2]);
+  const Vec3& eta_paper = pending.truth.eta_rad;
   row.estimate_paper = response.wrench_estimate;
   row.f_hat_W_N = inertial_to_world(response.wrench_estimate.head<3>());
-  row.tau_hat_W_Nm = moment_world(response.wrench_estimate.tail<3>(), eta_paper);
+  row.tau_hat_W_Nm = pending.to_world(response.wrench_estimate.tail<3>());
   row.eta_d_W_rad = euler_world(response.controller.eta_d_rad);
   // The true attitude against the desired one (the controller's own e_η uses the measured one).
   Vec3 e_eta = eta_paper - response.controller.eta_d_rad;
@@ -98,7 +85,7 @@ LogRow PeriodLog::complete(const ControlResponse& response) {
   row.passivity = control::passivity_terms(
       passivity_sample(pending.truth, pending.reference, response.controller,
                        response.wrench_estimate, row.truth_paper),
-      params_);
+      pending.eta_trig, params_);
   row.passivity_balance = control::passivity_balance(previous_.value_or(row.passivity),
                                                      row.passivity, previous_ ? period_s_ : 0.0);
   previous_ = row.passivity;

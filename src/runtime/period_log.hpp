@@ -22,6 +22,17 @@ control::Vec3 euler_world(const control::Vec3& eta_paper);
 // A generalized moment in Euler coordinates (paper) → the moment on the body in W.
 control::Vec3 moment_world(const control::Vec3& tau_eta, const control::Vec3& eta_paper);
 
+// moment_world of several moments at one attitude: R_I_B Q⁻ᵀ built once (Q⁻¹ of (1c) in closed
+// form), from trig = control::EulerTrig(η).
+class WorldMoments {
+ public:
+  explicit WorldMoments(const control::EulerTrig& trig);
+  control::Vec3 operator()(const control::Vec3& tau_eta) const;  // τ_η = Qᵀ τ_B → τ_W
+
+ private:
+  control::Mat3 R_I_B_Q_inverse_transpose_;
+};
+
 class PeriodLog {
  public:
   // params: the controller's gains and nominal m, I_b (control::passivity_params); period_s: T
@@ -30,9 +41,11 @@ class PeriodLog {
 
   // Starts the row of t_s [s]: the true state, the reference and the true unknown wrench of the
   // period that ended at t_s (none in the first period) and its physical split (none without
-  // CoSimulationConfig::physical_wrench), the rotors, servos and tool point.
+  // CoSimulationConfig::physical_wrench), the rotors, servos and tool point. eta_trig:
+  // control::EulerTrig(truth_paper.eta_rad).
   void begin(double t_s, const BodyStateWorld& truth, const BodyStatePaper& truth_paper,
-             const ReferenceWorld& reference, const std::optional<control::Vec6>& truth_last_period,
+             const control::EulerTrig& eta_trig, const ReferenceWorld& reference,
+             const std::optional<control::Vec6>& truth_last_period,
              const std::optional<WrenchSplit>& physical_last_period, Plant& plant);
   // Completes the oldest open row with its response and returns it.
   LogRow complete(const ControlResponse& response);
@@ -41,6 +54,8 @@ class PeriodLog {
   struct Pending {
     LogRow row;
     BodyStatePaper truth;              // the true state at t_k, paper frames
+    control::EulerTrig eta_trig;       // control::EulerTrig(truth.eta_rad)
+    WorldMoments to_world;             // at truth.eta_rad
     control::FlatReference reference;  // p_d, ṗ_d at t_k, paper frames (the rest unused)
   };
   std::deque<Pending> pending_;
