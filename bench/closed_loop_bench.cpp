@@ -19,9 +19,9 @@
 // Run: build/<dir>/bench/aerowrench_closed_loop_bench --benchmark_repetitions=5
 //        --benchmark_report_aggregates_only=true   (one CPU: prefix with taskset -c 1)
 //
-// 2026-12-24 (last), build/release, taskset -c 1, load 0.1-0.7, medians of 5, this tree and the
-// one before its last cuts (b3a6834) alternated three times; overhead, then closed µs/step (raw
-// 2.00-2.04 for case B, 4.76-4.81 for arm_swing in both):
+// 2026-12-24 (that day's last session), build/release, taskset -c 1, load 0.1-0.7, medians of 5,
+// this tree and the one before its last cuts (b3a6834) alternated three times; overhead, then
+// closed µs/step (raw 2.00-2.04 for case B, 4.76-4.81 for arm_swing in both):
 //                        before (b3a6834)          after
 //   case_b               +28..+29 % (2.57-2.63)    +25..+26 % (2.52-2.53)
 //   case_b_no_split      +16..+17 %                +15 %
@@ -63,10 +63,10 @@
 //     +24.6..+25.3 %. What is left, in M instructions of the 40 s: without the split, per step the
 //     base's state (Robot::base_motion_W 11.0, to_paper_step 10.0), the ground truth's sums 9.0
 //     and the step loop 7.1; per period the controller stack 24.3 (PassivityController 10.3, the
-//     mixer 6.8, the estimator 6.2), the sample and its checks (the sensors 9.3, the fault
-//     detector 3.4, the truth's and the sample's paper-frame conversions 5.1), the row 15.2 (its
-//     state half 4.7, its completion with the energy balance 7.4, the sink 3.1); with the split,
-//     its 86.0 more per step (the bodies' motion 41.5, of which Bullet's
+//     mixer 6.8, the estimator 6.2, the rest 1.0), the sample and its checks (the sensors 9.3, the
+//     fault detector 3.4, the truth's and the sample's paper-frame conversions 5.1), the row 15.2
+//     (its state half 4.7, its completion with the energy balance 7.4, the sink 3.1); with the
+//     split, its 86.0 more per step (the bodies' motion 41.5, of which Bullet's
 //     compTreeLinkVelocities 25.3; its sums and frame changes 44.5), 9.5 % of the raw step by
 //     itself.
 

@@ -254,8 +254,9 @@ struct CoSimulation::Stepping {
   double saturated_since_s = -1.0;
   std::optional<control::Vec6> truth_last_period;
   std::optional<WrenchSplit> physical_last_period;
-  control::EulerTrig truth_trig;      // that of observation.truth_paper's η, from R_I_B
-  control::EulerTrig truth_eta_trig;  // control::EulerTrig(observation.truth_paper.eta_rad)
+  // Of the truth the last begin_period observed (observation.truth_paper while a period is open):
+  control::EulerTrig truth_trig;      // its η's, read from R_I_B
+  control::EulerTrig truth_eta_trig;  // control::EulerTrig(η)
   int periods = 0;
   int k = 0;
   bool estimates_ahead = false;  // step by step: the observation carries r_k

@@ -7,6 +7,7 @@
 #include <deque>
 #include <optional>
 
+#include "control/euler_kinematics.hpp"
 #include "control/passivity_accounting.hpp"
 #include "control/types.hpp"
 #include "runtime/controller_stack.hpp"

@@ -5,8 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <vector>
-
 #include "control/euler_kinematics.hpp"
 
 namespace aerowrench::runtime {
@@ -61,32 +59,49 @@ TEST(GroundTruthWrench, AFreeSpinInFreeFallLeavesTheWholeCommandUnexplained) {
   const Vec3 torque_B_Nm(0.02, -0.03, 0.01);
   const control::Vec6 w = fly_period(truth, motion(0.0), 0.0, motion, thrust_N, torque_B_Nm);
   EXPECT_LT((w.head<3>() - Vec3(0.0, 0.0, thrust_N)).norm(), 1e-12 * thrust_N);
-  EXPECT_LT((w.tail<3>() + torque_B_Nm).norm(), 1e-12 * thrust_N);
+  EXPECT_LT((w.tail<3>() + torque_B_Nm).norm(), 1e-12 * torque_B_Nm.norm());
+}
+
+// Rolling, pitching and yawing at once, so that M(η) changes with every angle and η̇ with time
+// (kinematics only: the ground truth takes any sequence of states).
+BodyStatePaper tumbling(double t_s) {
+  BodyStatePaper s;
+  s.p_dot_I_mps = Vec3(0.5 * t_s, -0.2, 1.0 + 3.0 * t_s);
+  s.p_I_m = Vec3(0.1, 0.2, -1.0) + t_s * s.p_dot_I_mps;
+  s.eta_rad = Vec3(0.3 + 0.8 * t_s, -0.4 + 0.5 * t_s * t_s, 1.0 + 1.5 * t_s);
+  s.eta_dot_radps = Vec3(0.8, t_s, 1.5);
+  s.omega_B_radps = control::euler_rate_to_body_rate(s.eta_rad) * s.eta_dot_radps;  // (1c)
+  return s;
 }
 
 // Period after period the start's M(η)η̇ is the one the last end_period computed at that state;
-// begun anywhere else (a test driving it by hand, a state moved between periods) it is computed
-// afresh. Either way each period equals a fresh GroundTruthWrench's, bit for bit.
+// begun anywhere else (a test driving it by hand, a state moved between periods: another η̇, or
+// another roll or pitch, on which M(η) depends) it is computed afresh. Either way each period
+// equals a fresh GroundTruthWrench's, bit for bit, and a moved start changes the answer (so that
+// the comparison can tell the two apart).
 TEST(GroundTruthWrench, APeriodBegunAtAnotherStateThanTheLastEndIsItsOwn) {
-  const auto motion = [](double t) { return falling_spin(t, 1.5); };
   const double T = kSteps * kDt_s;
-  for (const bool same_state : {true, false}) {
+  const double thrust_N = 10.0;
+  const Vec3 torque_B_Nm(0.01, 0.02, -0.01);
+  const BodyStatePaper end_of_first = tumbling(T);
+  BodyStatePaper other_rate = end_of_first, other_roll = end_of_first, other_pitch = end_of_first;
+  other_rate.eta_dot_radps += Vec3(0.4, -0.2, 0.3);
+  other_roll.eta_rad[0] += 0.2;
+  other_pitch.eta_rad[1] += 0.2;
+  GroundTruthWrench reference(nominal());
+  const control::Vec6 unmoved =
+      fly_period(reference, end_of_first, T, tumbling, thrust_N, torque_B_Nm);
+  for (const BodyStatePaper& start : {end_of_first, other_rate, other_roll, other_pitch}) {
     GroundTruthWrench chained(nominal());
-    fly_period(chained, motion(0.0), 0.0, motion, 10.0, Vec3::Zero());
-    BodyStatePaper start = motion(T);
-    if (!same_state) start.eta_dot_radps = Vec3(0.4, -0.2, 1.5);  // not the last end's
-    const control::Vec6 second = fly_period(chained, start, T, motion, 10.0, Vec3::Zero());
+    fly_period(chained, tumbling(0.0), 0.0, tumbling, thrust_N, torque_B_Nm);
+    const control::Vec6 second = fly_period(chained, start, T, tumbling, thrust_N, torque_B_Nm);
     GroundTruthWrench fresh(nominal());
-    const control::Vec6 alone = fly_period(fresh, start, T, motion, 10.0, Vec3::Zero());
-    EXPECT_TRUE(second == alone) << "same state " << same_state << ": " << second.transpose()
-                                 << " vs " << alone.transpose();
+    const control::Vec6 alone = fly_period(fresh, start, T, tumbling, thrust_N, torque_B_Nm);
+    EXPECT_TRUE(second == alone) << second.transpose() << " vs " << alone.transpose();
+    const bool moved = !(start.eta_rad == end_of_first.eta_rad &&
+                         start.eta_dot_radps == end_of_first.eta_dot_radps);
+    EXPECT_EQ(!(second == unmoved), moved) << second.transpose() << " vs " << unmoved.transpose();
   }
-  // The moved start changes the answer, so the comparison above can tell the two apart.
-  GroundTruthWrench a(nominal()), b(nominal());
-  BodyStatePaper moved = motion(T);
-  moved.eta_dot_radps = Vec3(0.4, -0.2, 1.5);
-  EXPECT_FALSE(fly_period(a, motion(T), T, motion, 10.0, Vec3::Zero()) ==
-               fly_period(b, moved, T, motion, 10.0, Vec3::Zero()));
 }
 
 }  // namespace
