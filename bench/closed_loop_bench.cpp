@@ -60,13 +60,16 @@
 //     at 618f262), with it 1105.2 against 909.7 M (+21.5 %; +22.0 %). The CPU medians did not
 //     move past the noise (taskset -c 1, load 1.3-2.0, the two trees alternated twice):
 //     case_b_no_split +14.4..+14.8 % before, +14.5..+15.0 % after; case_b +24.7..+24.9 % and
-//     +24.6..+25.3 %. What is left, in M instructions of the 40 s: without the split, per step the
-//     base's state (Robot::base_motion_W 11.0, to_paper_step 10.0), the ground truth's sums 9.0
-//     and the step loop 7.1; per period the controller stack 24.3 (PassivityController 10.3, the
-//     mixer 6.8, the estimator 6.2, the rest 1.0), the sample and its checks (the sensors 9.3, the
-//     fault detector 3.4, the truth's and the sample's paper-frame conversions 5.1), the row 15.2
-//     (its state half 4.7, its completion with the energy balance 7.4, the sink 3.1); with the
-//     split, its 86.0 more per step (the bodies' motion 41.5, of which Bullet's
+//     +24.6..+25.3 %. The whole bench on this tree, twice (load 0.7), overhead and rtf: case_b
+//     +25.1..+25.7 % (397-399), no split +14.7 % (431-435); arm_swing +14.6..+14.7 % (182-183),
+//     no split +7.8..+8.7 % (193); pick_and_place +16.9..+17.4 % (165). What is left, in M
+//     instructions of the 40 s: without the split, per step the base's state
+//     (Robot::base_motion_W 11.0, to_paper_step 10.0), the ground truth's sums 9.0 and the step
+//     loop 7.1; per period the controller stack 24.3 (PassivityController 10.3, the mixer 6.8, the
+//     estimator 6.2, the rest 1.0), the sample and its checks (the sensors 9.3, the fault
+//     detector 3.4, the truth's and the sample's paper-frame conversions 5.1), the row 15.2 (its
+//     state half 4.7, its completion with the energy balance 7.4, the sink 3.1); with the split,
+//     its 86.0 more per step (the bodies' motion 41.5, of which Bullet's
 //     compTreeLinkVelocities 25.3; its sums and frame changes 44.5), 9.5 % of the raw step by
 //     itself.
 
