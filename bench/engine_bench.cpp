@@ -196,7 +196,7 @@ struct BulletVehicle {
     sim::RobotOptions options;
     options.X_WB.translation() = Eigen::Vector3d(0.0, 0.0, kHover_m);
     robot = &world->load_robot(config.model_path, options);
-    const sim::RotorSet rotor_set(config.rotors, robot->model());
+    const sim::RotorSet rotor_set(config.rotors, *robot);
     const Eigen::Isometry3d X_BW = robot->base_pose_W().inverse();
     std::vector<bench::HoverRotor> rotors;
     for (int i = 0; i < rotor_set.size(); ++i) {

@@ -99,7 +99,7 @@ Scene make_scene(const std::string& name, ServoMode mode, const Variant& variant
   options.merge_fixed_links = variant.merge_fixed_links;
   options.compound_aabb_trees = variant.compound_aabb_trees;
   s.robot = &s.world->load_robot(config.model_path, options);
-  s.rotors = std::make_unique<sim::RotorSet>(config.rotors, s.robot->model());
+  s.rotors = std::make_unique<sim::RotorSet>(config.rotors, *s.robot);
   s.servo_params = config.servos;
   s.mass_kg = s.robot->total_mass_kg();
   control::RotorLimits limits;

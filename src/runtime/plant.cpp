@@ -79,7 +79,7 @@ Plant::Plant(const CoSimulationConfig& config)
     r.thrust_coeff_Ns2 *= config.mismatch.thrust_coeff_scale;
     r.drag_coeff_Nms2 *= config.mismatch.drag_coeff_scale;
   }
-  rotors_ = std::make_unique<sim::RotorSet>(rotor_params, robot_->model());
+  rotors_ = std::make_unique<sim::RotorSet>(rotor_params, *robot_);
 
   std::vector<sim::ServoParams> servo_params = vehicle.servos;
   const bool manipulation = !config.tasks.empty();

@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -87,7 +88,7 @@ BodyWrench received_wrench_B(double thrust_N, const Eigen::Vector3d& torque_pape
   options.X_WB.linear() = q_WB.toRotationMatrix();
   options.X_WB.translation() = Eigen::Vector3d(0.4, -0.3, 2.0);
   sim::Robot& robot = world.load_robot(urdf, options);
-  sim::RotorSet rotors(rotor_params, robot.model());
+  sim::RotorSet rotors(rotor_params, robot);
 
   const control::VehicleParams vehicle;  // the paper's Pelican: the controller's nominal model
   control::RotorLimits limits;
@@ -176,6 +177,25 @@ TEST(RotorWrench, AWrongSpinShowsUpAsAYawError) {
   EXPECT_NEAR(w.torque_W.y(), body_paper_to_urdf(tau).y(), 1e-10);
   EXPECT_NEAR(w.torque_W.z(), -2.0 * 8.0e-7 * w2 * w2, 1e-10);  // +c w² became −c w²
   EXPECT_GT(std::abs(w.torque_W.z()), 0.1);
+}
+
+// The rotors resolve their hubs on the bodies of the robot they were built for: another robot,
+// even of the same model, is refused rather than loaded at the first one's hubs.
+TEST(RotorWrench, RotorsRefuseARobotTheyWereNotBuiltFor) {
+  sim::World world;
+  const fs::path urdf = fs::path(AEROWRENCH_SOURCE_DIR) / "urdf/pelican.urdf";
+  sim::Robot& first = world.load_robot(urdf);
+  sim::Robot& second = world.load_robot(urdf);
+  const sim::RotorSet rotors(shipped_rotors(), first);
+  rotors.apply(first);
+  try {
+    rotors.apply(second);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not the robot the rotors were built for"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -108,12 +108,14 @@ Eigen::Vector3d rotor_hub_in_link(const UrdfModel& model, const RotorParams& rot
   return link.inertial_origin_L->translation();
 }
 
-RotorSet::RotorSet(std::vector<RotorParams> params, const UrdfModel& model) {
+RotorSet::RotorSet(std::vector<RotorParams> params, const Robot& robot) : robot_(&robot) {
+  const UrdfModel& model = robot.model();
   rotors_.reserve(params.size());
   links_.reserve(params.size());
   for (auto& p : params) {
     links_.push_back(model.link_index(p.link));
     hubs_L_.push_back(rotor_hub_in_link(model, p));
+    hubs_.push_back(robot.link_point(links_.back(), hubs_L_.back()));
     rotors_.emplace_back(std::move(p));
   }
 }
@@ -141,38 +143,25 @@ void RotorSet::step(const Eigen::VectorXd& commands_radps, double dt_s) {
   }
 }
 
-RotorLoad RotorSet::load_W(const Robot& robot, int i) const {
-  const Rotor& rotor = rotors_[static_cast<std::size_t>(i)];
-  RotorLoad load;
-  load.link = links_[static_cast<std::size_t>(i)];
-  const Eigen::Isometry3d X_WL = robot.link_pose_W(load.link);  // the rotor links only
-  const Eigen::Vector3d z_W = X_WL.linear().col(2);
-  load.point_W_m = X_WL * hubs_L_[static_cast<std::size_t>(i)];
-  load.force_W_N = rotor.thrust_N() * z_W;              // (3a)
-  load.torque_W_Nm = rotor.reaction_torque_Nm() * z_W;  // (3d)
-  return load;
-}
-
-namespace {
-
-void add_load(Robot& robot, const RotorLoad& load) {
-  robot.apply_force_W(load.link, load.force_W_N, load.point_W_m);
-  robot.apply_torque_W(load.link, load.torque_W_Nm);
-}
-
-}  // namespace
-
-void RotorSet::apply(Robot& robot) const {
-  for (int i = 0; i < size(); ++i) add_load(robot, load_W(robot, i));
-}
-
-void RotorSet::apply(Robot& robot, std::vector<RotorLoad>& loads) const {
-  loads.resize(rotors_.size());
-  for (int i = 0; i < size(); ++i) {
-    loads[static_cast<std::size_t>(i)] = load_W(robot, i);
-    add_load(robot, loads[static_cast<std::size_t>(i)]);
+void RotorSet::apply(Robot& robot, std::vector<RotorLoad>* loads) const {
+  if (&robot != robot_) {
+    throw std::invalid_argument("RotorSet::apply: robot '" + robot.model().name +
+                                "' is not the robot the rotors were built for");
+  }
+  if (loads != nullptr) loads->resize(rotors_.size());
+  for (std::size_t i = 0; i < rotors_.size(); ++i) {
+    const Rotor& rotor = rotors_[i];
+    const Robot::LinkPointW hub = robot.link_point_W(hubs_[i]);
+    const Eigen::Vector3d force_W_N = rotor.thrust_N() * hub.z_W;              // (3a)
+    const Eigen::Vector3d torque_W_Nm = rotor.reaction_torque_Nm() * hub.z_W;  // (3d)
+    robot.apply_wrench_W(hubs_[i], hub, force_W_N, torque_W_Nm);
+    if (loads != nullptr) (*loads)[i] = {links_[i], force_W_N, hub.point_W_m, torque_W_Nm};
   }
 }
+
+void RotorSet::apply(Robot& robot) const { apply(robot, nullptr); }
+
+void RotorSet::apply(Robot& robot, std::vector<RotorLoad>& loads) const { apply(robot, &loads); }
 
 Eigen::VectorXd RotorSet::commanded_speeds_radps() const {
   Eigen::VectorXd out(size());

@@ -19,11 +19,10 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/model/robot.hpp"
 #include "sim/model/urdf_model.hpp"
 
 namespace aerowrench::sim {
-
-class Robot;
 
 enum class SpinDirection { counter_clockwise, clockwise };  // seen from above (+z of the link)
 
@@ -116,8 +115,9 @@ struct RotorLoad {
 // The rotors of one robot, in the order of the vehicle configuration (rotor 1 first).
 class RotorSet {
  public:
-  // Resolves each rotor's link and hub in `model`; throws ModelError naming a missing link.
-  RotorSet(std::vector<RotorParams> params, const UrdfModel& model);
+  // Resolves each rotor's link and hub in the model of `robot`, the one robot apply() loads;
+  // throws ModelError naming a missing link.
+  RotorSet(std::vector<RotorParams> params, const Robot& robot);
 
   int size() const { return static_cast<int>(rotors_.size()); }
   const Rotor& rotor(int i) const { return rotors_.at(static_cast<std::size_t>(i)); }
@@ -132,7 +132,8 @@ class RotorSet {
   // Advances every motor by dt_s with the commands held. commands.size() == size().
   void step(const Eigen::VectorXd& commands_radps, double dt_s);
   // Adds each rotor's thrust (at its hub, along its link's +z) and reaction torque (about
-  // its +z) to `robot`, as left by the last step()/reset(). Call before World::step().
+  // its +z) to `robot`, the robot it was built for (std::invalid_argument otherwise), as left by
+  // the last step()/reset(). Call before World::step().
   void apply(Robot& robot) const;
   // The same, and what it added, rotor by rotor, into `loads` (resized to size()).
   void apply(Robot& robot, std::vector<RotorLoad>& loads) const;
@@ -147,11 +148,13 @@ class RotorSet {
   Eigen::VectorXd reaction_torques_Nm() const;
 
  private:
-  RotorLoad load_W(const Robot& robot, int i) const;
+  void apply(Robot& robot, std::vector<RotorLoad>* loads) const;
 
+  const Robot* robot_;
   std::vector<Rotor> rotors_;
   std::vector<int> links_;
   std::vector<Eigen::Vector3d> hubs_L_;  // per rotor, in its link frame [m]
+  std::vector<Robot::LinkPoint> hubs_;   // per rotor, its hub and axis on its body in robot_
 };
 
 }  // namespace aerowrench::sim

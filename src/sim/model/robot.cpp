@@ -667,6 +667,43 @@ void Robot::apply_torque_W(int link, const Eigen::Vector3d& tau_W) {
   }
 }
 
+Robot::LinkPoint Robot::link_point(int link, const Eigen::Vector3d& p_L_m) const {
+  check_link(link);
+  const Eigen::Isometry3d& X_CL = X_CL_[static_cast<std::size_t>(link)];
+  LinkPoint point;
+  point.link = link;
+  point.bullet_link = body_of_link_[static_cast<std::size_t>(link)];
+  point.lever_C_m = X_CL * p_L_m;  // from the origin of C, the body's centre of mass
+  point.z_C = X_CL.linear().col(2);
+  return point;
+}
+
+Robot::LinkPointW Robot::link_point_W(const LinkPoint& point) const {
+  const btTransform& X_WC =
+      body_pose_W(*multibody_, static_cast<std::size_t>(point.bullet_link + 1));
+  const Eigen::Matrix3d R_WC = to_eigen(X_WC.getBasis());
+  LinkPointW at;
+  at.lever_W_m.noalias() = R_WC * point.lever_C_m;
+  at.z_W.noalias() = R_WC * point.z_C;
+  at.point_W_m = at.lever_W_m + to_eigen(X_WC.getOrigin());
+  return at;
+}
+
+void Robot::apply_wrench_W(const LinkPoint& point, const LinkPointW& at, const Eigen::Vector3d& f_W,
+                           const Eigen::Vector3d& tau_W) {
+  // Bullet takes a body's torque about its centre of mass, the origin of C.
+  const btVector3 f = to_bullet(f_W);
+  const Eigen::Vector3d torque_W = at.lever_W_m.cross(f_W) + tau_W;
+  const btVector3 torque = to_bullet(torque_W);
+  if (point.bullet_link < 0) {
+    multibody_->addBaseForce(f);
+    multibody_->addBaseTorque(torque);
+  } else {
+    multibody_->addLinkForce(point.bullet_link, f);
+    multibody_->addLinkTorque(point.bullet_link, torque);
+  }
+}
+
 void Robot::apply_joint_torque(int joint, double tau) {
   check_joint(joint);
   if (!model_.joints[static_cast<std::size_t>(joint)].moving()) {

@@ -157,6 +157,29 @@ class Robot {
   void apply_force_W(int link, const Eigen::Vector3d& f_W, const Eigen::Vector3d& p_W);
   // Pure torque tau_W [N m] on `link`.
   void apply_torque_W(int link, const Eigen::Vector3d& tau_W);
+
+  // A point fixed in a URDF link and the link's +z axis, resolved once (link_point() checks the
+  // link) against the Bullet body that carries the link, for a load applied at every step (a
+  // rotor): link_point_W() then rotates two vectors by the body's attitude instead of composing
+  // the link's pose, and apply_wrench_W() adds force and torque to the body in one call each.
+  struct LinkPoint {
+    int link = 0;
+    int bullet_link = -1;                                 // of the body (−1: the base)
+    Eigen::Vector3d lever_C_m = Eigen::Vector3d::Zero();  // from the body's COM, COM frame C
+    Eigen::Vector3d z_C = Eigen::Vector3d::UnitZ();       // the link's +z in C
+  };
+  LinkPoint link_point(int link, const Eigen::Vector3d& p_L_m) const;  // p_L_m in link frame L
+  struct LinkPointW {
+    Eigen::Vector3d point_W_m;  // the point
+    Eigen::Vector3d lever_W_m;  // from its body's centre of mass
+    Eigen::Vector3d z_W;        // the link's +z
+  };
+  LinkPointW link_point_W(const LinkPoint& point) const;
+  // Force f_W [N] at the point and pure torque tau_W [N m] on its body; `at` is
+  // link_point_W(point) at the current state. Equals apply_force_W(point.link, f_W,
+  // at.point_W_m) and apply_torque_W(point.link, tau_W) up to rounding.
+  void apply_wrench_W(const LinkPoint& point, const LinkPointW& at, const Eigen::Vector3d& f_W,
+                      const Eigen::Vector3d& tau_W);
   // Generalized force on a moving joint [N m] or [N]; throws std::invalid_argument for a fixed
   // joint or a bad index.
   void apply_joint_torque(int joint, double tau);

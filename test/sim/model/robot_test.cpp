@@ -164,6 +164,79 @@ TEST(Robot, BaseMotionIsThePoseAndVelocitiesReadOneByOne) {
   }
 }
 
+// The load on a Bullet body, as Bullet accumulated it: force, and torque about its COM.
+struct BodyLoadSum {
+  Eigen::Vector3d force_W_N, torque_W_Nm;
+};
+BodyLoadSum accumulated_load(const Robot& robot, int link) {
+  const int k = robot.bullet_link_index(link);
+  const btMultiBody& mb = robot.multibody();
+  if (k < 0) return {to_eigen(mb.getBaseForce()), to_eigen(mb.getBaseTorque())};
+  return {to_eigen(mb.getLinkForce(k)), to_eigen(mb.getLinkTorque(k))};
+}
+
+// A point of every link (on the base, merged into it, or on moving joints; fixed links merged and
+// not), resolved once by link_point(), is where link_pose_W() puts it at random states, with the
+// link's +z and the lever from its body's centre of mass (the collider's origin); a force and a
+// torque applied there with apply_wrench_W() add to the body what apply_force_W() and
+// apply_torque_W() add. To 1e-12 m, 1e-12 and 1e-12 N m for loads of a few N at levers < 1 m.
+TEST(Robot, LinkPointIsWhereTheLinkPoseMovesItAndTakesTheSameLoad) {
+  std::mt19937 generator(20261225);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto random_vector = [&](double scale) {
+    return Eigen::Vector3d(scale * u(generator), scale * u(generator), scale * u(generator));
+  };
+  for (const char* name : kShippedModels) {
+    for (const bool merged : {true, false}) {
+      SCOPED_TRACE(std::string(name) + (merged ? ", merged" : ", separate"));
+      World world(no_ground());
+      World twin_world(no_ground());
+      Robot& robot = world.load_robot(model_path(name), fixed_links(merged));
+      Robot& twin = twin_world.load_robot(model_path(name), fixed_links(merged));
+      for (int trial = 0; trial < 5; ++trial) {
+        const Eigen::Isometry3d X_WB = random_pose(generator);
+        const Eigen::VectorXd q = random_positions(robot.model(), generator);
+        for (Robot* r : {&robot, &twin}) {
+          r->set_base_pose_W(X_WB);
+          r->set_joint_positions(q);
+        }
+        for (int link = 0; link < robot.link_count(); ++link) {
+          SCOPED_TRACE(robot.model().links[link].name);
+          const Eigen::Vector3d p_L = random_vector(0.2);
+          const Robot::LinkPoint point = robot.link_point(link, p_L);
+          const Robot::LinkPointW at = robot.link_point_W(point);
+          const Eigen::Isometry3d X_WL = robot.link_pose_W(link);
+          const Eigen::Vector3d com_W =
+              to_eigen(robot.collider(link).getWorldTransform().getOrigin());
+          EXPECT_LT((at.point_W_m - X_WL * p_L).norm(), 1e-12);
+          EXPECT_LT((at.z_W - X_WL.linear().col(2)).norm(), 1e-12);
+          EXPECT_LT((at.lever_W_m - (X_WL * p_L - com_W)).norm(), 1e-12);
+
+          const Eigen::Vector3d f_W = random_vector(5.0), tau_W = random_vector(0.5);
+          const BodyLoadSum before = accumulated_load(robot, link);
+          const BodyLoadSum twin_before = accumulated_load(twin, link);
+          robot.apply_wrench_W(point, at, f_W, tau_W);
+          twin.apply_force_W(link, f_W, X_WL * p_L);
+          twin.apply_torque_W(link, tau_W);
+          const BodyLoadSum after = accumulated_load(robot, link);
+          const BodyLoadSum twin_after = accumulated_load(twin, link);
+          EXPECT_LT(((after.force_W_N - before.force_W_N) -
+                     (twin_after.force_W_N - twin_before.force_W_N))
+                        .norm(),
+                    1e-12);
+          EXPECT_LT(((after.torque_W_Nm - before.torque_W_Nm) -
+                     (twin_after.torque_W_Nm - twin_before.torque_W_Nm))
+                        .norm(),
+                    1e-12);
+          EXPECT_GT((after.torque_W_Nm - before.torque_W_Nm - tau_W).norm(), 1e-3);  // a lever
+        }
+        world.step(1e-3);  // clears the loads
+        twin_world.step(1e-3);
+      }
+    }
+  }
+}
+
 // The whole-body mass properties from Bullet's per-link masses and principal inertias equal
 // those computed from the URDF inertials (model_kinematics), at random joint positions: this
 // checks the diagonalization of the non-diagonal tensors and the COM frames, and with merged
