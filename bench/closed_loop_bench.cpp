@@ -99,31 +99,57 @@ double process_cpu_s() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// What the raw replay needs of the closed loop's rows: per row the base position, then the rotor
+// commands, recorded by the closed loop's sink into storage reserved before it is timed.
+struct Replay {
+  std::size_t rotors = 0;
+  Eigen::VectorXd first_rotor_applied_radps;
+  std::vector<double> values;
+  std::size_t rows() const { return values.size() / (3 + rotors); }
+  Eigen::Map<const Eigen::Vector3d> p_W_m(std::size_t k) const {
+    return Eigen::Map<const Eigen::Vector3d>(&values[k * (3 + rotors)]);
+  }
+  Eigen::Map<const Eigen::VectorXd> rotor_cmd_radps(std::size_t k) const {
+    return {&values[k * (3 + rotors) + 3], static_cast<Eigen::Index>(rotors)};
+  }
+};
+
 struct Closed {
   double cpu_s = 0.0;
   double rtf = 0.0;
   long steps = 0;
   std::string status;
-  std::vector<runtime::LogRow> rows;
+  Replay replay;
 };
 
 Closed run_closed(const experiment::Scenario& scenario) {
   Closed out;
   const double cpu0 = process_cpu_s();
   experiment::ScenarioRun run(scenario, experiment::RunOptions{});
+  Replay& replay = out.replay;
+  replay.rotors = static_cast<std::size_t>(run.co_simulation().rotor_count());
+  const runtime::CoSimulationConfig& cfg = run.scenario().sim;
+  replay.values.reserve((static_cast<std::size_t>(run.duration_s() / cfg.controller.period_s) + 2) *
+                        (3 + replay.rotors));
+  const runtime::CoSimulation::RowSink sink = run.sink();
+  const runtime::CoSimulation::RowSink recording_sink = [&](const runtime::LogRow& row) {
+    sink(row);
+    if (replay.values.empty()) replay.first_rotor_applied_radps = row.rotor_applied_radps;
+    replay.values.insert(replay.values.end(), row.p_W_m.data(), row.p_W_m.data() + 3);
+    replay.values.insert(replay.values.end(), row.rotor_cmd_radps.data(),
+                         row.rotor_cmd_radps.data() + row.rotor_cmd_radps.size());
+  };
   const double build_cpu_s = process_cpu_s() - cpu0;
   const auto wall0 = std::chrono::steady_clock::now();
   const runtime::RunStatus status =
-      run.co_simulation().run(run.duration_s(), run.reference(), run.sink());
+      run.co_simulation().run(run.duration_s(), run.reference(), recording_sink);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const experiment::RunOutcome outcome = run.finish(status, wall_s);
   out.cpu_s = process_cpu_s() - cpu0 - build_cpu_s;
   out.rtf = status.sim_time_s / wall_s;
-  const runtime::CoSimulationConfig& cfg = run.scenario().sim;
   out.steps = status.periods * std::lround(cfg.controller.period_s / cfg.physics_dt_s);
   out.status = outcome.status.status;
-  out.rows = run.rows();
   return out;
 }
 
@@ -133,7 +159,7 @@ struct Raw {
 };
 
 // The closed loop's physics (co_simulation.cpp physics_period) without the loop around it.
-Raw run_raw(const experiment::Scenario& input, const std::vector<runtime::LogRow>& rows) {
+Raw run_raw(const experiment::Scenario& input, const Replay& replay) {
   experiment::ScenarioRun run(input, experiment::RunOptions{});  // the scenario as flown
   const runtime::CoSimulationConfig& cfg = run.scenario().sim;
   runtime::Plant plant(cfg);
@@ -144,15 +170,16 @@ Raw run_raw(const experiment::Scenario& input, const std::vector<runtime::LogRow
   const int steps = static_cast<int>(std::lround(T / dt));
   sim::Robot& robot = plant.robot();
   sim::RotorSet& rotors = plant.rotors();
-  rotors.reset(rows.front().rotor_applied_radps);
+  rotors.reset(replay.first_rotor_applied_radps);
+  Eigen::VectorXd command(static_cast<Eigen::Index>(replay.rotors));  // allocated before timing
   Raw out;
   const double cpu0 = process_cpu_s();
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    if (out.mismatched_period < 0 && robot.base_pose_W().translation() != rows[k].p_W_m) {
+  for (std::size_t k = 0; k < replay.rows(); ++k) {
+    if (out.mismatched_period < 0 && robot.base_pose_W().translation() != replay.p_W_m(k)) {
       out.mismatched_period = static_cast<int>(k);
     }
     if (tasks) tasks->step(static_cast<double>(k) * T);
-    const Eigen::VectorXd& command = rows[k].rotor_cmd_radps;
+    command = replay.rotor_cmd_radps(k);
     for (int i = 0; i < steps; ++i) {
       rotors.step(command, dt);
       rotors.apply(robot);
@@ -183,7 +210,7 @@ void BM_ClosedLoop(benchmark::State& state, const std::string& scenario_path,
       state.SkipWithError(("closed loop not ok: " + closed.status).c_str());
       break;
     }
-    const Raw raw = run_raw(scenario, closed.rows);
+    const Raw raw = run_raw(scenario, closed.replay);
     if (raw.mismatched_period >= 0) {
       state.SkipWithError(("the raw steps left the closed loop's states at period " +
                            std::to_string(raw.mismatched_period))

@@ -24,12 +24,13 @@ void bind_run(py::module_& m) {
         options.compensation = compensation;
         if (out_dir) options.out_dir = *out_dir;
         options.cpus = cpus;
+        options.keep_rows = true;  // returned as arrays
         std::optional<experiment::ScenarioRun> run;
         experiment::RunOutcome outcome;
         {
           py::gil_scoped_release release;
           run.emplace(scenario, options);
-          // The steps of experiment::run_scenario, which keeps no rows for its caller.
+          // The steps of experiment::run_scenario, whose caller gets no rows.
           const auto wall_start = std::chrono::steady_clock::now();
           const runtime::RunStatus status =
               run->co_simulation().run(run->duration_s(), run->reference(), run->sink());

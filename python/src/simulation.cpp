@@ -22,6 +22,7 @@ Simulation::Simulation(const experiment::Scenario& scenario, std::optional<unsig
   }
   options_.compensation = compensation;
   options_.out_dir = out_dir;
+  options_.keep_rows = true;  // log_arrays() of the rows
   py::gil_scoped_release release;
   run_ = std::make_unique<experiment::ScenarioRun>(scenario_, options_);
 }

@@ -1,6 +1,7 @@
 #include "experiment/fan_passes.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace aerowrench::experiment {
 
@@ -15,19 +16,30 @@ bool inside_fan_jet(const sim::FanJetParams& fan, const Eigen::Vector3d& p_W_m) 
   return r_m <= r_core_m + fan.spreading_rate * x_m;
 }
 
+FanPassTracker::FanPassTracker(std::vector<sim::FanJetParams> fans)
+    : fans_(std::move(fans)), inside_(fans_.size(), 0), passes_(fans_.size()) {}
+
+void FanPassTracker::add(const runtime::LogRow& row) {
+  for (std::size_t f = 0; f < fans_.size(); ++f) {
+    const bool now = inside_fan_jet(fans_[f], row.p_W_m);
+    if (now && inside_[f] == 0) passes_[f].push_back({static_cast<int>(f), row.t_s, row.t_s});
+    if (now) passes_[f].back().t_end_s = row.t_s;
+    inside_[f] = now ? 1 : 0;
+  }
+}
+
+std::vector<FanPass> FanPassTracker::passes() const {
+  std::vector<FanPass> all;
+  for (const std::vector<FanPass>& of_fan : passes_)
+    all.insert(all.end(), of_fan.begin(), of_fan.end());
+  return all;
+}
+
 std::vector<FanPass> fan_passes(const std::vector<runtime::LogRow>& rows,
                                 const std::vector<sim::FanJetParams>& fans) {
-  std::vector<FanPass> passes;
-  for (std::size_t f = 0; f < fans.size(); ++f) {
-    bool inside = false;
-    for (const runtime::LogRow& row : rows) {
-      const bool now = inside_fan_jet(fans[f], row.p_W_m);
-      if (now && !inside) passes.push_back({static_cast<int>(f), row.t_s, row.t_s});
-      if (now) passes.back().t_end_s = row.t_s;
-      inside = now;
-    }
-  }
-  return passes;
+  FanPassTracker tracker(fans);
+  for (const runtime::LogRow& row : rows) tracker.add(row);
+  return tracker.passes();
 }
 
 }  // namespace aerowrench::experiment

@@ -28,4 +28,18 @@ bool inside_fan_jet(const sim::FanJetParams& fan, const Eigen::Vector3d& p_W_m);
 std::vector<FanPass> fan_passes(const std::vector<runtime::LogRow>& rows,
                                 const std::vector<sim::FanJetParams>& fans);
 
+// fan_passes one row at a time, keeping no row: add() the rows in order; passes() is then
+// fan_passes of them.
+class FanPassTracker {
+ public:
+  explicit FanPassTracker(std::vector<sim::FanJetParams> fans);
+  void add(const runtime::LogRow& row);
+  std::vector<FanPass> passes() const;
+
+ private:
+  std::vector<sim::FanJetParams> fans_;
+  std::vector<char> inside_;                  // per fan: the last row was inside its jet
+  std::vector<std::vector<FanPass>> passes_;  // per fan, in time order
+};
+
 }  // namespace aerowrench::experiment

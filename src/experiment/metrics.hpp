@@ -75,6 +75,29 @@ RunMetrics compute_run_metrics(const std::vector<runtime::LogRow>& rows, double 
                                double t_end_s, const control::EstimatorParams& estimator,
                                double control_period_s);
 
+// compute_run_metrics one row at a time, as a run produces them, keeping no row: add() the rows
+// in order, then result() equals compute_run_metrics of those rows bit for bit. t_end_s may be
+// +∞ (a window open at its end, closed by the last row); the constructor throws as
+// compute_run_metrics for the rest, add() as filter_truth_like_estimator for a row out of step.
+class RunMetricsAccumulator {
+ public:
+  RunMetricsAccumulator(double t_begin_s, double t_end_s, const control::EstimatorParams& estimator,
+                        double control_period_s);
+  void add(const runtime::LogRow& row);
+  RunMetrics result() const;
+
+ private:
+  double t_begin_s_, t_end_s_, period_s_;
+  control::EstimatorFilter filter_;  // the truth through G(s)
+  std::size_t rows_seen_ = 0;
+  double last_t_s_ = 0.0;
+  double sum_e_p_ = 0.0, sum_e_p2_ = 0.0, max_e_p_ = 0.0;
+  double sum_e_eta_ = 0.0, max_e_eta_ = 0.0;
+  double sum_force2_ = 0.0, sum_moment2_ = 0.0;
+  double sum_fidelity2_ = 0.0, sum_reference2_ = 0.0;
+  std::size_t saturated_ = 0, n_ = 0;
+};
+
 // Mean over the rows in [a_s, b_s] of a fixed-size Eigen column, e.g. case C's "f̂_x while held
 // in front of the fan": mean_vector(rows, 31.0, 40.0, [](const runtime::LogRow& r) {
 // return r.f_hat_W_N; }).x(). All NaN when no row is in the window.

@@ -20,41 +20,54 @@ double residual_W(const control::PassivityBalance& b) {
 
 }  // namespace
 
+PassivityMetricsAccumulator::PassivityMetricsAccumulator(double t_begin_s, double t_end_s,
+                                                         double control_period_s)
+    : t_begin_s_(t_begin_s), t_end_s_(t_end_s), period_s_(control_period_s) {}
+
+void PassivityMetricsAccumulator::add(const runtime::LogRow& row) {
+  const std::optional<Previous> a = previous_;
+  previous_ = Previous{row.t_s, row.passivity};
+  if (!a || !in_window(a->t_s, t_begin_s_, t_end_s_) || !in_window(row.t_s, t_begin_s_, t_end_s_)) {
+    return;
+  }
+  const double T = period_s_;
+  const control::PassivityTerms& b = row.passivity;
+  ++intervals_;
+  ports_ += 0.5 * T * (ports_W(a->terms) + ports_W(b));
+  wrench_ += 0.5 * T *
+             (std::max(0.0, a->terms.port_power_wrench_W) + std::max(0.0, b.port_power_wrench_W));
+  dissipated_ += 0.5 * T * (dissipation_W(a->terms) + dissipation_W(b));
+  const double r = residual_W(row.passivity_balance);
+  residual_ += T * r;
+  squares_ += r * r;
+  // The first interval sets it; a NaN is the worst and stays.
+  if (std::isnan(worst_t_) || (!std::isnan(worst_) && !(std::abs(r) <= std::abs(worst_)))) {
+    worst_ = r;
+    worst_t_ = row.t_s;
+  }
+}
+
+PassivityMetrics PassivityMetricsAccumulator::result() const {
+  PassivityMetrics m;
+  m.intervals = intervals_;
+  if (intervals_ == 0) return m;
+  m.port_energy_J = ports_;
+  m.wrench_energy_J = wrench_;
+  m.dissipated_energy_J = dissipated_;
+  m.residual_energy_J = residual_;
+  m.residual_rms_W = std::sqrt(squares_ / intervals_);
+  m.residual_worst_W = worst_;
+  m.residual_worst_t_s = worst_t_;
+  m.residual_ratio = dissipated_ > 0.0 ? residual_ / dissipated_ : PassivityMetrics::kNaN;
+  return m;
+}
+
 PassivityMetrics compute_passivity_metrics(const std::vector<runtime::LogRow>& rows,
                                            double t_begin_s, double t_end_s,
                                            double control_period_s) {
-  PassivityMetrics m;
-  const double T = control_period_s;
-  double ports = 0.0, wrench = 0.0, dissipated = 0.0, residual = 0.0, squares = 0.0;
-  double worst = 0.0, worst_t = PassivityMetrics::kNaN;
-  for (std::size_t k = 1; k < rows.size(); ++k) {
-    const runtime::LogRow &a = rows[k - 1], &b = rows[k];
-    if (!in_window(a.t_s, t_begin_s, t_end_s) || !in_window(b.t_s, t_begin_s, t_end_s)) continue;
-    ++m.intervals;
-    ports += 0.5 * T * (ports_W(a.passivity) + ports_W(b.passivity));
-    wrench += 0.5 * T *
-              (std::max(0.0, a.passivity.port_power_wrench_W) +
-               std::max(0.0, b.passivity.port_power_wrench_W));
-    dissipated += 0.5 * T * (dissipation_W(a.passivity) + dissipation_W(b.passivity));
-    const double r = residual_W(b.passivity_balance);
-    residual += T * r;
-    squares += r * r;
-    // The first interval sets it; a NaN is the worst and stays.
-    if (std::isnan(worst_t) || (!std::isnan(worst) && !(std::abs(r) <= std::abs(worst)))) {
-      worst = r;
-      worst_t = b.t_s;
-    }
-  }
-  if (m.intervals == 0) return m;
-  m.port_energy_J = ports;
-  m.wrench_energy_J = wrench;
-  m.dissipated_energy_J = dissipated;
-  m.residual_energy_J = residual;
-  m.residual_rms_W = std::sqrt(squares / m.intervals);
-  m.residual_worst_W = worst;
-  m.residual_worst_t_s = worst_t;
-  m.residual_ratio = dissipated > 0.0 ? residual / dissipated : PassivityMetrics::kNaN;
-  return m;
+  PassivityMetricsAccumulator passivity(t_begin_s, t_end_s, control_period_s);
+  for (const runtime::LogRow& row : rows) passivity.add(row);
+  return passivity.result();
 }
 
 }  // namespace aerowrench::experiment

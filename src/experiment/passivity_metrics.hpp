@@ -6,6 +6,7 @@
 // in the window: every field NaN.
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "runtime/log_row.hpp"
@@ -32,5 +33,25 @@ struct PassivityMetrics {
 PassivityMetrics compute_passivity_metrics(const std::vector<runtime::LogRow>& rows,
                                            double t_begin_s, double t_end_s,
                                            double control_period_s);
+
+// compute_passivity_metrics one row at a time, keeping only the last: add() the rows in order,
+// then result() equals it bit for bit. t_end_s may be +∞ (closed by the last row).
+class PassivityMetricsAccumulator {
+ public:
+  PassivityMetricsAccumulator(double t_begin_s, double t_end_s, double control_period_s);
+  void add(const runtime::LogRow& row);
+  PassivityMetrics result() const;
+
+ private:
+  double t_begin_s_, t_end_s_, period_s_;
+  struct Previous {
+    double t_s;
+    control::PassivityTerms terms;
+  };
+  std::optional<Previous> previous_;  // the row before the next one
+  int intervals_ = 0;
+  double ports_ = 0.0, wrench_ = 0.0, dissipated_ = 0.0, residual_ = 0.0, squares_ = 0.0;
+  double worst_ = 0.0, worst_t_ = PassivityMetrics::kNaN;
+};
 
 }  // namespace aerowrench::experiment

@@ -11,6 +11,7 @@
 // NaN everywhere.
 
 #include <array>
+#include <cstddef>
 #include <limits>
 #include <vector>
 
@@ -38,5 +39,27 @@ struct PhysicalWrenchMetrics {
 
 PhysicalWrenchMetrics compute_physical_wrench_metrics(const std::vector<runtime::LogRow>& rows,
                                                       double t_begin_s, double t_end_s);
+
+// compute_physical_wrench_metrics one row at a time, keeping none: add() the rows, then result()
+// equals it bit for bit. t_end_s may be +∞ (closed by the last row).
+class PhysicalWrenchMetricsAccumulator {
+ public:
+  PhysicalWrenchMetricsAccumulator(double t_begin_s, double t_end_s);
+  void add(const runtime::LogRow& row);
+  PhysicalWrenchMetrics result() const;
+
+ private:
+  // Running sum of squares and maximum of a norm.
+  struct NormStats {
+    double sum_of_squares = 0.0;
+    double max = 0.0;
+    void add(double norm);
+    double rms(std::size_t n) const;
+  };
+  double t_begin_s_, t_end_s_;
+  std::array<NormStats, runtime::kWrenchSourceCount> source_f_, source_tau_;
+  NormStats external_f_, external_tau_, balance_f_, balance_tau_, error_f_, error_tau_;
+  std::size_t n_ = 0;
+};
 
 }  // namespace aerowrench::experiment

@@ -12,6 +12,7 @@
 #include "experiment/joint_summary.hpp"
 #include "experiment/log_conversion.hpp"
 #include "experiment/pose_log.hpp"
+#include "experiment/summary_accumulator.hpp"
 #include "runtime/binary_log_writer.hpp"
 #include "runtime/csv_log_writer.hpp"
 #include "runtime/pose_log_writer.hpp"
@@ -87,14 +88,19 @@ nlohmann::json gain_check_json(const control::GainCheckReport& report,
 }
 
 // A task's record in summary.json gets, when it ran: mean f̂ and f (W), mean ‖e_p‖ and mean
-// p − p_d (W) over its settled second half [(start + end)/2, end], and max ‖e_p‖ over all of it.
-void add_task_means(nlohmann::json& record, const std::vector<runtime::LogRow>& rows,
+// p − p_d (W) over its settled second half [(start + end)/2, end] (in_window of metrics.hpp), and
+// max ‖e_p‖ over all of it.
+void add_task_means(nlohmann::json& record, const std::vector<TaskColumns>& rows,
                     const runtime::TaskRecord& task) {
   if (!std::isfinite(task.start_s) || !std::isfinite(task.end_s)) return;
   const double mid = 0.5 * (task.start_s + task.end_s);
   double sum_e = 0.0, max_e = 0.0;
   int n = 0;
-  for (const runtime::LogRow& r : rows) {
+  WindowMean f_hat(mid, task.end_s), f_true(mid, task.end_s), offset(mid, task.end_s);
+  for (const TaskColumns& r : rows) {
+    f_hat.add(r.t_s, r.f_hat_W_N);
+    f_true.add(r.t_s, r.f_true_W_N);
+    offset.add(r.t_s, r.p_offset_W_m);
     if (r.t_s < task.start_s || r.t_s > task.end_s) continue;
     max_e = std::max(max_e, r.e_p_norm_m);
     if (r.t_s >= mid) {
@@ -103,15 +109,10 @@ void add_task_means(nlohmann::json& record, const std::vector<runtime::LogRow>& 
     }
   }
   record["settled_window_s"] = {mid, task.end_s};
-  record["mean_f_hat_W_N"] = vector_json(
-      mean_vector(rows, mid, task.end_s, [](const runtime::LogRow& r) { return r.f_hat_W_N; }));
-  record["mean_f_true_W_N"] = vector_json(
-      mean_vector(rows, mid, task.end_s, [](const runtime::LogRow& r) { return r.f_true_W_N; }));
+  record["mean_f_hat_W_N"] = vector_json(f_hat.mean());
+  record["mean_f_true_W_N"] = vector_json(f_true.mean());
   record["mean_position_error_m"] = n > 0 ? sum_e / n : std::nan("");
-  record["mean_position_offset_W_m"] =
-      vector_json(mean_vector(rows, mid, task.end_s, [](const runtime::LogRow& r) {
-        return Eigen::Vector3d(r.p_W_m - r.p_d_W_m);
-      }));
+  record["mean_position_offset_W_m"] = vector_json(offset.mean());
   record["max_position_error_m"] = max_e;
 }
 
@@ -133,14 +134,10 @@ nlohmann::json physical_wrench_json(const PhysicalWrenchMetrics& m) {
       {"estimator_moment_rms_error_vs_external_Nm", m.estimator_moment_rms_error_vs_external_Nm}};
 }
 
-// summary.json `fan_passes` (fan_passes.hpp) of the scenario's fans.
-nlohmann::json fan_passes_json(const Scenario& scenario, const std::vector<runtime::LogRow>& rows) {
-  std::vector<sim::FanJetParams> fans;
-  for (std::size_t i = 0; i < scenario.disturbances.count("fan"); ++i) {
-    fans.push_back(scenario.disturbances.params<sim::FanJetParams>("fan", i));
-  }
+// summary.json `fan_passes` (fan_passes.hpp).
+nlohmann::json fan_passes_json(const std::vector<FanPass>& fan_passes) {
   nlohmann::json passes = nlohmann::json::array();
-  for (const FanPass& p : fan_passes(rows, fans)) {
+  for (const FanPass& p : fan_passes) {
     passes.push_back({{"fan", p.fan}, {"t_begin_s", p.t_begin_s}, {"t_end_s", p.t_end_s}});
   }
   return passes;
@@ -148,7 +145,7 @@ nlohmann::json fan_passes_json(const Scenario& scenario, const std::vector<runti
 
 // summary.json `tasks`, `tasks_ok` and the grasp keys of a run with tasks.
 void add_tasks_json(nlohmann::json& j, const runtime::RunStatus& status,
-                    const std::vector<runtime::LogRow>& rows) {
+                    const std::vector<TaskColumns>& rows) {
   nlohmann::json tasks = nlohmann::json::array();
   for (const runtime::TaskRecord& t : status.tasks) {
     tasks.push_back({{"name", t.name},
@@ -194,19 +191,9 @@ void add_faults_json(nlohmann::json& j, const runtime::RunStatus& status) {
 }  // namespace
 
 std::pair<double, double> metrics_window(const Scenario& s, double sim_time_s) {
-  const Trajectory& trajectory = s.trajectory;
-  double begin = 0.0, end = sim_time_s;
-  if (const auto i = trajectory.find_segment(s.metrics.from_segment);
-      !s.metrics.from_segment.empty() && i) {
-    begin = trajectory.segments()[*i].t_begin_s;
-  }
-  if (const auto i = trajectory.find_segment(s.metrics.to_segment);
-      !s.metrics.to_segment.empty() && i) {
-    end = std::min(end, trajectory.segments()[*i].t_end_s);
-  }
-  begin += s.metrics.skip_s;
+  const auto [begin, end] = open_metrics_window(s);
   // A run that stopped before the window has an empty one (metrics NaN, null in the JSON).
-  return {begin, std::max(begin, end)};
+  return {begin, std::max(begin, std::min(end, sim_time_s))};
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
@@ -273,7 +260,10 @@ ScenarioRun::ScenarioRun(const Scenario& input, const RunOptions& options)
   duration_s_ = scenario.duration_s > 0 ? scenario.duration_s : scenario.trajectory.duration_s();
   // The co-simulation refuses a run longer than runtime::kMaxRunPeriods periods: the cast is safe.
   runtime::check_run_length("duration_s", duration_s_, scenario.sim.controller.period_s);
-  rows_.reserve(static_cast<std::size_t>(duration_s_ / scenario.sim.controller.period_s) + 2);
+  summary_ = std::make_unique<SummaryAccumulator>(scenario);
+  if (options.keep_rows) {
+    rows_.reserve(static_cast<std::size_t>(duration_s_ / scenario.sim.controller.period_s) + 2);
+  }
 }
 
 ScenarioRun::~ScenarioRun() = default;
@@ -285,14 +275,14 @@ runtime::ReferenceFunction ScenarioRun::reference() const {
 runtime::CoSimulation::RowSink ScenarioRun::sink() {
   return [this](const runtime::LogRow& row) {
     if (log_) log_->write(row);
-    rows_.push_back(row);
+    summary_->add(row);
+    if (options_.keep_rows) rows_.push_back(row);
   };
 }
 
 RunOutcome ScenarioRun::finish(const runtime::RunStatus& status, double wall_time_s) {
   const Scenario& scenario = scenario_;
   const RunOptions& options = options_;
-  const std::vector<runtime::LogRow>& rows = rows_;
   const control::GainCheckInput& gain_input = gain_input_;
   const control::GainCheckReport& gains = gains_;
   RunOutcome outcome;
@@ -303,12 +293,11 @@ RunOutcome ScenarioRun::finish(const runtime::RunStatus& status, double wall_tim
 
   std::tie(outcome.metrics_begin_s, outcome.metrics_end_s) =
       metrics_window(scenario, outcome.status.sim_time_s);
-  outcome.metrics =
-      compute_run_metrics(rows, outcome.metrics_begin_s, outcome.metrics_end_s,
-                          scenario.sim.controller.estimator, scenario.sim.controller.period_s);
-
-  outcome.passivity = compute_passivity_metrics(
-      rows, outcome.metrics_begin_s, outcome.metrics_end_s, scenario.sim.controller.period_s);
+  // Summed over the rows as they came, with the window open at its end: no row lies past it.
+  outcome.metrics = summary_->metrics();
+  outcome.metrics.t_begin_s = outcome.metrics_begin_s;
+  outcome.metrics.t_end_s = outcome.metrics_end_s;
+  outcome.passivity = summary_->passivity();
 
   nlohmann::json& j = outcome.summary;
   j["status"] = outcome.status.status;
@@ -342,24 +331,19 @@ RunOutcome ScenarioRun::finish(const runtime::RunStatus& status, double wall_tim
   j["passivity_residual_worst_t_s"] = e.residual_worst_t_s;
   j["passivity_residual_ratio"] = e.residual_ratio;
   if (scenario.sim.physical_wrench) {
-    outcome.physical_wrench =
-        compute_physical_wrench_metrics(rows, outcome.metrics_begin_s, outcome.metrics_end_s);
+    outcome.physical_wrench = summary_->physical_wrench();
     j["physical_wrench"] = physical_wrench_json(*outcome.physical_wrench);
   }
-  if (scenario.disturbances.count("fan") > 0) j["fan_passes"] = fan_passes_json(scenario, rows);
-  if (scenario.hold) {
-    const auto& segment =
-        scenario.trajectory.segments()[*scenario.trajectory.find_segment(scenario.hold->segment)];
-    const double a = segment.t_begin_s + scenario.hold->skip_s, b = segment.t_end_s;
-    outcome.hold_mean_f_hat_W_N =
-        mean_vector(rows, a, b, [](const runtime::LogRow& r) { return r.f_hat_W_N; });
-    outcome.hold_mean_f_true_W_N =
-        mean_vector(rows, a, b, [](const runtime::LogRow& r) { return r.f_true_W_N; });
-    j["hold_window_s"] = {a, b};
+  if (scenario.disturbances.count("fan") > 0)
+    j["fan_passes"] = fan_passes_json(summary_->fan_passes());
+  if (const auto hold = summary_->hold_means()) {
+    outcome.hold_mean_f_hat_W_N = hold->f_hat_W_N;
+    outcome.hold_mean_f_true_W_N = hold->f_true_W_N;
+    j["hold_window_s"] = {hold->a_s, hold->b_s};
     j["hold_mean_f_hat_N"] = vector_json(*outcome.hold_mean_f_hat_W_N);
     j["hold_mean_f_true_N"] = vector_json(*outcome.hold_mean_f_true_W_N);
   }
-  if (!scenario.sim.tasks.empty()) add_tasks_json(j, outcome.status, rows);
+  if (!scenario.sim.tasks.empty()) add_tasks_json(j, outcome.status, summary_->task_columns());
   if (!scenario.sim.faults.empty()) add_faults_json(j, outcome.status);
   j["seed"] = scenario.seed;
   j["scenario"] = scenario.name;

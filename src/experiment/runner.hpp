@@ -25,10 +25,15 @@
 
 namespace aerowrench::experiment {
 
+class SummaryAccumulator;
+
 struct RunOptions {
   std::filesystem::path out_dir;     // "" : write nothing
   std::optional<bool> compensation;  // overrides controller.compensation
   int cpus = 0;  // CPUs the run may count on (a batch's share); 0: the process's affinity mask
+  // ScenarioRun::rows() keeps every log row (the Python module). Without it a run keeps none:
+  // the summary's numbers are summed as the rows come (summary_accumulator.hpp).
+  bool keep_rows = false;
 };
 
 struct RunOutcome {
@@ -65,9 +70,10 @@ class ScenarioRun {
   const Scenario& scenario() const { return scenario_; }
   double duration_s() const { return duration_s_; }
   runtime::ReferenceFunction reference() const;
-  // Writes DIR/log.csv (with an out_dir) and keeps every row (rows()).
+  // Writes DIR/log.csv (with an out_dir), adds the row to the summary's sums, and keeps it in
+  // rows() with RunOptions::keep_rows.
   runtime::CoSimulation::RowSink sink();
-  const std::vector<runtime::LogRow>& rows() const { return rows_; }
+  const std::vector<runtime::LogRow>& rows() const { return rows_; }  // empty without keep_rows
   // wall_time_s [s]: the time the run took, for summary.json.
   RunOutcome finish(const runtime::RunStatus& status, double wall_time_s);
 
@@ -79,7 +85,8 @@ class ScenarioRun {
   std::unique_ptr<runtime::CoSimulation> co_simulation_;
   std::unique_ptr<runtime::LogWriter> log_;        // log.csv or log.bin (log.format)
   std::unique_ptr<runtime::PoseLogWriter> poses_;  // poses.bin (experiment/pose_log.hpp)
-  std::vector<runtime::LogRow> rows_;
+  std::unique_ptr<SummaryAccumulator> summary_;
+  std::vector<runtime::LogRow> rows_;  // with keep_rows
   double duration_s_ = 0.0;
 };
 
