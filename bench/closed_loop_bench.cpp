@@ -5,8 +5,10 @@
 // Each iteration runs, one after the other:
 //   - closed: experiment::ScenarioRun of the scenario as `aerowrench run` flies it, without log
 //     files: CoSimulation::run (sensors, tasks, failure checks, the controller stack and its
-//     hand-off, ground truth, physical wrench split, energy balance, the rows) and finish()
-//     (metrics and summary). CPU time of the process (all threads);
+//     hand-off, ground truth, physical wrench split, energy balance, the rows and the summary's
+//     sums over them) and finish() (metrics and summary). Its sink also records what the raw
+//     replay needs of each row (base position, rotor commands: 56 B a row for four rotors) into
+//     storage reserved before the timing starts. CPU time of the process (all threads);
 //   - raw: a runtime::Plant built from the same config, stepped under the closed loop's rotor
 //     commands (LogRow::rotor_cmd_radps, held over each period) from its initial rotor speeds,
 //     with a runtime::TaskDriver setting the servo targets and the grasps once per period as the
@@ -80,6 +82,7 @@
 #include <ctime>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -134,6 +137,11 @@ Closed run_closed(const experiment::Scenario& scenario) {
   const runtime::CoSimulation::RowSink sink = run.sink();
   const runtime::CoSimulation::RowSink recording_sink = [&](const runtime::LogRow& row) {
     sink(row);
+    if (static_cast<std::size_t>(row.rotor_cmd_radps.size()) != replay.rotors) {
+      throw std::logic_error("closed_loop_bench: a row with " +
+                             std::to_string(row.rotor_cmd_radps.size()) + " rotor commands for " +
+                             std::to_string(replay.rotors) + " rotors");
+    }
     if (replay.values.empty()) replay.first_rotor_applied_radps = row.rotor_applied_radps;
     replay.values.insert(replay.values.end(), row.p_W_m.data(), row.p_W_m.data() + 3);
     replay.values.insert(replay.values.end(), row.rotor_cmd_radps.data(),

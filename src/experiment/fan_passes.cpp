@@ -30,8 +30,9 @@ void FanPassTracker::add(const runtime::LogRow& row) {
 
 std::vector<FanPass> FanPassTracker::passes() const {
   std::vector<FanPass> all;
-  for (const std::vector<FanPass>& of_fan : passes_)
+  for (const std::vector<FanPass>& of_fan : passes_) {
     all.insert(all.end(), of_fan.begin(), of_fan.end());
+  }
   return all;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 
 #include "aerowrench/version.hpp"
 #include "experiment/fan_passes.hpp"
@@ -190,6 +191,20 @@ void add_faults_json(nlohmann::json& j, const runtime::RunStatus& status) {
 
 }  // namespace
 
+std::pair<double, double> open_metrics_window(const Scenario& scenario) {
+  const Trajectory& trajectory = scenario.trajectory;
+  double begin = 0.0, end = std::numeric_limits<double>::infinity();
+  if (const auto i = trajectory.find_segment(scenario.metrics.from_segment);
+      !scenario.metrics.from_segment.empty() && i) {
+    begin = trajectory.segments()[*i].t_begin_s;
+  }
+  if (const auto i = trajectory.find_segment(scenario.metrics.to_segment);
+      !scenario.metrics.to_segment.empty() && i) {
+    end = trajectory.segments()[*i].t_end_s;
+  }
+  return {begin + scenario.metrics.skip_s, end};
+}
+
 std::pair<double, double> metrics_window(const Scenario& s, double sim_time_s) {
   const auto [begin, end] = open_metrics_window(s);
   // A run that stopped before the window has an empty one (metrics NaN, null in the JSON).
@@ -334,8 +349,9 @@ RunOutcome ScenarioRun::finish(const runtime::RunStatus& status, double wall_tim
     outcome.physical_wrench = summary_->physical_wrench();
     j["physical_wrench"] = physical_wrench_json(*outcome.physical_wrench);
   }
-  if (scenario.disturbances.count("fan") > 0)
+  if (scenario.disturbances.count("fan") > 0) {
     j["fan_passes"] = fan_passes_json(summary_->fan_passes());
+  }
   if (const auto hold = summary_->hold_means()) {
     outcome.hold_mean_f_hat_W_N = hold->f_hat_W_N;
     outcome.hold_mean_f_true_W_N = hold->f_true_W_N;

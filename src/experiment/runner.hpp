@@ -57,7 +57,8 @@ RunOutcome run_scenario(const Scenario& scenario, const RunOptions& options);
 // run_scenario in three parts, for a caller that drives the co-simulation itself (step by step,
 // the Python module): the constructor checks the gains and builds the co-simulation and the log
 // (throwing as run_scenario), the caller runs co_simulation() with duration_s(), reference()
-// and sink(), then finish() computes the metrics and the summary (and writes DIR/summary.json).
+// and sink() (which adds each row to the summary's sums), then finish() completes the metrics and
+// the summary (and writes DIR/summary.json).
 class ScenarioRun {
  public:
   ScenarioRun(const Scenario& scenario, const RunOptions& options);
@@ -92,6 +93,9 @@ class ScenarioRun {
 
 // The time window [begin, end] [s] of the scenario's metrics.
 std::pair<double, double> metrics_window(const Scenario& scenario, double sim_time_s);
+// The same before the run's end is known: end is +∞ without metrics.to_segment, and may lie before
+// begin; metrics_window() closes it at the run's end.
+std::pair<double, double> open_metrics_window(const Scenario& scenario);
 
 // Writes text to path atomically (path.tmp, then rename).
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "experiment/runner.hpp"
+
 namespace aerowrench::experiment {
 namespace {
 
@@ -23,20 +25,6 @@ std::vector<sim::FanJetParams> fans_of(const Scenario& scenario) {
 
 }  // namespace
 
-std::pair<double, double> open_metrics_window(const Scenario& scenario) {
-  const Trajectory& trajectory = scenario.trajectory;
-  double begin = 0.0, end = std::numeric_limits<double>::infinity();
-  if (const auto i = trajectory.find_segment(scenario.metrics.from_segment);
-      !scenario.metrics.from_segment.empty() && i) {
-    begin = trajectory.segments()[*i].t_begin_s;
-  }
-  if (const auto i = trajectory.find_segment(scenario.metrics.to_segment);
-      !scenario.metrics.to_segment.empty() && i) {
-    end = trajectory.segments()[*i].t_end_s;
-  }
-  return {begin + scenario.metrics.skip_s, end};
-}
-
 void WindowMean::add(double t_s, const Eigen::Vector3d& value) {
   if (!in_window(t_s, a_s_, b_s_)) return;
   sum_ += value;
@@ -49,13 +37,14 @@ Eigen::Vector3d WindowMean::mean() const {
 }
 
 SummaryAccumulator::SummaryAccumulator(const Scenario& scenario)
-    : metrics_(accumulated_window(scenario).first, accumulated_window(scenario).second,
-               scenario.sim.controller.estimator, scenario.sim.controller.period_s),
-      passivity_(accumulated_window(scenario).first, accumulated_window(scenario).second,
-                 scenario.sim.controller.period_s),
+    : SummaryAccumulator(scenario, accumulated_window(scenario)) {}
+
+SummaryAccumulator::SummaryAccumulator(const Scenario& scenario, std::pair<double, double> window)
+    : metrics_(window.first, window.second, scenario.sim.controller.estimator,
+               scenario.sim.controller.period_s),
+      passivity_(window.first, window.second, scenario.sim.controller.period_s),
       keeps_task_columns_(!scenario.sim.tasks.empty()) {
-  const auto [begin, end] = accumulated_window(scenario);
-  if (scenario.sim.physical_wrench) physical_.emplace(begin, end);
+  if (scenario.sim.physical_wrench) physical_.emplace(window.first, window.second);
   if (scenario.disturbances.count("fan") > 0) fans_.emplace(fans_of(scenario));
   if (scenario.hold) {
     const Trajectory& trajectory = scenario.trajectory;

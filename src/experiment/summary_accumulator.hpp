@@ -5,7 +5,7 @@
 // scenario with tasks, the five columns of TaskColumns (whose windows are known only once the
 // tasks have run). Every number equals the one computed from all rows at the end, bit for bit:
 // the sums run in the same order, and the window, open at its end until the run is over, differs
-// from metrics_window() only past the last row.
+// from metrics_window() (runner.hpp) only past the last row.
 
 #include <Eigen/Core>
 #include <optional>
@@ -20,10 +20,6 @@
 #include "runtime/log_row.hpp"
 
 namespace aerowrench::experiment {
-
-// The metrics window [begin, end] [s] before the run's end is known: end is +∞ without
-// metrics.to_segment. metrics_window() closes it at the run's end.
-std::pair<double, double> open_metrics_window(const Scenario& scenario);
 
 // The columns of a row a task's means use (runner.cpp add_task_means).
 struct TaskColumns {
@@ -52,6 +48,8 @@ class SummaryAccumulator {
   explicit SummaryAccumulator(const Scenario& scenario);
   void add(const runtime::LogRow& row);
 
+  // t_begin_s, t_end_s: the window the rows were summed over, open at its end (+∞ without
+  // metrics.to_segment); metrics_window() gives the one to report.
   RunMetrics metrics() const { return metrics_.result(); }
   PassivityMetrics passivity() const { return passivity_.result(); }
   std::optional<PhysicalWrenchMetrics> physical_wrench() const;  // with metrics.physical_wrench
@@ -64,6 +62,9 @@ class SummaryAccumulator {
   const std::vector<TaskColumns>& task_columns() const { return task_columns_; }  // with tasks
 
  private:
+  // window: the one the rows are summed over, [begin, max(begin, end)] of open_metrics_window().
+  SummaryAccumulator(const Scenario& scenario, std::pair<double, double> window);
+
   RunMetricsAccumulator metrics_;
   PassivityMetricsAccumulator passivity_;
   std::optional<PhysicalWrenchMetricsAccumulator> physical_;

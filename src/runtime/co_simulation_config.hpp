@@ -40,8 +40,8 @@ struct FailureLimits {
 };
 
 // The ranges of the run's timing (docs/scenario.md `runtime`, `duration_s`). The physics steps
-// of a control period and the periods of a run are counted in an int, and the runner keeps one
-// log row per period in memory: 10^5 steps per period and 10^6 periods at most.
+// of a control period and the periods of a run are counted in an int, and the Python module keeps
+// one log row per period in memory: 10^5 steps per period and 10^6 periods at most.
 constexpr double kMinPhysicsDt_s = 1e-5;
 constexpr double kMaxControlPeriod_s = 1.0;
 constexpr double kMaxRunPeriods = 1e6;

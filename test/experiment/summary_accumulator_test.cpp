@@ -1,16 +1,20 @@
 // The summary's numbers summed as the rows come (summary_accumulator.hpp, what a run does since
-// it keeps no rows) against the same numbers computed from all the rows at the end with the
-// closed window (metrics.hpp, passivity_metrics.hpp, physical_wrench_metrics.hpp, fan_passes.hpp,
-// mean_vector), bit for bit, on shipped scenarios that exercise each part: case B (the physical
-// wrench split), case C (fan passes, a hold window), pick_and_place (task means), and two
-// failed runs, one before and one inside the metrics window (a window closed by the failure).
+// it keeps no rows), with the window open at its end, against the same numbers computed from all
+// the rows at the end with the closed window (metrics.hpp, passivity_metrics.hpp,
+// physical_wrench_metrics.hpp, fan_passes.hpp, mean_vector), bit for bit, on shipped scenarios
+// that exercise each part: case B (the physical wrench split), case C (fan passes, a hold
+// window), pick_and_place (task means), and two failed runs, one before and one inside the
+// metrics window (a window closed by the failure). The vector forms run on the same accumulators;
+// a few numbers are also recomputed here by plain loops over the rows, independently of both.
 
 #include "experiment/summary_accumulator.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -101,10 +105,36 @@ void expect_metrics_from_all_rows(const Flown& f) {
       expect_same(gw.sources[i].moment_rms_Nm, w.sources[i].moment_rms_Nm, source + " moment");
     }
     expect_same(gw.external.force_rms_N, w.external.force_rms_N, "external force");
+    expect_same(gw.external.moment_rms_Nm, w.external.moment_rms_Nm, "external moment");
     expect_same(gw.balance_force_max_N, w.balance_force_max_N, "balance_force_max_N");
+    expect_same(gw.balance_moment_max_Nm, w.balance_moment_max_Nm, "balance_moment_max_Nm");
+    expect_same(gw.balance_force_rms_N, w.balance_force_rms_N, "balance_force_rms_N");
     expect_same(gw.balance_moment_rms_Nm, w.balance_moment_rms_Nm, "balance_moment_rms_Nm");
     expect_same(gw.estimator_force_rms_error_vs_external_N,
-                w.estimator_force_rms_error_vs_external_N, "error vs external");
+                w.estimator_force_rms_error_vs_external_N, "force error vs external");
+    expect_same(gw.estimator_moment_rms_error_vs_external_Nm,
+                w.estimator_moment_rms_error_vs_external_Nm, "moment error vs external");
+  }
+
+  // Plain loops over the rows in the window.
+  std::size_t n = 0;
+  double sum_e_p = 0.0, max_e_p = 0.0, balance_max = 0.0;
+  for (const LogRow& r : f.rows) {
+    if (r.t_s < begin - 1e-9 || r.t_s > end + 1e-9) continue;
+    ++n;
+    sum_e_p += r.e_p_norm_m;
+    max_e_p = std::max(max_e_p, r.e_p_norm_m);
+    Eigen::Vector3d parts = Eigen::Vector3d::Zero();
+    for (const LogRow::SourceWrench& part : r.physical_W) parts += part.f_W_N;
+    balance_max = std::max(balance_max, (r.f_true_W_N - parts).norm());
+  }
+  EXPECT_EQ(got.rows_in_window, n);
+  if (n > 0) {
+    expect_same(got.mean_position_error_m, sum_e_p / static_cast<double>(n), "plain mean e_p");
+    expect_same(got.max_position_error_m, max_e_p, "plain max e_p");
+    if (f.outcome.physical_wrench) {
+      expect_same(f.outcome.physical_wrench->balance_force_max_N, balance_max, "plain balance");
+    }
   }
 }
 
@@ -208,18 +238,20 @@ TEST(SummaryAccumulator, FailedRunsEqualTheMetricsOfTheirRows) {
 
 // The window open at its end takes every row from its begin; a closed one stops at its end.
 TEST(SummaryAccumulator, AnOpenWindowTakesEveryRowFromItsBegin) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
   std::vector<LogRow> rows(50);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     rows[k].t_s = 0.01 * static_cast<double>(k);
     rows[k].e_p_norm_m = 0.001 * static_cast<double>(k);
   }
-  RunMetricsAccumulator open(0.2, INFINITY, control::EstimatorParams{}, 0.01);
+  RunMetricsAccumulator open(0.2, kInfinity, control::EstimatorParams{}, 0.01);
   for (const LogRow& row : rows) open.add(row);
   EXPECT_EQ(open.result().rows_in_window, 30u);
   EXPECT_NEAR(open.result().max_position_error_m, 0.049, 1e-15);
-  EXPECT_THROW(compute_run_metrics(rows, 0.2, INFINITY, control::EstimatorParams{}, 0.01),
+  EXPECT_THROW(compute_run_metrics(rows, 0.2, kInfinity, control::EstimatorParams{}, 0.01),
                std::invalid_argument);
-  EXPECT_THROW(RunMetricsAccumulator(0.2, NAN, control::EstimatorParams{}, 0.01),
+  EXPECT_THROW(RunMetricsAccumulator(0.2, std::numeric_limits<double>::quiet_NaN(),
+                                     control::EstimatorParams{}, 0.01),
                std::invalid_argument);
 }
 

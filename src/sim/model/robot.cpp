@@ -689,12 +689,12 @@ Robot::LinkPointW Robot::link_point_W(const LinkPoint& point) const {
   return at;
 }
 
-void Robot::apply_wrench_W(const LinkPoint& point, const LinkPointW& at, const Eigen::Vector3d& f_W,
-                           const Eigen::Vector3d& tau_W) {
+void Robot::apply_wrench_W(const LinkPoint& point, const LinkPointW& at,
+                           const Eigen::Vector3d& f_W_N, const Eigen::Vector3d& tau_W_Nm) {
   // Bullet takes a body's torque about its centre of mass, the origin of C.
-  const btVector3 f = to_bullet(f_W);
-  const Eigen::Vector3d torque_W = at.lever_W_m.cross(f_W) + tau_W;
-  const btVector3 torque = to_bullet(torque_W);
+  const btVector3 f = to_bullet(f_W_N);
+  const Eigen::Vector3d torque_W_Nm = at.lever_W_m.cross(f_W_N) + tau_W_Nm;
+  const btVector3 torque = to_bullet(torque_W_Nm);
   if (point.bullet_link < 0) {
     multibody_->addBaseForce(f);
     multibody_->addBaseTorque(torque);

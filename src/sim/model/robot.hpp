@@ -175,11 +175,11 @@ class Robot {
     Eigen::Vector3d z_W;        // the link's +z
   };
   LinkPointW link_point_W(const LinkPoint& point) const;
-  // Force f_W [N] at the point and pure torque tau_W [N m] on its body; `at` is
-  // link_point_W(point) at the current state. Equals apply_force_W(point.link, f_W,
-  // at.point_W_m) and apply_torque_W(point.link, tau_W) up to rounding.
-  void apply_wrench_W(const LinkPoint& point, const LinkPointW& at, const Eigen::Vector3d& f_W,
-                      const Eigen::Vector3d& tau_W);
+  // Force f_W_N at the point and pure torque tau_W_Nm on its body; `at` is link_point_W(point) at
+  // the current state, `point` one of this robot's. Equals apply_force_W(point.link, f_W_N,
+  // at.point_W_m) and apply_torque_W(point.link, tau_W_Nm) up to rounding.
+  void apply_wrench_W(const LinkPoint& point, const LinkPointW& at, const Eigen::Vector3d& f_W_N,
+                      const Eigen::Vector3d& tau_W_Nm);
   // Generalized force on a moving joint [N m] or [N]; throws std::invalid_argument for a fixed
   // joint or a bad index.
   void apply_joint_torque(int joint, double tau);
