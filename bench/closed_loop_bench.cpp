@@ -39,6 +39,24 @@
 // physical wrench split only. Earlier in the issue, alternated with 71b0a6c (load 1.0-1.2): case B
 // +33..+36 %, arm_swing +20 %; before its first cuts (load 4, no taskset) case B was at +67 %,
 // arm_swing +41 %, pick_and_place +32 %.
+// 2026-12-25, the rotors' loads from points resolved once on their bodies (6d81d92) and no rows
+// kept (96b93c9); taskset -c 1, load 1.2-2.6, medians of 5, the three trees alternated twice;
+// closed µs/step (overhead), then raw µs/step, at 9f79515 / 6d81d92 / 25e152c:
+//   case_b          2.51-2.52 (+25 %) / 2.45-2.47 (+26..+27 %) / 2.43-2.45 (+25..+26 %);
+//                   raw 2.02 / 1.94 / 1.94
+//   no split        2.32 (+15 %) / 2.24-2.26 (+16 %) / 2.24-2.26 (+15..+16 %)
+//   arm_swing       5.47-5.49 (+14..+15 %) / 5.39-5.41 (+15..+16 %) / 5.40-5.42 (+16 %);
+//                   raw 4.77 / 4.68 / 4.68
+//   no split        +8 % / +8..+9 % / +9 %
+//   pick_and_place  5.95-6.01 (+17 %) / 6.10-6.12 (+17..+18 %) / 5.91 (+15 %);
+//                   raw 5.11-5.14 / 5.20 / 5.16
+// The physics got cheaper by about as much as the loop: the ratios stay. pick_and_place's raw step
+// is slower by its contact path, which the rotors' rounding moved (World::step 3089.6 -> 3178.1 M
+// instructions; its RotorSet::apply 91 -> 46 M). rtf on 25e152c (load 0.5): case_b 409, no split
+// 444, arm_swing 182, no split 194, pick_and_place 166. Not keeping the rows shows in a fresh
+// process, not here, where each iteration reuses the last one's memory: `perf stat -r 15
+// aerowrench run experiments/paper/case_b_pendulum.yaml --set log.csv=false` task-clock 135.8 ->
+// 122.0 ms, page faults 1806 -> 900 (load 3-4).
 // Where it goes, in instructions (callgrind, `aerowrench run`, log off, inline controller;
 // load-independent), against the raw step (World::step, RotorSet::step and apply, servos,
 // gripper):
