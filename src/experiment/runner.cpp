@@ -135,6 +135,29 @@ nlohmann::json physical_wrench_json(const PhysicalWrenchMetrics& m) {
       {"estimator_moment_rms_error_vs_external_Nm", m.estimator_moment_rms_error_vs_external_Nm}};
 }
 
+// summary.json's metrics (metrics.hpp) and energy balance (passivity_metrics.hpp) keys.
+void add_metrics_json(nlohmann::json& j, const RunMetrics& m, const PassivityMetrics& e) {
+  j["mean_position_error_m"] = m.mean_position_error_m;
+  j["rms_position_error_m"] = m.rms_position_error_m;
+  j["max_position_error_m"] = m.max_position_error_m;
+  j["mean_attitude_error_deg"] = m.mean_attitude_error_deg;
+  j["max_attitude_error_deg"] = m.max_attitude_error_deg;
+  j["estimator_force_rms_error_N"] = m.estimator_force_rms_error_N;
+  j["estimator_moment_rms_error_Nm"] = m.estimator_moment_rms_error_Nm;
+  j["estimator_fidelity_rms"] = m.estimator_fidelity_rms;
+  j["estimator_fidelity_rel_rms"] = m.estimator_fidelity_rel_rms;
+  j["saturation_fraction"] = m.saturation_fraction;
+  j["rows_in_metrics_window"] = m.rows_in_window;
+  j["passivity_port_energy_J"] = e.port_energy_J;
+  j["passivity_wrench_energy_J"] = e.wrench_energy_J;
+  j["passivity_dissipated_energy_J"] = e.dissipated_energy_J;
+  j["passivity_residual_energy_J"] = e.residual_energy_J;
+  j["passivity_residual_rms_W"] = e.residual_rms_W;
+  j["passivity_residual_worst_W"] = e.residual_worst_W;
+  j["passivity_residual_worst_t_s"] = e.residual_worst_t_s;
+  j["passivity_residual_ratio"] = e.residual_ratio;
+}
+
 // summary.json `fan_passes` (fan_passes.hpp).
 nlohmann::json fan_passes_json(const std::vector<FanPass>& fan_passes) {
   nlohmann::json passes = nlohmann::json::array();
@@ -324,27 +347,7 @@ RunOutcome ScenarioRun::finish(const runtime::RunStatus& status, double wall_tim
   j["metrics_window_s"] = {outcome.metrics_begin_s, outcome.metrics_end_s};
   j["joints"] =
       logged_joints_json(co_simulation_->robot_model(), co_simulation_->logged_joint_names());
-  const RunMetrics& m = outcome.metrics;
-  j["mean_position_error_m"] = m.mean_position_error_m;
-  j["rms_position_error_m"] = m.rms_position_error_m;
-  j["max_position_error_m"] = m.max_position_error_m;
-  j["mean_attitude_error_deg"] = m.mean_attitude_error_deg;
-  j["max_attitude_error_deg"] = m.max_attitude_error_deg;
-  j["estimator_force_rms_error_N"] = m.estimator_force_rms_error_N;
-  j["estimator_moment_rms_error_Nm"] = m.estimator_moment_rms_error_Nm;
-  j["estimator_fidelity_rms"] = m.estimator_fidelity_rms;
-  j["estimator_fidelity_rel_rms"] = m.estimator_fidelity_rel_rms;
-  j["saturation_fraction"] = m.saturation_fraction;
-  j["rows_in_metrics_window"] = m.rows_in_window;
-  const PassivityMetrics& e = outcome.passivity;
-  j["passivity_port_energy_J"] = e.port_energy_J;
-  j["passivity_wrench_energy_J"] = e.wrench_energy_J;
-  j["passivity_dissipated_energy_J"] = e.dissipated_energy_J;
-  j["passivity_residual_energy_J"] = e.residual_energy_J;
-  j["passivity_residual_rms_W"] = e.residual_rms_W;
-  j["passivity_residual_worst_W"] = e.residual_worst_W;
-  j["passivity_residual_worst_t_s"] = e.residual_worst_t_s;
-  j["passivity_residual_ratio"] = e.residual_ratio;
+  add_metrics_json(j, outcome.metrics, outcome.passivity);
   if (scenario.sim.physical_wrench) {
     outcome.physical_wrench = summary_->physical_wrench();
     j["physical_wrench"] = physical_wrench_json(*outcome.physical_wrench);

@@ -111,11 +111,9 @@ Eigen::Vector3d rotor_hub_in_link(const UrdfModel& model, const RotorParams& rot
 RotorSet::RotorSet(std::vector<RotorParams> params, const Robot& robot) : robot_(&robot) {
   const UrdfModel& model = robot.model();
   rotors_.reserve(params.size());
-  links_.reserve(params.size());
   for (auto& p : params) {
-    links_.push_back(model.link_index(p.link));
     hubs_L_.push_back(rotor_hub_in_link(model, p));
-    hubs_.push_back(robot.link_point(links_.back(), hubs_L_.back()));
+    hubs_.push_back(robot.link_point(model.link_index(p.link), hubs_L_.back()));
     rotors_.emplace_back(std::move(p));
   }
 }
@@ -155,7 +153,7 @@ void RotorSet::apply(Robot& robot, std::vector<RotorLoad>* loads) const {
     const Eigen::Vector3d force_W_N = rotor.thrust_N() * hub.z_W;              // (3a)
     const Eigen::Vector3d torque_W_Nm = rotor.reaction_torque_Nm() * hub.z_W;  // (3d)
     robot.apply_wrench_W(hubs_[i], hub, force_W_N, torque_W_Nm);
-    if (loads != nullptr) (*loads)[i] = {links_[i], force_W_N, hub.point_W_m, torque_W_Nm};
+    if (loads != nullptr) (*loads)[i] = {hubs_[i].link, force_W_N, hub.point_W_m, torque_W_Nm};
   }
 }
 

@@ -121,7 +121,7 @@ class RotorSet {
 
   int size() const { return static_cast<int>(rotors_.size()); }
   const Rotor& rotor(int i) const { return rotors_.at(static_cast<std::size_t>(i)); }
-  int link_index(int i) const { return links_.at(static_cast<std::size_t>(i)); }
+  int link_index(int i) const { return hubs_.at(static_cast<std::size_t>(i)).link; }
   // rotor_hub_in_link() of rotor i [m].
   const Eigen::Vector3d& hub_in_link(int i) const {
     return hubs_L_.at(static_cast<std::size_t>(i));
@@ -152,7 +152,6 @@ class RotorSet {
 
   const Robot* robot_;
   std::vector<Rotor> rotors_;
-  std::vector<int> links_;
   std::vector<Eigen::Vector3d> hubs_L_;  // per rotor, in its link frame [m]
   std::vector<Robot::LinkPoint> hubs_;   // per rotor, its hub and axis on its body in robot_
 };
