@@ -5,7 +5,8 @@
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 60)
 # A finding (a crash, an ASan or UBSan report, an input slower than 25 s, more than 2 GB of
 # memory) is saved in build/fuzz/findings/<target>/, printed in base64 so that the log keeps it,
-# and makes the script exit 1 after every target has run. Fix it, then add the input to
+# and makes the script exit 1 after every target has run. -report_slow_units=25 keeps the slow
+# limit at 25 s: by default libFuzzer also saves every input slower than 10 s (slow-unit-*). Fix it, then add the input to
 # test/bad_input/ with its expected message: the normal test suite replays it from then on.
 # Debian's libraries (TinyXML, urdfdom, yaml-cpp, assimp) are not instrumented: ASan sees their
 # bad reads only where they call memcpy and the like, so a finding there may not recur when its
@@ -37,7 +38,7 @@ for target in urdf scenario sweep; do
   echo "fuzz: $target for ${seconds}s (seeds: ${existing[*]})"
   status=0
   "$binary" "$corpus" "${existing[@]}" -max_total_time="$seconds" -timeout=25 \
-    -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 \
+    -report_slow_units=25 -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 \
     >"$findings.log" 2>&1 || status=$?
   grep -E "stat::number_of_executed_units|stat::peak_rss|ERROR|SUMMARY|Done" "$findings.log" || true
   mapfile -t inputs < <(find "$findings" -type f)

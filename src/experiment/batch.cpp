@@ -31,7 +31,7 @@ using Clock = std::chrono::steady_clock;
 std::vector<std::string> run_overrides(const Sweep& sweep, const SweepRun& run,
                                        bool drop_test_fault) {
   std::vector<std::string> out = sweep.fixed_overrides;
-  for (const auto& s : run.settings) {
+  for (const auto& s : sweep.settings(run)) {
     if (drop_test_fault && s.key == kTestFaultKey) continue;
     out.push_back(s.key + "=" + s.text);
   }
@@ -206,17 +206,18 @@ class Progress {
 // failed ones into result.failed.
 class Recorder {
  public:
-  Recorder(const std::filesystem::path& results, const std::vector<std::string>& columns,
-           BatchResult& result)
-      : appender_(results, columns), columns_(columns), result_(result) {}
+  Recorder(const Sweep& sweep, const std::filesystem::path& results,
+           const std::vector<std::string>& columns, BatchResult& result)
+      : sweep_(sweep), appender_(results, columns), columns_(columns), result_(result) {}
 
   void operator()(const SweepRun& run, const Finished& f) {
-    appender_.append(
-        result_row(columns_, run.index, run.id, f.status, f.reason, run.settings, f.summary));
+    appender_.append(result_row(columns_, run.index, run.id, f.status, f.reason,
+                                sweep_.settings(run), f.summary));
     if (f.status != "ok") ++result_.failed;
   }
 
  private:
+  const Sweep& sweep_;
   ResultsAppender appender_;
   const std::vector<std::string>& columns_;
   BatchResult& result_;
@@ -323,7 +324,7 @@ std::vector<const SweepRun*> parse_unrecorded(const Sweep& sweep, const std::vec
       load_scenario(sweep.base, run_overrides(sweep, run, drop_fault));
     } catch (const ScenarioError& e) {
       std::string settings;
-      for (const auto& o : run.overrides()) settings += " --set " + o;
+      for (const auto& o : sweep.overrides(run)) settings += " --set " + o;
       throw ScenarioError(sweep.file.string() + ": run " + std::to_string(run.index) + " (id " +
                           run.id + (settings.empty() ? "" : "," + settings) + "): " + e.what());
     }
@@ -500,7 +501,7 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
   std::filesystem::create_directories(options.out_dir / "runs");
   if (!existing) write_file_atomically(options.out_dir / "batch.json", manifest.dump(2) + "\n");
 
-  Recorder record(results, columns, result);
+  Recorder record(sweep, results, columns, result);
   const std::vector<const SweepRun*> to_run = recover_finished(pending, options, record, result);
   Progress progress(sweep.name, result, options.progress, options.progress_interval_s);
   result.stopped = run_all(sweep, options, timeout_s, to_run, record, result, progress);

@@ -3,10 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
+#include <utility>
 
 #include "experiment/sha256.hpp"
 #include "experiment/yaml_reader.hpp"
@@ -172,6 +174,57 @@ std::vector<std::string> fixed_overrides(YamlReader& r) {
   return out;
 }
 
+// The run list: the Cartesian product of the groups, the first slowest. Each run's id is
+// run_id(settings), computed from "key=value\n" lines made once per value and concatenated in
+// key order: keys hold no '=', so sorting the lines sorts them by key whatever their values.
+void expand_runs(std::size_t total, Sweep& sweep) {
+  struct Lines {
+    std::string key;                 // key=
+    std::vector<std::string> lines;  // key=value\n per value
+    std::size_t group;
+  };
+  std::vector<Lines> by_key;
+  for (const auto& axis : sweep.axes) {
+    Lines lines{axis.key + "=", {}, axis.group};
+    for (const auto& value : axis.values) lines.lines.push_back(lines.key + value + "\n");
+    by_key.push_back(std::move(lines));
+  }
+  std::sort(by_key.begin(), by_key.end(),
+            [](const Lines& a, const Lines& b) { return a.key < b.key; });
+  sweep.runs.reserve(total);
+  std::vector<std::size_t> digit(sweep.group_sizes.size(), 0);
+  std::string canonical;
+  for (std::size_t index = 0; index < total; ++index) {
+    canonical.clear();
+    for (const auto& lines : by_key) canonical += lines.lines[digit[lines.group]];
+    sweep.runs.push_back({index, sha256_hex(canonical).substr(0, 12)});
+    for (std::size_t g = digit.size(); g-- > 0;) {
+      if (++digit[g] < sweep.group_sizes[g]) break;
+      digit[g] = 0;
+    }
+  }
+}
+
+// Two runs with the same id: repeated values on an axis, or two runs whose 48-bit ids collide
+// (about one pair in 2.8 * 10^14).
+void check_ids_unique(const Sweep& sweep, YamlReader& r) {
+  // As numbers: 12 hex digits fit in 48 bits, and integers sort faster than strings.
+  std::vector<std::pair<std::uint64_t, std::size_t>> ids;
+  ids.reserve(sweep.runs.size());
+  for (const auto& run : sweep.runs) {
+    std::uint64_t value = 0;
+    std::from_chars(run.id.data(), run.id.data() + run.id.size(), value, 16);
+    ids.emplace_back(value, run.index);
+  }
+  std::sort(ids.begin(), ids.end());
+  const auto twin = std::adjacent_find(
+      ids.begin(), ids.end(), [](const auto& a, const auto& b) { return a.first == b.first; });
+  if (twin != ids.end()) {
+    r.fail("axes", "two runs have the same parameters (id " + sweep.runs[twin->second].id +
+                       "): repeated values?");
+  }
+}
+
 }  // namespace
 
 bool test_faults_enabled() {
@@ -179,9 +232,22 @@ bool test_faults_enabled() {
   return value != nullptr && std::string(value) == "1";
 }
 
-std::vector<std::string> SweepRun::overrides() const {
+std::vector<SweepSetting> Sweep::settings(const SweepRun& run) const {
+  std::vector<std::size_t> digit(group_sizes.size(), 0);
+  std::size_t rest = run.index;
+  for (std::size_t g = group_sizes.size(); g-- > 0;) {
+    digit[g] = rest % group_sizes[g];
+    rest /= group_sizes[g];
+  }
+  std::vector<SweepSetting> out;
+  out.reserve(axes.size());
+  for (const auto& axis : axes) out.push_back({axis.key, axis.values[digit[axis.group]]});
+  return out;
+}
+
+std::vector<std::string> Sweep::overrides(const SweepRun& run) const {
   std::vector<std::string> out;
-  for (const auto& s : settings) out.push_back(s.key + "=" + s.text);
+  for (const auto& s : settings(run)) out.push_back(s.key + "=" + s.text);
   return out;
 }
 
@@ -274,41 +340,25 @@ Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& fil
   r.finish();
 
   std::set<std::string> seen;
-  for (const auto& group : groups) {
-    for (const auto& axis : group.axes) {
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    sweep.group_sizes.push_back(groups[g].size());
+    for (auto& axis : groups[g].axes) {
       if (!seen.insert(axis.key).second)
         r.fail("axes", "key '" + axis.key + "' is swept twice (axes, compensation, repetitions)");
       sweep.parameters.push_back(axis.key);
+      sweep.axes.push_back({axis.key, std::move(axis.values), g});
     }
   }
   // Cartesian product, first group slowest.
   std::size_t total = 1;
-  for (const auto& group : groups) {
-    total *= group.size();
-    // A run list entry takes ~300 bytes and each run's overrides are checked before the batch
-    // starts, so 10^6 runs (~300 MB, minutes of checks) is where a sweep should be split.
+  for (const std::size_t size : sweep.group_sizes) {
+    total *= size;
+    // A run list entry takes 40 bytes, but each run's overrides are checked before the batch
+    // starts, so 10^6 runs (minutes of checks) is where a sweep should be split.
     if (total > 1'000'000) r.fail("axes", "more than 10^6 runs: split the sweep");
   }
-  std::vector<std::size_t> digit(groups.size(), 0);
-  for (std::size_t index = 0; index < total; ++index) {
-    SweepRun run;
-    run.index = index;
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      for (const auto& axis : groups[g].axes)
-        run.settings.push_back({axis.key, axis.values[digit[g]]});
-    }
-    run.id = run_id(run.settings);
-    sweep.runs.push_back(std::move(run));
-    for (std::size_t g = groups.size(); g-- > 0;) {
-      if (++digit[g] < groups[g].size()) break;
-      digit[g] = 0;
-    }
-  }
-  std::set<std::string> ids;
-  for (const auto& run : sweep.runs) {
-    if (!ids.insert(run.id).second)
-      r.fail("axes", "two runs have the same parameters (id " + run.id + "): repeated values?");
-  }
+  expand_runs(total, sweep);
+  check_ids_unique(sweep, r);
   return sweep;
 }
 

@@ -21,12 +21,16 @@ struct SweepSetting {
   std::string text;
 };
 
+// One swept key, its values (override text) and the group of axes it varies with.
+struct SweepAxis {
+  std::string key;
+  std::vector<std::string> values;
+  std::size_t group = 0;  // index into Sweep::group_sizes
+};
+
 struct SweepRun {
-  std::size_t index = 0;                // position in the run list, from 0
-  std::string id;                       // 12 hex digits, from the settings alone
-  std::vector<SweepSetting> settings;   // in the order of the sweep's parameters
-  std::vector<std::string> overrides()  // "key=value", fixed overrides not included
-      const;
+  std::size_t index = 0;  // position in the run list, from 0
+  std::string id;         // 12 hex digits, from the settings alone
 };
 
 struct Sweep {
@@ -38,7 +42,15 @@ struct Sweep {
   std::vector<std::string> fixed_overrides;  // `set:` then the command line's, for every run
   double timeout_s = 600.0;                  // [s] per run; 0: none
   std::vector<std::string> parameters;       // the swept keys, in run-list order
+  std::vector<SweepAxis> axes;               // one per parameter, in the same order
+  std::vector<std::size_t> group_sizes;      // values per group of axes, the first slowest
   std::vector<SweepRun> runs;
+
+  // A run's settings, in the order of the parameters, from its index (the run list is the
+  // product of the groups, so a run needs no copy of its values).
+  std::vector<SweepSetting> settings(const SweepRun& run) const;
+  // "key=value" per setting; the fixed overrides are not included.
+  std::vector<std::string> overrides(const SweepRun& run) const;
 };
 
 // The key a test-only fault axis uses (values none, crash, hang). Accepted only when the

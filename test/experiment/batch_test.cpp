@@ -132,7 +132,7 @@ TEST(Batch, JobsOneJobsTwoAndMergedShardsGiveTheSameResults) {
     EXPECT_EQ(row[0], std::to_string(i));
     EXPECT_EQ(row[1], sweep.runs[i].id);
     EXPECT_EQ(row[table.column("status")], "ok") << row[table.column("reason")];
-    EXPECT_EQ(row[table.column("controller.compensation")], sweep.runs[i].settings[1].text);
+    EXPECT_EQ(row[table.column("controller.compensation")], sweep.settings(sweep.runs[i])[1].text);
     const nlohmann::json summary =
         nlohmann::json::parse(read_text(run_directory(dir / "j1", row[1]) / "summary.json"));
     ASSERT_TRUE(summary["mean_position_error_m"].is_number());

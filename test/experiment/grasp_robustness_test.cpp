@@ -43,7 +43,7 @@ TEST(GraspRobustness, TheSweepIsWhatItsHeaderSays) {
       {"objects[2].friction", {0.5, 1.0}},          {"tasks[4].position_m[2]", {-0.273, -0.267}}};
   for (const SweepRun& run : s.runs) {
     std::string trial, configuration;
-    for (const SweepSetting& setting : run.settings) {
+    for (const SweepSetting& setting : s.settings(run)) {
       const auto b = bounds.find(setting.key);
       if (b == bounds.end()) {
         configuration += setting.key + "=" + setting.text + " ";
@@ -69,7 +69,7 @@ class GraspRobustnessRun : public ::testing::TestWithParam<std::size_t> {};
 TEST_P(GraspRobustnessRun, TheBoxHoldsInTheGripper) {
   const SweepRun& run = sweep().runs.at(GetParam() * kStride);
   std::vector<std::string> overrides = sweep().fixed_overrides;
-  for (const std::string& o : run.overrides()) overrides.push_back(o);
+  for (const std::string& o : sweep().overrides(run)) overrides.push_back(o);
   std::string what;
   for (const std::string& o : overrides) what += o + " ";
   const Scenario scenario = load_scenario(sweep().base, overrides);

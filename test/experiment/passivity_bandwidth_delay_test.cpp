@@ -28,7 +28,7 @@ const std::filesystem::path kSweep = std::filesystem::path(AEROWRENCH_SOURCE_DIR
 // The scenario of the sweep's run with these settings, cut to 6 s and writing its log.
 Scenario point(const Sweep& sweep, const std::vector<std::string>& settings) {
   for (const SweepRun& run : sweep.runs) {
-    const std::vector<std::string> o = run.overrides();
+    const std::vector<std::string> o = sweep.overrides(run);
     if (!std::all_of(settings.begin(), settings.end(), [&](const std::string& s) {
           return std::find(o.begin(), o.end(), s) != o.end();
         })) {

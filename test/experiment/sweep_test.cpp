@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -36,8 +37,8 @@ TEST(Sweep, AFileNameTooLongForTheSystemIsBadInput) {
       << e;
 }
 
-std::string setting(const SweepRun& run, const std::string& key) {
-  for (const auto& s : run.settings) {
+std::string setting(const Sweep& sweep, const SweepRun& run, const std::string& key) {
+  for (const auto& s : sweep.settings(run)) {
     if (s.key == key) return s.text;
   }
   return "<absent>";
@@ -65,14 +66,14 @@ TEST(Sweep, CartesianProductFirstAxisSlowestRepetitionsFastest) {
         for (auto seed : seeds) {
           const SweepRun& run = sweep.runs[i];
           EXPECT_EQ(run.index, i);
-          EXPECT_EQ(setting(run, "estimator.natural_frequency_radps"), omega);
-          EXPECT_EQ(setting(run, "mismatch.added_mass_kg"), mass);
-          EXPECT_EQ(setting(run, "controller.compensation"), comp);
-          EXPECT_EQ(setting(run, "seed"), seed);
+          EXPECT_EQ(setting(sweep, run, "estimator.natural_frequency_radps"), omega);
+          EXPECT_EQ(setting(sweep, run, "mismatch.added_mass_kg"), mass);
+          EXPECT_EQ(setting(sweep, run, "controller.compensation"), comp);
+          EXPECT_EQ(setting(sweep, run, "seed"), seed);
           ++i;
         }
   EXPECT_EQ(
-      sweep.runs[0].overrides(),
+      sweep.overrides(sweep.runs[0]),
       (std::vector<std::string>{"estimator.natural_frequency_radps=1", "mismatch.added_mass_kg=0.0",
                                 "controller.compensation=true", "seed=4"}));
 }
@@ -93,14 +94,49 @@ TEST(Sweep, IdIsTheHashOfTheSortedSettingsAndIgnoresAxisOrder) {
   EXPECT_EQ(c.runs[0].id, a.runs[1].id);
 }
 
+// The run list is built with each value's id line made once and the lines joined in key order;
+// run_id sorts whole lines. Keys that are prefixes of each other ("a", "a.b", "ab") and values
+// that would sort before '=' (".", "-") are where the two orders could part.
+TEST(Sweep, EveryRunsIdIsTheHashOfItsSortedSettings) {
+  const Sweep sweep = parse(
+      "axes:\n"
+      "  - {key: ab, values: ['-1', '.5', x]}\n"
+      "  - zipped:\n"
+      "      - {key: a.b, values: ['!', 'a=b']}\n"
+      "      - {key: a, values: [[1, 2], '']}\n"
+      "compensation: [true, false]\n"
+      "repetitions: {count: 2}\n");
+  ASSERT_EQ(sweep.runs.size(), 3u * 2u * 2u * 2u);
+  std::set<std::string> ids;
+  for (const SweepRun& run : sweep.runs) {
+    const std::vector<SweepSetting> settings = sweep.settings(run);
+    ASSERT_EQ(settings.size(), 5u);
+    std::vector<std::string> lines;
+    for (const auto& s : settings) lines.push_back(s.key + "=" + s.text + "\n");
+    std::sort(lines.begin(), lines.end());
+    std::string canonical;
+    for (const auto& line : lines) canonical += line;
+    EXPECT_EQ(run.id, sha256_hex(canonical).substr(0, 12)) << canonical;
+    EXPECT_EQ(run.id, run_id(settings));
+    ids.insert(run.id);
+  }
+  EXPECT_EQ(ids.size(), sweep.runs.size());
+  EXPECT_EQ(setting(sweep, sweep.runs[23], "ab"), "x");
+  EXPECT_EQ(setting(sweep, sweep.runs[23], "a.b"), "a=b");
+  EXPECT_EQ(setting(sweep, sweep.runs[23], "a"), "");
+  EXPECT_EQ(setting(sweep, sweep.runs[23], "seed"), "2");
+  EXPECT_EQ(setting(sweep, sweep.runs[2], "a"), "[1, 2]");
+  EXPECT_EQ(setting(sweep, sweep.runs[2], "controller.compensation"), "false");
+}
+
 TEST(Sweep, RangeIsInclusiveAndPrintedWithoutRoundingNoise) {
   const Sweep sweep = parse("axes:\n  - {key: k, range: {start: 0.1, stop: 0.5, step: 0.1}}\n");
   std::vector<std::string> values;
-  for (const auto& run : sweep.runs) values.push_back(run.settings[0].text);
+  for (const auto& run : sweep.runs) values.push_back(sweep.settings(run)[0].text);
   EXPECT_EQ(values, (std::vector<std::string>{"0.1", "0.2", "0.3", "0.4", "0.5"}));
   const Sweep coarse = parse("axes:\n  - {key: k, range: {start: 0, stop: 1, step: 0.3}}\n");
   ASSERT_EQ(coarse.runs.size(), 4u);  // 0, 0.3, 0.6, 0.9 (1.2 > 1)
-  EXPECT_EQ(coarse.runs[3].settings[0].text, "0.9");
+  EXPECT_EQ(coarse.settings(coarse.runs[3])[0].text, "0.9");
 }
 
 TEST(Sweep, ZippedAxesVaryTogether) {
@@ -111,10 +147,10 @@ TEST(Sweep, ZippedAxesVaryTogether) {
       "      - {key: b, values: [x, y, z]}\n"
       "  - {key: c, values: [[1, 2, 3], [4, 5, 6]]}\n");
   ASSERT_EQ(sweep.runs.size(), 6u);
-  EXPECT_EQ(setting(sweep.runs[2], "a"), "2");
-  EXPECT_EQ(setting(sweep.runs[2], "b"), "y");
-  EXPECT_EQ(setting(sweep.runs[2], "c"), "[1, 2, 3]");  // lists in flow style
-  EXPECT_EQ(setting(sweep.runs[5], "c"), "[4, 5, 6]");
+  EXPECT_EQ(setting(sweep, sweep.runs[2], "a"), "2");
+  EXPECT_EQ(setting(sweep, sweep.runs[2], "b"), "y");
+  EXPECT_EQ(setting(sweep, sweep.runs[2], "c"), "[1, 2, 3]");  // lists in flow style
+  EXPECT_EQ(setting(sweep, sweep.runs[5], "c"), "[4, 5, 6]");
   EXPECT_THROW(parse("axes:\n  - zipped:\n      - {key: a, values: [1, 2]}\n"
                      "      - {key: b, values: [1]}\n"),
                ScenarioError);
@@ -126,7 +162,7 @@ TEST(Sweep, UniformSamplesComeFromTheAxisStreamOfTheSeed) {
   ASSERT_EQ(sweep.runs.size(), 50u);
   sim::Rng rng = sim::make_stream(9, "k");
   for (const auto& run : sweep.runs) {
-    const double v = std::stod(run.settings[0].text);
+    const double v = std::stod(sweep.settings(run)[0].text);
     EXPECT_GE(v, 2.0);
     EXPECT_LT(v, 5.0);
     EXPECT_EQ(v, 2.0 + 3.0 * rng.uniform());  // written with 17 digits: reads back exactly
@@ -135,17 +171,18 @@ TEST(Sweep, UniformSamplesComeFromTheAxisStreamOfTheSeed) {
       parse("axes:\n  - {key: k, distribution: {uniform: [2, 5]}, samples: 50, seed: 9}\n");
   const Sweep other =
       parse("axes:\n  - {key: k, distribution: {uniform: [2, 5]}, samples: 50, seed: 10}\n");
-  EXPECT_EQ(sweep.runs[7].settings[0].text, again.runs[7].settings[0].text);
-  EXPECT_NE(sweep.runs[7].settings[0].text, other.runs[7].settings[0].text);
+  EXPECT_EQ(sweep.settings(sweep.runs[7])[0].text, again.settings(again.runs[7])[0].text);
+  EXPECT_NE(sweep.settings(sweep.runs[7])[0].text, other.settings(other.runs[7])[0].text);
 }
 
 TEST(Sweep, NormalSamplesHaveTheirMoments) {
   const Sweep sweep =
       parse("axes:\n  - {key: k, distribution: {normal: [1.5, 0.2]}, samples: 4000}\n");
   double sum = 0.0, squares = 0.0;
-  for (const auto& run : sweep.runs) sum += std::stod(run.settings[0].text);
+  for (const auto& run : sweep.runs) sum += std::stod(sweep.settings(run)[0].text);
   const double mean = sum / 4000.0;
-  for (const auto& run : sweep.runs) squares += std::pow(std::stod(run.settings[0].text) - mean, 2);
+  for (const auto& run : sweep.runs)
+    squares += std::pow(std::stod(sweep.settings(run)[0].text) - mean, 2);
   // Standard error of the mean 0.2/sqrt(4000) = 0.0032; of the std about 0.0022.
   EXPECT_NEAR(mean, 1.5, 0.013);
   EXPECT_NEAR(std::sqrt(squares / 3999.0), 0.2, 0.009);
@@ -160,7 +197,7 @@ TEST(Sweep, ChoiceSamplesAreFromTheListAndZipWithSeeds) {
       "      - {key: seed, range: {start: 1, stop: 300, step: 1}}\n");
   ASSERT_EQ(sweep.runs.size(), 300u);
   std::map<std::string, int> counts;
-  for (const auto& run : sweep.runs) ++counts[setting(run, "k")];
+  for (const auto& run : sweep.runs) ++counts[setting(sweep, run, "k")];
   ASSERT_EQ(counts.size(), 3u);
   // 100 expected each; binomial sd sqrt(300 * 1/3 * 2/3) = 8.2, so 5 sd is 41.
   for (const auto& [value, count] : counts) EXPECT_NEAR(count, 100, 41) << value;
@@ -176,7 +213,7 @@ TEST(Sweep, RepetitionsByCountAndFixedOverrides) {
       "repetitions: {count: 3, first_seed: 10}\n",
       {"log.csv=true"});
   ASSERT_EQ(sweep.runs.size(), 3u);
-  EXPECT_EQ(setting(sweep.runs[2], "seed"), "12");
+  EXPECT_EQ(setting(sweep, sweep.runs[2], "seed"), "12");
   EXPECT_EQ(sweep.fixed_overrides,
             (std::vector<std::string>{"duration_s=2", "metrics.from_segment=reach", "log.csv=false",
                                       "log.csv=true"}));
@@ -189,7 +226,7 @@ TEST(Sweep, RepetitionsByCountAndFixedOverrides) {
 TEST(Sweep, NoAxesIsOneRunOfTheBase) {
   const Sweep sweep = parse("");
   ASSERT_EQ(sweep.runs.size(), 1u);
-  EXPECT_TRUE(sweep.runs[0].settings.empty());
+  EXPECT_TRUE(sweep.settings(sweep.runs[0]).empty());
 }
 
 TEST(Sweep, BadInputNamesTheKey) {
@@ -252,7 +289,7 @@ TEST(Sweep, EveryRunOfEveryShippedSweepParses) {
     ASSERT_FALSE(sweep.runs.empty());
     for (const SweepRun& run : sweep.runs) {
       std::vector<std::string> overrides = sweep.fixed_overrides;
-      for (const std::string& o : run.overrides()) overrides.push_back(o);
+      for (const std::string& o : sweep.overrides(run)) overrides.push_back(o);
       try {
         const Scenario s = load_scenario(sweep.base, overrides);
         EXPECT_TRUE(s.allow_unstable_gains ||
