@@ -73,11 +73,16 @@ def test_batch_runs_a_sweep(source_dir, tmp_path):
 
 
 def test_the_gil_is_released_while_the_run_is_in_cpp(case_b):
-    """A Python thread keeps running in the middle of run(): with the GIL held it could not."""
+    """A Python thread keeps running in the middle of run(): with the GIL held it could not.
+
+    60 s of case B take about 0.2 s (rtf ~300), so the middle half of the run is ~0.1 s: 10
+    ticks need the thread to get the GIL back within 10 ms of each 0.5 ms sleep, on a loaded
+    machine too. With the GIL held it would tick at most once, before run() took it.
+    """
     import threading
     import time
 
-    scenario = aerowrench.load_scenario(case_b, overrides={"duration_s": 10.0})
+    scenario = aerowrench.load_scenario(case_b, overrides={"duration_s": 60.0})
     ticks, stop = [], threading.Event()
 
     def tick():
