@@ -1,5 +1,5 @@
-// Cost of parsing a sweep file and expanding its run list (the Cartesian product of its axes,
-// each run's settings and id), for sweeps of 10^3 to 10^6 runs on pick_and_place: two sampled
+// Cost of parsing a sweep file and expanding its run list (the Cartesian product of its axes:
+// each run's index and id), for sweeps of 10^3 to 10^6 runs on pick_and_place: two sampled
 // axes of n samples each and three two-valued axes, 8 n^2 runs. A batch expands its sweep
 // before its first run, on the same thread; a Slurm shard expands the whole sweep too.
 // Target: 10^6 runs, the most a sweep may have, in under 2 s.

@@ -1,8 +1,9 @@
-// Fuzzes the sweep parser: any text either gives a Sweep whose run list is consistent (unique
-// ids; one axis per parameter, each with as many values as its group; as many runs as the
-// product of the group sizes, indexed in order) or a ScenarioError naming where it went wrong;
-// any other outcome (a crash, a sanitizer report, another exception) is a finding. The file is
-// placed in experiments/sweeps/ so that the seeds' `base: ../paper/...` resolves.
+// Fuzzes the sweep parser: any text either gives a Sweep whose run list is consistent or a
+// ScenarioError naming where it went wrong; any other outcome (a crash, a sanitizer report,
+// another exception) is a finding. Consistent: unique ids; one axis per parameter, each with as
+// many values as its group; as many runs as the product of the group sizes, indexed in order;
+// the first and last runs' ids are run_id of their settings. The file is placed in
+// experiments/sweeps/ so that the seeds' `base: ../paper/...` resolves.
 
 #include <algorithm>
 #include <cstdint>
@@ -39,7 +40,11 @@ void check_consistent(const Sweep& sweep) {
   }
   std::sort(ids.begin(), ids.end());
   if (std::adjacent_find(ids.begin(), ids.end()) != ids.end()) std::abort();
-  if (sweep.settings(sweep.runs.back()).size() != sweep.parameters.size()) std::abort();
+  for (const auto* run : {&sweep.runs.front(), &sweep.runs.back()}) {
+    const std::vector<aerowrench::experiment::SweepSetting> settings = sweep.settings(*run);
+    if (settings.size() != sweep.parameters.size()) std::abort();
+    if (aerowrench::experiment::run_id(settings) != run->id) std::abort();
+  }
 }
 
 }  // namespace

@@ -5,9 +5,10 @@
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 60)
 # A finding (a crash, an ASan or UBSan report, an input slower than 25 s, more than 2 GB of
 # memory) is saved in build/fuzz/findings/<target>/, printed in base64 so that the log keeps it,
-# and makes the script exit 1 after every target has run. -report_slow_units=25 keeps the slow
-# limit at 25 s: by default libFuzzer also saves every input slower than 10 s (slow-unit-*). Fix it, then add the input to
+# and makes the script exit 1 after every target has run. Fix it, then add the input to
 # test/bad_input/ with its expected message: the normal test suite replays it from then on.
+# -report_slow_units=25 keeps the slow limit at 25 s: by default libFuzzer also saves every
+# input slower than 10 s (slow-unit-*), which this script would count as a finding.
 # Debian's libraries (TinyXML, urdfdom, yaml-cpp, assimp) are not instrumented: ASan sees their
 # bad reads only where they call memcpy and the like, so a finding there may not recur when its
 # input is run alone. valgrind sees them: `valgrind build/release/aerowrench inspect INPUT`.

@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <set>
+#include <stdexcept>
 #include <utility>
 
 #include "experiment/sha256.hpp"
@@ -174,44 +177,51 @@ std::vector<std::string> fixed_overrides(YamlReader& r) {
   return out;
 }
 
-// The run list: the Cartesian product of the groups, the first slowest. Each run's id is
-// run_id(settings), computed from "key=value\n" lines made once per value and concatenated in
-// key order: keys hold no '=', so sorting the lines sorts them by key whatever their values.
-void expand_runs(std::size_t total, Sweep& sweep) {
-  struct Lines {
-    std::string key;                 // key=
-    std::vector<std::string> lines;  // key=value\n per value
-    std::size_t group;
-  };
-  std::vector<Lines> by_key;
-  for (const auto& axis : sweep.axes) {
-    Lines lines{axis.key + "=", {}, axis.group};
-    for (const auto& value : axis.values) lines.lines.push_back(lines.key + value + "\n");
-    by_key.push_back(std::move(lines));
+// One axis's id lines: "key=value\n" per value, made once for the whole run list.
+struct AxisLines {
+  std::string prefix;                  // key=
+  std::vector<std::string> per_value;  // key=value\n
+  std::size_t group;
+};
+
+// The run list: the Cartesian product of the axis groups, the first slowest. Each run's id is
+// run_id(settings), its lines joined in the order of their "key=" prefixes: keys hold no '=',
+// so two prefixes differ before either ends, and that is the order of the whole lines.
+std::vector<SweepRun> expand_runs(const std::vector<SweepAxis>& axes,
+                                  const std::vector<std::size_t>& group_sizes, std::size_t total) {
+  std::vector<AxisLines> lines;
+  for (const auto& axis : axes) {
+    AxisLines axis_lines{axis.key + "=", {}, axis.group};
+    for (const auto& value : axis.values)
+      axis_lines.per_value.push_back(axis_lines.prefix + value + "\n");
+    lines.push_back(std::move(axis_lines));
   }
-  std::sort(by_key.begin(), by_key.end(),
-            [](const Lines& a, const Lines& b) { return a.key < b.key; });
-  sweep.runs.reserve(total);
-  std::vector<std::size_t> digit(sweep.group_sizes.size(), 0);
+  std::sort(lines.begin(), lines.end(),
+            [](const AxisLines& a, const AxisLines& b) { return a.prefix < b.prefix; });
+  std::vector<SweepRun> runs;
+  runs.reserve(total);
+  std::vector<std::size_t> digit(group_sizes.size(), 0);
   std::string canonical;
   for (std::size_t index = 0; index < total; ++index) {
     canonical.clear();
-    for (const auto& lines : by_key) canonical += lines.lines[digit[lines.group]];
-    sweep.runs.push_back({index, sha256_hex(canonical).substr(0, 12)});
+    for (const auto& axis_lines : lines) canonical += axis_lines.per_value[digit[axis_lines.group]];
+    runs.push_back({index, sha256_hex(canonical).substr(0, 12)});
     for (std::size_t g = digit.size(); g-- > 0;) {
-      if (++digit[g] < sweep.group_sizes[g]) break;
+      if (++digit[g] < group_sizes[g]) break;
       digit[g] = 0;
     }
   }
+  return runs;
 }
 
 // Two runs with the same id: repeated values on an axis, or two runs whose 48-bit ids collide
 // (about one pair in 2.8 * 10^14).
-void check_ids_unique(const Sweep& sweep, YamlReader& r) {
-  // As numbers: 12 hex digits fit in 48 bits, and integers sort faster than strings.
+void check_ids_unique(const std::vector<SweepRun>& runs, YamlReader& r) {
+  // As numbers (the 12 hex digits of sha256_hex fit in 48 bits): integers sort faster than
+  // strings. Each with its run index, so that the error names both runs, the earlier first.
   std::vector<std::pair<std::uint64_t, std::size_t>> ids;
-  ids.reserve(sweep.runs.size());
-  for (const auto& run : sweep.runs) {
+  ids.reserve(runs.size());
+  for (const auto& run : runs) {
     std::uint64_t value = 0;
     std::from_chars(run.id.data(), run.id.data() + run.id.size(), value, 16);
     ids.emplace_back(value, run.index);
@@ -220,8 +230,9 @@ void check_ids_unique(const Sweep& sweep, YamlReader& r) {
   const auto twin = std::adjacent_find(
       ids.begin(), ids.end(), [](const auto& a, const auto& b) { return a.first == b.first; });
   if (twin != ids.end()) {
-    r.fail("axes", "two runs have the same parameters (id " + sweep.runs[twin->second].id +
-                       "): repeated values?");
+    r.fail("axes", "runs " + std::to_string(twin->second) + " and " +
+                       std::to_string(std::next(twin)->second) + " have the same parameters (id " +
+                       runs[twin->second].id + "): repeated values?");
   }
 }
 
@@ -233,6 +244,10 @@ bool test_faults_enabled() {
 }
 
 std::vector<SweepSetting> Sweep::settings(const SweepRun& run) const {
+  if (run.index >= runs.size() || run.id != runs[run.index].id) {
+    throw std::invalid_argument("Sweep::settings: run " + std::to_string(run.index) + " (id " +
+                                run.id + ") is not a run of sweep '" + name + "'");
+  }
   std::vector<std::size_t> digit(group_sizes.size(), 0);
   std::size_t rest = run.index;
   for (std::size_t g = group_sizes.size(); g-- > 0;) {
@@ -357,8 +372,8 @@ Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& fil
     // starts, so 10^6 runs (minutes of checks) is where a sweep should be split.
     if (total > 1'000'000) r.fail("axes", "more than 10^6 runs: split the sweep");
   }
-  expand_runs(total, sweep);
-  check_ids_unique(sweep, r);
+  sweep.runs = expand_runs(sweep.axes, sweep.group_sizes, total);
+  check_ids_unique(sweep.runs, r);
   return sweep;
 }
 

@@ -6,7 +6,7 @@
 // Axes listed under `zipped:` vary together; the run list is the Cartesian product of the axes
 // (and zipped groups) in file order, the first slowest, then `compensation`, then
 // `repetitions` (over the scenario seed) fastest. Every run is a list of --set overrides; its id
-// is the first 12 hex digits of the SHA-256 of those overrides sorted by key, so the same
+// is the first 12 hex digits of the SHA-256 of those overrides as sorted lines, so the same
 // parameters give the same id whatever the order of the axes or the other runs.
 
 #include <filesystem>
@@ -65,7 +65,8 @@ Sweep load_sweep(const std::filesystem::path& file,
 Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& file,
                   const std::vector<std::string>& extra_overrides = {});
 
-// The id of a list of settings (12 hex digits of SHA-256 over "key=value\n", sorted by key).
+// The id of a list of settings (12 hex digits of SHA-256 over the "key=value\n" lines sorted as
+// byte strings).
 std::string run_id(const std::vector<SweepSetting>& settings);
 
 // The runs of shard `index` of `count` (1-based): those with run index % count == index - 1.

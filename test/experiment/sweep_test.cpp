@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "experiment/scenario.hpp"
 #include "experiment/sha256.hpp"
@@ -127,6 +128,16 @@ TEST(Sweep, EveryRunsIdIsTheHashOfItsSortedSettings) {
   EXPECT_EQ(setting(sweep, sweep.runs[23], "seed"), "2");
   EXPECT_EQ(setting(sweep, sweep.runs[2], "a"), "[1, 2]");
   EXPECT_EQ(setting(sweep, sweep.runs[2], "controller.compensation"), "false");
+}
+
+// A run's settings are decoded from its index, so a run of another sweep would get wrong ones.
+TEST(Sweep, SettingsRefuseARunOfAnotherSweep) {
+  const Sweep a = parse("axes:\n  - {key: k, values: [1, 2]}\n");
+  const Sweep b = parse("axes:\n  - {key: k, values: [3, 4, 5]}\n");
+  EXPECT_EQ(a.settings(a.runs[1])[0].text, "2");
+  EXPECT_THROW(a.settings(b.runs[0]), std::invalid_argument);
+  EXPECT_THROW(a.settings(b.runs[2]), std::invalid_argument);  // past a's last run
+  EXPECT_THROW(a.overrides(SweepRun{1, a.runs[0].id}), std::invalid_argument);
 }
 
 TEST(Sweep, RangeIsInclusiveAndPrintedWithoutRoundingNoise) {
@@ -251,6 +262,10 @@ TEST(Sweep, BadInputNamesTheKey) {
             std::string::npos);
   EXPECT_NE(message("axes:\n  - {key: k, values: [1, 1]}\n").find("same parameters"),
             std::string::npos);
+  EXPECT_NE(
+      message("axes:\n  - {key: k, values: [1, 2, 1]}\n")
+          .find("runs 0 and 2 have the same parameters (id " + sha256_hex("k=1\n").substr(0, 12)),
+      std::string::npos);
   EXPECT_NE(message("axes:\n  - {key: k, distribution: {uniform: [0, 1]}}\n").find("samples"),
             std::string::npos);
   EXPECT_NE(message("compensation: [yes please]\n").find("compensation"), std::string::npos);
