@@ -1,9 +1,9 @@
 // Fuzzes the sweep parser: any text either gives a Sweep whose run list is consistent or a
 // ScenarioError naming where it went wrong; any other outcome (a crash, a sanitizer report,
-// another exception) is a finding. Consistent: unique ids; one axis per parameter, each with as
-// many values as its group; as many runs as the product of the group sizes, indexed in order;
-// the first and last runs' ids are run_id of their settings. The file is placed in
-// experiments/sweeps/ so that the seeds' `base: ../paper/...` resolves.
+// another exception) is a finding. Consistent: unique ids; each axis with as many values as its
+// group; as many runs as the product of the group sizes, indexed in order; the first and last
+// runs' ids are run_id of their settings. The file is placed in experiments/sweeps/ so that the
+// seeds' `base: ../paper/...` resolves.
 
 #include <algorithm>
 #include <cstdint>
@@ -19,10 +19,8 @@ namespace {
 using aerowrench::experiment::Sweep;
 
 void check_consistent(const Sweep& sweep) {
-  if (sweep.axes.size() != sweep.parameters.size()) std::abort();
-  for (std::size_t i = 0; i < sweep.axes.size(); ++i) {
-    const auto& axis = sweep.axes[i];
-    if (axis.key != sweep.parameters[i] || axis.group >= sweep.group_sizes.size() ||
+  for (const auto& axis : sweep.axes) {
+    if (axis.group >= sweep.group_sizes.size() ||
         axis.values.size() != sweep.group_sizes[axis.group])
       std::abort();
   }
@@ -41,9 +39,7 @@ void check_consistent(const Sweep& sweep) {
   std::sort(ids.begin(), ids.end());
   if (std::adjacent_find(ids.begin(), ids.end()) != ids.end()) std::abort();
   for (const auto* run : {&sweep.runs.front(), &sweep.runs.back()}) {
-    const std::vector<aerowrench::experiment::SweepSetting> settings = sweep.settings(*run);
-    if (settings.size() != sweep.parameters.size()) std::abort();
-    if (aerowrench::experiment::run_id(settings) != run->id) std::abort();
+    if (aerowrench::experiment::run_id(sweep.settings(*run)) != run->id) std::abort();
   }
 }
 

@@ -47,7 +47,7 @@ nlohmann::json make_manifest(const Sweep& sweep, const BatchOptions& options,
   j["sweep_sha256"] = sweep.sha256;
   j["base"] = sweep.base.string();
   j["fixed_overrides"] = sweep.fixed_overrides;
-  j["parameters"] = sweep.parameters;
+  j["parameters"] = sweep.parameters();
   j["columns"] = columns;
   j["total_runs"] = sweep.runs.size();
   j["shard"] = {{"index", options.shard_index}, {"count", options.shard_count}};
@@ -483,7 +483,7 @@ BatchResult run_batch(const Sweep& sweep, const BatchOptions& options) {
   check_options(options);
   const double timeout_s = options.timeout_s.value_or(sweep.timeout_s);
   const std::vector<SweepRun> runs = shard_runs(sweep, options.shard_index, options.shard_count);
-  const std::vector<std::string> columns = result_columns(sweep.parameters);
+  const std::vector<std::string> columns = result_columns(sweep.parameters());
   const std::filesystem::path results = options.out_dir / "results.csv";
   const nlohmann::json manifest = make_manifest(sweep, options, columns, runs.size());
   BatchResult result;

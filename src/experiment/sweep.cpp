@@ -166,6 +166,46 @@ AxisGroup read_group(YamlReader& r) {
   return group;
 }
 
+// `compensation: [true, false]`: an axis over controller.compensation.
+Axis read_compensation(YamlReader& r, const YAML::Node& compensation) {
+  Axis axis{"controller.compensation", {}};
+  if (!compensation.IsSequence() || compensation.size() == 0)
+    r.fail("compensation", "expected a non-empty list of true/false");
+  for (const auto& value : compensation) {
+    bool b = false;
+    if (!value.IsScalar() || !YAML::convert<bool>::decode(value, b))
+      r.fail("compensation", "expected a list of true/false, found '" + node_text(value) + "'");
+    axis.values.push_back(b ? "true" : "false");
+  }
+  return axis;
+}
+
+// `repetitions: {seeds: [...]}` or `{count: N, first_seed: S}`: an axis over the scenario seed.
+Axis read_repetitions(YamlReader& reps) {
+  Axis seeds{"seed", {}};
+  if (reps.has("seeds") == reps.has("count"))
+    reps.fail("seeds", "expected either seeds: [...] or count: N (with first_seed)");
+  if (reps.has("seeds")) {
+    std::vector<double> list;
+    reps.read("seeds", list);
+    for (double s : list) {
+      if (s < 0 || s != std::floor(s) || s > 2147483647.0)
+        reps.fail("seeds", "expected integers in [0, 2^31)");
+      seeds.values.push_back(range_text(s));
+    }
+  } else {
+    int count = 0, first = 1;
+    reps.require("count", count);
+    reps.read("first_seed", first);
+    if (count < 1) reps.fail("count", "expected an integer >= 1");
+    if (first < 0) reps.fail("first_seed", "expected an integer >= 0");
+    for (int i = 0; i < count; ++i) seeds.values.push_back(std::to_string(first + i));
+  }
+  reps.finish();
+  if (seeds.values.empty()) reps.fail("seeds", "expected a non-empty list");
+  return seeds;
+}
+
 std::vector<std::string> fixed_overrides(YamlReader& r) {
   std::vector<std::string> out;
   const YAML::Node set = r.raw("set");
@@ -243,6 +283,12 @@ bool test_faults_enabled() {
   return value != nullptr && std::string(value) == "1";
 }
 
+std::vector<std::string> Sweep::parameters() const {
+  std::vector<std::string> keys;
+  for (const auto& axis : axes) keys.push_back(axis.key);
+  return keys;
+}
+
 std::vector<SweepSetting> Sweep::settings(const SweepRun& run) const {
   if (run.index >= runs.size() || run.id != runs[run.index].id) {
     throw std::invalid_argument("Sweep::settings: run " + std::to_string(run.index) + " (id " +
@@ -316,42 +362,8 @@ Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& fil
   for (auto& axis : r.children("axes")) groups.push_back(read_group(axis));
   const YAML::Node compensation = r.raw("compensation");  // raw() and child() mark the key known,
   YamlReader reps = r.child("repetitions");               // so a misspelt one finds its suggestion
-  if (r.has("compensation")) {
-    std::vector<std::string> values;
-    if (!compensation.IsSequence() || compensation.size() == 0)
-      r.fail("compensation", "expected a non-empty list of true/false");
-    for (const auto& value : compensation) {
-      bool b = false;
-      if (!value.IsScalar() || !YAML::convert<bool>::decode(value, b))
-        r.fail("compensation", "expected a list of true/false, found '" + node_text(value) + "'");
-      values.push_back(b ? "true" : "false");
-    }
-    groups.push_back({{Axis{"controller.compensation", values}}});
-  }
-  if (r.has("repetitions")) {
-    Axis seeds{"seed", {}};
-    if (reps.has("seeds") == reps.has("count"))
-      reps.fail("seeds", "expected either seeds: [...] or count: N (with first_seed)");
-    if (reps.has("seeds")) {
-      std::vector<double> list;
-      reps.read("seeds", list);
-      for (double s : list) {
-        if (s < 0 || s != std::floor(s) || s > 2147483647.0)
-          reps.fail("seeds", "expected integers in [0, 2^31)");
-        seeds.values.push_back(range_text(s));
-      }
-    } else {
-      int count = 0, first = 1;
-      reps.require("count", count);
-      reps.read("first_seed", first);
-      if (count < 1) reps.fail("count", "expected an integer >= 1");
-      if (first < 0) reps.fail("first_seed", "expected an integer >= 0");
-      for (int i = 0; i < count; ++i) seeds.values.push_back(std::to_string(first + i));
-    }
-    reps.finish();
-    if (seeds.values.empty()) reps.fail("seeds", "expected a non-empty list");
-    groups.push_back({{seeds}});
-  }
+  if (r.has("compensation")) groups.push_back({{read_compensation(r, compensation)}});
+  if (r.has("repetitions")) groups.push_back({{read_repetitions(reps)}});
   r.finish();
 
   std::set<std::string> seen;
@@ -360,7 +372,6 @@ Sweep parse_sweep(const std::string& yaml_text, const std::filesystem::path& fil
     for (auto& axis : groups[g].axes) {
       if (!seen.insert(axis.key).second)
         r.fail("axes", "key '" + axis.key + "' is swept twice (axes, compensation, repetitions)");
-      sweep.parameters.push_back(axis.key);
       sweep.axes.push_back({axis.key, std::move(axis.values), g});
     }
   }

@@ -41,11 +41,12 @@ struct Sweep {
   std::filesystem::path base;                // the base scenario, resolved against the file
   std::vector<std::string> fixed_overrides;  // `set:` then the command line's, for every run
   double timeout_s = 600.0;                  // [s] per run; 0: none
-  std::vector<std::string> parameters;       // the swept keys, in run-list order
-  std::vector<SweepAxis> axes;               // one per parameter, in the same order
+  std::vector<SweepAxis> axes;               // one per swept key, in run-list order
   std::vector<std::size_t> group_sizes;      // values per group of axes, the first slowest
   std::vector<SweepRun> runs;
 
+  // The swept keys, in run-list order (the axes' keys).
+  std::vector<std::string> parameters() const;
   // A run's settings, in the order of the parameters, from its index (the run list is the
   // product of the groups, so a run needs no copy of its values).
   std::vector<SweepSetting> settings(const SweepRun& run) const;

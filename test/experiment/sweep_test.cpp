@@ -53,7 +53,7 @@ TEST(Sweep, CartesianProductFirstAxisSlowestRepetitionsFastest) {
       "compensation: [true, false]\n"
       "repetitions: {seeds: [4, 5]}\n");
   ASSERT_EQ(sweep.runs.size(), 3u * 2u * 2u * 2u);
-  EXPECT_EQ(sweep.parameters,
+  EXPECT_EQ(sweep.parameters(),
             (std::vector<std::string>{"estimator.natural_frequency_radps", "mismatch.added_mass_kg",
                                       "controller.compensation", "seed"}));
   const char* omegas[] = {"1", "3", "7"};
